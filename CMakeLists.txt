@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.16)
+project(aidrl VERSION 0.1.0 DESCRIPTION "Reinforcement learning aided by a prior controller, for set-point control"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AIDRL_BUILD_TESTS "Build the Catch2 tests" ON)
+option(AIDRL_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(AIDRL_BUILD_DOCS "Add the Doxygen 'docs' target" OFF)
+option(AIDRL_NATIVE "Compile for this machine's CPU (-march=native): the PPO update relies on AVX2/AVX-512" ON)
+option(AIDRL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(AIDRL_BUILD_CORE "Build the core, the CLI and the C API (OFF builds plugins and their tests only)" ON)
+
+include(GNUInstallDirs)
+# Where plugins live in the build tree and in an install prefix; the core
+# searches both by default.
+set(AIDRL_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
+set(AIDRL_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/aidrl/plugins")
+set(AIDRL_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/aidrl")
+
+set(AIDRL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(AIDRL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(AIDRL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(AidrlPlugin)
+
+add_subdirectory(abi)
+if(AIDRL_BUILD_CORE)
+  add_subdirectory(core)
+endif()
+add_subdirectory(plugins)
+
+if(AIDRL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AIDRL_BUILD_DOCS)
+  add_subdirectory(docs)
+endif()
+
+# Package config so that find_package(aidrl) works from an install prefix.
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/aidrlConfig.cmake.in "${CMAKE_BINARY_DIR}/aidrlConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl"
+  PATH_VARS AIDRL_INSTALL_PLUGIN_DIR)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/aidrlConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/aidrlConfig.cmake" "${CMAKE_BINARY_DIR}/aidrlConfigVersion.cmake"
+              cmake/AidrlPlugin.cmake cmake/aidrl_plugin.map
+        DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
+install(EXPORT aidrlTargets NAMESPACE aidrl:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
+install(DIRECTORY examples/ DESTINATION "${AIDRL_INSTALL_DATA_DIR}/examples")

@@ -1,0 +1,165 @@
+/**
+ * @file plugin_support.hpp
+ * Header-only C++17 helpers for writing an aidrl plugin against plugin.h.
+ *
+ * Not part of the ABI: nothing here crosses the boundary. It exists so that
+ * every C++ plugin turns exceptions into status codes and error text the same
+ * way, and reads its parameters with one line each.
+ */
+#ifndef AIDRL_PLUGIN_SUPPORT_HPP
+#define AIDRL_PLUGIN_SUPPORT_HPP
+
+#include <aidrl/plugin.h>
+
+#include <cstdint>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace aidrl::plugin {
+
+/** An error with the status code it maps to at the boundary. */
+class Error : public std::runtime_error {
+ public:
+  /** An error with status code and message. */
+  Error(aidrl_status code, const std::string &message) : std::runtime_error(message), code_(code) {}
+  /** The status code the boundary returns. */
+  aidrl_status code() const noexcept { return code_; }
+
+ private:
+  aidrl_status code_;
+};
+
+/** Copies message into a caller buffer of capacity cap (NUL-terminated,
+ *  truncated if needed). Tolerates err == NULL or cap == 0. */
+inline void copy_error(char *err, uint32_t cap, const std::string &message) noexcept {
+  if (err == nullptr || cap == 0) return;
+  const std::size_t n = message.size() < cap - 1 ? message.size() : cap - 1;
+  std::memcpy(err, message.data(), n);
+  err[n] = '\0';
+}
+
+/** Runs body, mapping exceptions to status codes and storing their text in
+ *  last_error; clears last_error on success. Use in every exported function
+ *  that has an instance. */
+template <class Body>
+aidrl_status guarded(std::string &last_error, Body &&body) noexcept {
+  try {
+    last_error.clear();
+    return body();
+  } catch (const Error &e) {
+    try { last_error = e.what(); } catch (...) {}
+    return e.code();
+  } catch (const std::bad_alloc &) {
+    try { last_error = "out of memory"; } catch (...) {}
+    return AIDRL_E_NOMEM;
+  } catch (const std::exception &e) {
+    try { last_error = e.what(); } catch (...) {}
+    return AIDRL_E_INTERNAL;
+  } catch (...) {
+    try { last_error = "unknown exception"; } catch (...) {}
+    return AIDRL_E_INTERNAL;
+  }
+}
+
+/** Runs a create() body that returns a new object; on failure writes the
+ *  message into the caller's buffer and leaves *out NULL. */
+template <class T, class Make>
+aidrl_status guarded_create(T **out, char *err, uint32_t err_cap, Make &&make) noexcept {
+  if (out == nullptr) {
+    copy_error(err, err_cap, "create: out is NULL");
+    return AIDRL_E_INVALID_ARG;
+  }
+  *out = nullptr;
+  try {
+    *out = make();
+    return AIDRL_OK;
+  } catch (const Error &e) {
+    copy_error(err, err_cap, e.what());
+    return e.code();
+  } catch (const std::bad_alloc &) {
+    copy_error(err, err_cap, "out of memory");
+    return AIDRL_E_NOMEM;
+  } catch (const std::exception &e) {
+    copy_error(err, err_cap, e.what());
+    return AIDRL_E_INTERNAL;
+  } catch (...) {
+    copy_error(err, err_cap, "unknown exception");
+    return AIDRL_E_INTERNAL;
+  }
+}
+
+/** Throws AIDRL_E_INVALID_ARG unless got == want (a vector length check). */
+inline void check_length(const char *what, uint32_t got, uint32_t want) {
+  if (got != want)
+    throw Error(AIDRL_E_INVALID_ARG, std::string(what) + ": length " + std::to_string(got) +
+                                         ", expected " + std::to_string(want));
+}
+
+/** Reads resolved parameter values through the host services. Every read
+ *  throws Error on failure, so create() bodies stay linear. */
+class Params {
+ public:
+  /** Reads through host (must stay valid while this object is used). */
+  explicit Params(const aidrl_host *host) : host_(host) {
+    if (host_ == nullptr || host_->param_real == nullptr)
+      throw Error(AIDRL_E_INVALID_ARG, "create: host services are missing");
+  }
+  /** A REAL parameter. */
+  double real(const char *name) const {
+    double v = 0.0;
+    check(host_->param_real(host_->ctx, name, &v), name);
+    return v;
+  }
+  /** An INT parameter (the host has checked it is integral; checked again
+   *  here because the cast of a non-finite or huge double is undefined). */
+  int64_t integer(const char *name) const {
+    const double v = real(name);
+    if (!(v >= -9.2e18 && v <= 9.2e18) || v != static_cast<double>(static_cast<int64_t>(v)))
+      throw Error(AIDRL_E_INVALID_ARG, std::string("parameter '") + name + "' must be an integer");
+    return static_cast<int64_t>(v);
+  }
+  /** A BOOL parameter. */
+  bool boolean(const char *name) const { return real(name) != 0.0; }
+  /** A STRING parameter. */
+  std::string text(const char *name) const {
+    uint32_t needed = 0;
+    char small[256];
+    const aidrl_status s = host_->param_text(host_->ctx, name, small, sizeof small, &needed);
+    if (s == AIDRL_OK) return std::string(small, needed);
+    if (s != AIDRL_INCOMPLETE) check(s, name);
+    std::string big(needed + 1, '\0');
+    check(host_->param_text(host_->ctx, name, &big[0], needed + 1, &needed), name);
+    big.resize(needed);
+    return big;
+  }
+  /** A REAL_LIST or INT_LIST parameter. */
+  std::vector<double> list(const char *name) const {
+    uint32_t count = 0;
+    std::vector<double> v(16);
+    aidrl_status s = host_->param_list(host_->ctx, name, v.data(), static_cast<uint32_t>(v.size()), &count);
+    if (s == AIDRL_INCOMPLETE) {
+      v.resize(count);
+      s = host_->param_list(host_->ctx, name, v.data(), count, &count);
+    }
+    check(s, name);
+    v.resize(count);
+    return v;
+  }
+  /** Logs a message through the host. */
+  void log(int32_t level, const std::string &message) const {
+    if (host_->log != nullptr) host_->log(host_->ctx, level, message.c_str());
+  }
+
+ private:
+  void check(aidrl_status s, const char *name) const {
+    if (s < 0) throw Error(s, std::string("parameter '") + name + "' could not be read");
+  }
+  const aidrl_host *host_;
+};
+
+}  // namespace aidrl::plugin
+
+#endif  // AIDRL_PLUGIN_SUPPORT_HPP

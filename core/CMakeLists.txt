@@ -1,0 +1,32 @@
+# The core: a C++17 library that loads plugins and runs the loops. It
+# depends on abi/ and on no plugin.
+add_library(aidrl_core SHARED
+  src/components.cpp
+  src/closed_loop.cpp
+  src/evaluation.cpp
+  src/io.cpp
+  src/logging.cpp
+  src/manifest.cpp
+  src/params.cpp
+  src/plugin_library.cpp
+  src/session.cpp
+  src/task.cpp
+  src/trainer.cpp)
+add_library(aidrl::core ALIAS aidrl_core)
+target_include_directories(aidrl_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(aidrl_core PUBLIC aidrl_abi PRIVATE tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS} Threads::Threads)
+target_compile_options(aidrl_core PRIVATE ${AIDRL_WARNINGS})
+target_compile_definitions(aidrl_core PRIVATE
+  AIDRL_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"
+  AIDRL_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/aidrl/plugins"
+  AIDRL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(aidrl_core PROPERTIES EXPORT_NAME core OUTPUT_NAME aidrl_core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
+  INSTALL_RPATH "$ORIGIN")
+install(TARGETS aidrl_core EXPORT aidrlTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/aidrl/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/aidrl)
+
+add_subdirectory(cli)

@@ -1,0 +1,14 @@
+# The `aidrl` command-line program.
+add_executable(aidrl
+  main.cpp
+  commands_info.cpp
+  commands_run.cpp
+  output.cpp
+  progress.cpp)
+target_link_libraries(aidrl PRIVATE aidrl_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(aidrl PRIVATE ${AIDRL_WARNINGS})
+target_compile_definitions(aidrl PRIVATE AIDRL_VERSION_STRING="${PROJECT_VERSION}")
+set_target_properties(aidrl PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin"
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS aidrl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,43 @@
+// Shared pieces of the `aidrl` commands: registration functions, the
+// options every manifest command takes, and the process-wide stop flag.
+#pragma once
+
+#include <aidrl/core/logging.hpp>
+#include <aidrl/core/manifest.hpp>
+#include <aidrl/core/session.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace aidrl::cli {
+
+/// Options common to the commands that open a manifest.
+struct ManifestOptions {
+  std::string manifest;                 ///< path
+  std::vector<std::string> overrides;   ///< "section.key=value"
+  std::vector<std::string> plugin_dirs; ///< --plugin-path
+  bool json = false;                    ///< one JSON object on stdout
+  bool verbose = false;                 ///< info-level log lines
+};
+
+/// Adds MANIFEST, --set, --plugin-path, --json and --verbose to a command.
+void add_manifest_options(CLI::App &cmd, ManifestOptions &o);
+/// Reads the manifest and applies the overrides.
+Manifest load_manifest(const ManifestOptions &o);
+/// Opens a session for the options (logger, stop flag).
+std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &o);
+
+/// Set by Ctrl-C; long commands stop cleanly at the next safe point.
+StopFlag &stop_flag();
+/// Installs the Ctrl-C handler (a second Ctrl-C ends the process at once).
+void install_interrupt_handler();
+
+/// Registers `plugins` and `describe`.
+void add_info_commands(CLI::App &app);
+/// Registers `evaluate`, `simulate` and `train`.
+void add_run_commands(CLI::App &app);
+
+}  // namespace aidrl::cli

@@ -1,0 +1,147 @@
+// `aidrl plugins` and `aidrl describe`: what is installed and what each
+// plugin (or core section) takes, read from the static descriptors without
+// creating an instance.
+#include "cli.hpp"
+#include "output.hpp"
+
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/evaluation.hpp>
+#include <aidrl/core/plugin_library.hpp>
+#include <aidrl/core/task.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace aidrl::cli {
+
+namespace {
+
+struct InfoOptions {
+  std::vector<std::string> plugin_dirs;
+  bool json = false;
+  bool markdown = false;
+  std::string name;
+};
+
+PluginSearchPath search_path(const InfoOptions &o) {
+  PluginSearchPath p;
+  for (const auto &d : o.plugin_dirs) p.append(d);
+  const PluginSearchPath standard = PluginSearchPath::standard(std::filesystem::current_path().string());
+  for (const auto &d : standard.dirs()) p.append(d);
+  return p;
+}
+
+std::string range_text(const aidrl_param_info &p) {
+  if (p.type == AIDRL_PARAM_STRING) return p.choices ? p.choices : "";
+  if (p.type == AIDRL_PARAM_BOOL) return "true|false";
+  const bool lo = std::isfinite(p.min_value), hi = std::isfinite(p.max_value);
+  if (!lo && !hi) return "";
+  auto num = [&](double v) {
+    ParamValue pv;
+    pv.type = p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_INT_LIST ? AIDRL_PARAM_INT : AIDRL_PARAM_REAL;
+    pv.number = v;
+    return format_value(pv);
+  };
+  return "[" + (lo ? num(p.min_value) : std::string("-inf")) + ", " + (hi ? num(p.max_value) : std::string("inf")) + "]";
+}
+
+std::string default_text(const aidrl_param_info &p) {
+  if (p.flags & AIDRL_PARAM_FLAG_OPTIONAL) return "(unset)";
+  Schema s;
+  s.params.push_back(&p);
+  return format_value(ParamSet::defaults(s).at(p.name));
+}
+
+void describe_schema(const std::string &title, const std::string &subtitle, const Schema &schema,
+                     const InfoOptions &o) {
+  if (o.json) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const aidrl_param_info *p : schema.params)
+      params.push_back({{"name", p->name},
+                        {"type", param_type_name(p->type)},
+                        {"default", default_text(*p)},
+                        {"range", range_text(*p)},
+                        {"unit", p->unit},
+                        {"doc", p->doc},
+                        {"varies", (p->flags & AIDRL_PARAM_FLAG_VARIES) != 0}});
+    print_json({{"name", title}, {"description", subtitle}, {"parameters", params}});
+    return;
+  }
+  if (o.markdown) {
+    std::printf("### %s\n\n%s\n\n| key | type | default | range | unit | description |\n|---|---|---|---|---|---|\n",
+                title.c_str(), subtitle.c_str());
+    for (const aidrl_param_info *p : schema.params)
+      std::printf("| `%s` | %s | `%s` | %s | %s | %s%s |\n", p->name, param_type_name(p->type), default_text(*p).c_str(),
+                  range_text(*p).c_str(), p->unit, p->doc,
+                  (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " May vary per episode (ensembles)." : "");
+    std::printf("\n");
+    return;
+  }
+  std::printf("%s\n  %s\n\n", title.c_str(), subtitle.c_str());
+  if (schema.params.empty()) std::printf("  (no parameters)\n");
+  for (const aidrl_param_info *p : schema.params) {
+    std::printf("  %-22s %-16s default %-18s %s %s\n", p->name, param_type_name(p->type), default_text(*p).c_str(),
+                range_text(*p).c_str(), p->unit);
+    std::printf("      %s%s\n", p->doc, (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " (may vary per episode)" : "");
+  }
+}
+
+}  // namespace
+
+void add_info_commands(CLI::App &app) {
+  auto o = std::make_shared<InfoOptions>();
+
+  CLI::App *plugins = app.add_subcommand("plugins", "List the plugins found on the search path");
+  plugins->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
+  plugins->add_flag("--json", o->json, "Print one JSON object instead of text");
+  plugins->callback([o] {
+    const PluginSearchPath path = search_path(*o);
+    nlohmann::json list = nlohmann::json::array();
+    if (!o->json) std::printf("%-16s %-8s %-8s %s\n", "NAME", "KIND", "VERSION", "DESCRIPTION / PATH");
+    for (const std::string &file : path.list()) {
+      try {
+        auto lib = PluginLibrary::open(file);
+        const auto &d = lib->descriptor();
+        if (o->json)
+          list.push_back({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
+                          {"path", file}, {"description", d.description},
+                          {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
+        else
+          std::printf("%-16s %-8s %-8s %s\n%35s%s\n", d.name, kind_name(d.kind), d.version, d.description, "",
+                      file.c_str());
+      } catch (const Error &e) {
+        if (o->json)
+          list.push_back({{"path", file}, {"error", e.what()}});
+        else
+          std::printf("%-16s %-8s %-8s %s\n", "?", "broken", "", e.what());
+      }
+    }
+    if (o->json) {
+      print_json({{"plugins", list}, {"search_path", path.dirs()}});
+    } else {
+      std::printf("\nSearch path (first match wins; add folders with AIDRL_PLUGIN_PATH):\n");
+      for (const auto &d : path.dirs()) std::printf("  %s\n", d.c_str());
+    }
+  });
+
+  CLI::App *describe = app.add_subcommand(
+      "describe", "Show the parameters of a plugin, or of a core section (task, training, evaluation)");
+  describe->add_option("name", o->name, "Plugin name, or task / training / evaluation")->required();
+  describe->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
+  describe->add_flag("--json", o->json, "Print one JSON object instead of text");
+  describe->add_flag("--markdown", o->markdown, "Print a Markdown table (for the manifest reference)");
+  describe->callback([o] {
+    if (o->name == "task") return describe_schema("[task]", "The set-point task (core).", task_schema(), *o);
+    if (o->name == "training")
+      return describe_schema("[training]", "Algorithm 1: the training loop (core).", training_schema(), *o);
+    if (o->name == "evaluation")
+      return describe_schema("[evaluation]", "The fixed evaluation set (core).", evaluation_schema(), *o);
+    auto lib = load_plugin(search_path(*o), o->name, 0, "describe");
+    const auto &d = lib->descriptor();
+    describe_schema(std::string(d.name) + " (" + kind_name(d.kind) + " plugin, version " + d.version + ")",
+                    std::string(d.description) + "\n  " + lib->path(), lib->schema(), *o);
+  });
+}
+
+}  // namespace aidrl::cli

@@ -1,0 +1,30 @@
+// The training progress display: a bar redrawn in place on a terminal,
+// plain log lines (one per evaluation) when stderr is not a terminal.
+#pragma once
+
+#include <aidrl/core/trainer.hpp>
+
+#include <chrono>
+#include <string>
+
+namespace aidrl::cli {
+
+/// Shows progress on stderr.
+class ProgressDisplay : public TrainObserver {
+ public:
+  /// quiet: print nothing (for --json runs the text goes to stderr anyway).
+  explicit ProgressDisplay(bool quiet);
+  ~ProgressDisplay() override;
+  void on_update(const TrainProgress &p, const LearnerStats &s) override;
+  void on_evaluation(const TrainProgress &p, const EvalResult &e) override;
+  /// Ends the bar's line.
+  void finish();
+
+ private:
+  void draw(const TrainProgress &p);
+  bool quiet_, tty_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_, last_draw_;
+};
+
+}  // namespace aidrl::cli

@@ -1,0 +1,50 @@
+/// @file evaluation.hpp
+/// The fixed evaluation set (TASK.md: 100 episodes of set point and initial
+/// state) and the evaluator that runs it with the deterministic policy.
+#pragma once
+
+#include <aidrl/core/closed_loop.hpp>
+#include <aidrl/core/params.hpp>
+
+#include <string>
+#include <vector>
+
+namespace aidrl {
+
+/// The schema of the [evaluation] section.
+const Schema &evaluation_schema();
+
+/// One evaluation episode.
+struct EvalEpisode {
+  int index = 0;                  ///< the file's episode number
+  std::vector<double> setpoint;   ///< n_output
+  std::vector<double> initial;    ///< n_state
+};
+
+/// Reads an evaluation CSV: a header "episode,<n_output set points>,<n_state
+/// initial states>" and one row per episode. Throws DataError naming the
+/// file, line and column of any problem.
+std::vector<EvalEpisode> load_eval_episodes(const std::string &path, uint32_t n_output, uint32_t n_state);
+
+/// Mean and standard deviation (population, n) of a sample.
+struct Spread {
+  double mean = 0.0;
+  double std = 0.0;
+};
+/// The mean and standard deviation of values.
+Spread spread_of(const std::vector<double> &values);
+
+/// What one evaluation gives.
+struct EvalResult {
+  std::vector<double> returns;          ///< per episode: sum of rewards
+  std::vector<double> mean_abs_errors;  ///< per episode: mean |r - y| per step
+  Spread return_spread;                 ///< over episodes
+  Spread abs_error_spread;              ///< over episodes
+  int steps_per_episode = 0;
+};
+
+/// Runs every episode with the deterministic policy. Plant noise seeds are
+/// seed + episode index, so an evaluation is the same every time.
+EvalResult evaluate(ClosedLoop &loop, const std::vector<EvalEpisode> &episodes, int steps, uint64_t seed);
+
+}  // namespace aidrl

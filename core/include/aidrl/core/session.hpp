@@ -1,0 +1,88 @@
+/// @file session.hpp
+/// A session is what a manifest describes, built: the plugins loaded and
+/// checked, every section validated, the instances created and connected in
+/// a closed loop. The CLI commands and the C API all start from one.
+#pragma once
+
+#include <aidrl/core/closed_loop.hpp>
+#include <aidrl/core/evaluation.hpp>
+#include <aidrl/core/logging.hpp>
+#include <aidrl/core/manifest.hpp>
+#include <aidrl/core/plugin_library.hpp>
+#include <aidrl/core/task.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aidrl {
+
+/// The schema of the [training] section.
+const Schema &training_schema();
+
+/// How a session is opened.
+struct SessionOptions {
+  Logger *logger = nullptr;        ///< nullptr: default_logger()
+  const StopFlag *stop = nullptr;  ///< polled by long operations
+  /// Extra plugin folders searched before the standard path.
+  std::vector<std::string> plugin_dirs;
+};
+
+/// A manifest, built.
+class Session {
+ public:
+  /// Validates every section, loads the plugins and creates the instances.
+  /// Throws ManifestError, PluginError or PluginCallError.
+  explicit Session(Manifest manifest, SessionOptions options = {});
+  ~Session();
+
+  /// The manifest it was built from.
+  const Manifest &manifest() const { return manifest_; }
+  /// The plant.
+  Plant &plant() { return *plant_; }
+  /// The prior, or nullptr.
+  Prior *prior() { return prior_.get(); }
+  /// The learner, or nullptr.
+  Learner *learner() { return learner_.get(); }
+  /// The task.
+  const Task &task() const { return task_; }
+  /// The closed loop of plant, prior and learner.
+  ClosedLoop &loop() { return *loop_; }
+  /// Resolved [training] values.
+  const ParamSet &training() const { return training_; }
+  /// Resolved [evaluation] values.
+  const ParamSet &evaluation() const { return evaluation_; }
+  /// The training seed.
+  uint64_t seed() const { return static_cast<uint64_t>(training_.integer("seed")); }
+  /// The logger.
+  Logger *logger() const { return logger_; }
+  /// The stop flag (may be null).
+  const StopFlag *stop_flag() const { return stop_; }
+
+  /// The evaluation episodes (read on first use). Throws DataError.
+  const std::vector<EvalEpisode> &eval_episodes();
+  /// Runs the fixed evaluation set with the deterministic policy.
+  EvalResult evaluate();
+
+  /// The manifest with every default made explicit, as TOML text.
+  std::string resolved_manifest() const;
+
+ private:
+  Manifest manifest_;
+  Logger *logger_;
+  const StopFlag *stop_;
+  std::vector<ResolvedSection> resolved_;
+  ParamSet training_, evaluation_;
+  std::unique_ptr<Plant> plant_;
+  std::unique_ptr<Prior> prior_;
+  std::unique_ptr<Learner> learner_;
+  Task task_;
+  std::unique_ptr<ClosedLoop> loop_;
+  std::optional<std::vector<EvalEpisode>> eval_episodes_;
+};
+
+/// The seed a learner gets from the training seed (independent stream).
+uint64_t learner_seed(uint64_t training_seed);
+
+}  // namespace aidrl

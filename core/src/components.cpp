@@ -1,0 +1,323 @@
+#include <aidrl/core/components.hpp>
+#include <aidrl/core/errors.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+
+namespace aidrl {
+
+// ---------------------------------------------------------------- services
+
+HostServices::HostServices(std::string source, ParamSet params, Logger *logger, const StopFlag *stop)
+    : source_(std::move(source)), params_(std::move(params)), logger_(logger), stop_(stop) {
+  host_.struct_size = sizeof(aidrl_host);
+  host_.abi_minor = AIDRL_ABI_MINOR;
+  host_.ctx = this;
+  host_.log = &log_cb;
+  host_.param_real = &real_cb;
+  host_.param_text = &text_cb;
+  host_.param_list = &list_cb;
+  host_.monotonic_ns = &clock_cb;
+  host_.stop_requested = &stop_cb;
+}
+
+void HostServices::log_cb(void *ctx, int32_t level, const char *message) {
+  auto *self = static_cast<HostServices *>(ctx);
+  if (self->logger_ != nullptr && message != nullptr) {
+    try {
+      self->logger_->log(level, self->source_, message);
+    } catch (...) {  // a callback never throws into a plugin
+    }
+  }
+}
+
+static const ParamValue *lookup(void *ctx, const char *name) {
+  if (name == nullptr) return nullptr;
+  auto &values = static_cast<HostServices *>(ctx)->params().values();
+  auto it = values.find(name);
+  return it == values.end() ? nullptr : &it->second;
+}
+
+aidrl_status HostServices::real_cb(void *ctx, const char *name, double *value) {
+  if (value == nullptr) return AIDRL_E_INVALID_ARG;
+  const ParamValue *v = lookup(ctx, name);
+  if (v == nullptr) return AIDRL_E_DISCARD;
+  if (v->type != AIDRL_PARAM_REAL && v->type != AIDRL_PARAM_INT && v->type != AIDRL_PARAM_BOOL)
+    return AIDRL_E_INVALID_ARG;
+  *value = v->number;
+  return AIDRL_OK;
+}
+
+aidrl_status HostServices::text_cb(void *ctx, const char *name, char *buf, uint32_t cap, uint32_t *needed) {
+  const ParamValue *v = lookup(ctx, name);
+  if (v == nullptr) return AIDRL_E_DISCARD;
+  if (v->type != AIDRL_PARAM_STRING) return AIDRL_E_INVALID_ARG;
+  const auto n = static_cast<uint32_t>(v->text.size());
+  if (needed != nullptr) *needed = n;
+  if (buf == nullptr || cap == 0) return AIDRL_INCOMPLETE;
+  const uint32_t copy = n < cap - 1 ? n : cap - 1;
+  std::memcpy(buf, v->text.data(), copy);
+  buf[copy] = '\0';
+  return copy < n ? AIDRL_INCOMPLETE : AIDRL_OK;
+}
+
+aidrl_status HostServices::list_cb(void *ctx, const char *name, double *values, uint32_t cap, uint32_t *count) {
+  const ParamValue *v = lookup(ctx, name);
+  if (v == nullptr) return AIDRL_E_DISCARD;
+  if (v->type != AIDRL_PARAM_REAL_LIST && v->type != AIDRL_PARAM_INT_LIST) return AIDRL_E_INVALID_ARG;
+  const auto n = static_cast<uint32_t>(v->list.size());
+  if (count != nullptr) *count = n;
+  const uint32_t copy = n < cap ? n : cap;
+  if (values != nullptr)
+    for (uint32_t i = 0; i < copy; ++i) values[i] = v->list[i];
+  return copy < n ? AIDRL_INCOMPLETE : AIDRL_OK;
+}
+
+int64_t HostServices::clock_cb(void *) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+int32_t HostServices::stop_cb(void *ctx) {
+  const StopFlag *stop = static_cast<HostServices *>(ctx)->stop_;
+  return stop != nullptr && stop->load(std::memory_order_relaxed) ? 1 : 0;
+}
+
+// ---------------------------------------------------------------- helpers
+
+namespace {
+
+std::string describe_failure(const PluginLibrary &lib, const char *call, aidrl_status s, const char *text) {
+  std::string msg = std::string(kind_name(lib.kind())) + " '" + lib.name() + "': " + call + " failed with " +
+                    status_name(s);
+  if (text != nullptr && *text) msg += ": " + std::string(text);
+  return msg;
+}
+
+std::vector<double> copy_array(const double *p, uint32_t n) {
+  return p == nullptr ? std::vector<double>(n, 0.0) : std::vector<double>(p, p + n);
+}
+
+std::vector<std::string> copy_names(const char *const *p, uint32_t n, const char *fallback) {
+  std::vector<std::string> out;
+  for (uint32_t i = 0; i < n; ++i)
+    out.push_back(p != nullptr && p[i] != nullptr ? p[i] : std::string(fallback) + std::to_string(i + 1));
+  return out;
+}
+
+// An error status is negative; unknown negative codes are errors too.
+inline bool failed(aidrl_status s) { return s < 0; }
+
+constexpr uint32_t kErrCap = 1024;
+
+}  // namespace
+
+// ---------------------------------------------------------------- plant
+
+Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger, const StopFlag *stop)
+    : lib_(std::move(lib)), api_(static_cast<const aidrl_plant_api *>(lib_->descriptor().api)) {
+  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
+  char err[kErrCap] = "";
+  const aidrl_status s = api_->create(services_->host(), &inst_, err, kErrCap);
+  if (failed(s) || inst_ == nullptr)
+    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
+                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
+  const aidrl_plant_info *raw = api_->info(inst_);
+  if (raw == nullptr || raw->struct_size < offsetof(aidrl_plant_info, input_units) + sizeof(void *)) {
+    api_->destroy(inst_);
+    throw PluginError("plant '" + lib_->name() + "': info() returned NULL or a struct smaller than ABI 1.0's");
+  }
+  info_.raw = raw;
+  info_.simulator = (raw->flags & AIDRL_PLANT_FLAG_SIMULATOR) != 0;
+  info_.realtime = (raw->flags & AIDRL_PLANT_FLAG_REALTIME) != 0;
+  info_.n_state = raw->n_state;
+  info_.n_output = raw->n_output;
+  info_.n_input = raw->n_input;
+  info_.sample_time_s = raw->sample_time_s;
+  info_.input_min = copy_array(raw->input_min, raw->n_input);
+  info_.input_max = copy_array(raw->input_max, raw->n_input);
+  info_.input_safe = copy_array(raw->input_safe, raw->n_input);
+  info_.state_min = copy_array(raw->state_min, raw->n_state);
+  info_.state_max = copy_array(raw->state_max, raw->n_state);
+  info_.output_min = copy_array(raw->output_min, raw->n_output);
+  info_.output_max = copy_array(raw->output_max, raw->n_output);
+  info_.state_names = copy_names(raw->state_names, raw->n_state, "x");
+  info_.state_units = copy_names(raw->state_units, raw->n_state, "");
+  info_.output_names = copy_names(raw->output_names, raw->n_output, "y");
+  info_.output_units = copy_names(raw->output_units, raw->n_output, "");
+  info_.input_names = copy_names(raw->input_names, raw->n_input, "u");
+  info_.input_units = copy_names(raw->input_units, raw->n_input, "");
+  if (info_.n_state == 0 || info_.n_output == 0 || info_.n_input == 0 || !(info_.sample_time_s > 0.0)) {
+    api_->destroy(inst_);
+    throw PluginError("plant '" + lib_->name() + "': info() declares an empty state, output or input, or a sample time <= 0");
+  }
+}
+
+Plant::~Plant() {
+  if (inst_ == nullptr) return;
+  safe_stop();
+  api_->destroy(inst_);
+}
+
+void Plant::fail(const char *call, aidrl_status s) const {
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+}
+
+void Plant::reset(uint64_t seed, const double *x0, double *x, double *y) {
+  if (x0 != nullptr && !info_.simulator)
+    throw PluginCallError(AIDRL_E_INVALID_ARG, "plant '" + lib_->name() +
+                                                   "' is not a simulator: it cannot start from a given state; "
+                                                   "it starts from whatever state the process is in");
+  const aidrl_status s = api_->reset(inst_, seed, x0, x0 ? info_.n_state : 0, x, y);
+  if (failed(s)) fail("reset", s);
+  started_ = true;
+}
+
+void Plant::step(const double *u, double *x, double *y, double *u_applied) {
+  if (!started_) throw PluginCallError(AIDRL_E_BAD_STATE, "plant '" + lib_->name() + "': step before reset");
+  const aidrl_status s = api_->step(inst_, u, info_.n_input, x, y, u_applied);
+  if (failed(s)) fail("step", s);
+}
+
+void Plant::safe_stop() noexcept {
+  if (inst_ != nullptr && api_->safe_stop != nullptr) api_->safe_stop(inst_);
+}
+
+bool Plant::can_vary(const std::string &name) const {
+  const aidrl_param_info *p = lib_->schema().find(name);
+  return p != nullptr && (p->flags & AIDRL_PARAM_FLAG_VARIES) && p->type == AIDRL_PARAM_REAL &&
+         api_->set_param != nullptr;
+}
+
+void Plant::set_param(const std::string &name, double value) {
+  if (!can_vary(name))
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "plant '" + lib_->name() + "' does not let parameter '" + name +
+                                                   "' vary between episodes");
+  const aidrl_status s = api_->set_param(inst_, name.c_str(), value);
+  if (failed(s)) fail("set_param", s);
+}
+
+// ---------------------------------------------------------------- prior
+
+Prior::Prior(std::shared_ptr<PluginLibrary> lib, ParamSet params, const PlantInfo &plant, Logger *logger,
+             const StopFlag *stop)
+    : lib_(std::move(lib)),
+      api_(static_cast<const aidrl_prior_api *>(lib_->descriptor().api)),
+      nx_(plant.n_state),
+      ny_(plant.n_output),
+      nu_(plant.n_input) {
+  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
+  char err[kErrCap] = "";
+  const aidrl_status s = api_->create(services_->host(), plant.raw, &inst_, err, kErrCap);
+  if (failed(s) || inst_ == nullptr)
+    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
+                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
+}
+
+Prior::~Prior() {
+  if (inst_ != nullptr) api_->destroy(inst_);
+}
+
+void Prior::fail(const char *call, aidrl_status s) const {
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+}
+
+void Prior::reset() {
+  const aidrl_status s = api_->reset(inst_);
+  if (failed(s)) fail("reset", s);
+}
+
+void Prior::compute(const double *x, const double *y, const double *r, double *u) {
+  const aidrl_status s = api_->compute(inst_, x, nx_, y, ny_, r, ny_, u, nu_);
+  if (failed(s)) fail("compute", s);
+}
+
+void Prior::tune(const aidrl_tuning_plant &plant) {
+  if (api_->tune == nullptr)
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() + "' cannot be tuned (it has no tune())");
+  const aidrl_status s = api_->tune(inst_, &plant);
+  if (failed(s)) fail("tune", s);
+}
+
+double Prior::get_param(const std::string &name) {
+  if (api_->get_param == nullptr)
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() + "' cannot report its parameters");
+  double v = 0.0;
+  const aidrl_status s = api_->get_param(inst_, name.c_str(), &v);
+  if (failed(s)) fail("get_param", s);
+  return v;
+}
+
+// ---------------------------------------------------------------- learner
+
+Learner::Learner(std::shared_ptr<PluginLibrary> lib, ParamSet params, const aidrl_learner_config &config,
+                 Logger *logger, const StopFlag *stop)
+    : lib_(std::move(lib)),
+      api_(static_cast<const aidrl_learner_api *>(lib_->descriptor().api)),
+      n_obs_(config.n_obs),
+      n_action_(config.n_action) {
+  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
+  char err[kErrCap] = "";
+  const aidrl_status s = api_->create(services_->host(), &config, &inst_, err, kErrCap);
+  if (failed(s) || inst_ == nullptr)
+    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
+                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
+}
+
+Learner::~Learner() {
+  if (inst_ != nullptr) api_->destroy(inst_);
+}
+
+void Learner::fail(const char *call, aidrl_status s) const {
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+}
+
+void Learner::act(const double *obs, bool explore, double *action) {
+  if (explore && pending_)
+    throw PluginCallError(AIDRL_E_BAD_STATE, "learner '" + lib_->name() + "': act before observe of the last transition");
+  const aidrl_status s = api_->act(inst_, obs, n_obs_, explore ? 1 : 0, action, n_action_);
+  if (failed(s)) fail("act", s);
+  pending_ = explore;
+}
+
+void Learner::observe(double reward, const double *next_obs, bool terminated, bool truncated) {
+  if (!pending_)
+    throw PluginCallError(AIDRL_E_BAD_STATE, "learner '" + lib_->name() + "': observe without an exploring act");
+  const aidrl_status s = api_->observe(inst_, reward, next_obs, n_obs_, terminated ? 1 : 0, truncated ? 1 : 0);
+  if (failed(s)) fail("observe", s);
+  pending_ = false;
+}
+
+LearnerStats Learner::update() {
+  aidrl_learner_stats raw{};
+  raw.struct_size = sizeof raw;
+  const aidrl_status s = api_->update(inst_, &raw);
+  if (failed(s)) fail("update", s);
+  LearnerStats out;
+  for (uint32_t i = 0; i < raw.count; ++i) {
+    out.names.emplace_back(raw.names && raw.names[i] ? raw.names[i] : "stat" + std::to_string(i));
+    out.values.push_back(raw.values ? raw.values[i] : std::nan(""));
+  }
+  return out;
+}
+
+std::vector<uint8_t> Learner::save() const {
+  uint64_t size = 0;
+  aidrl_status s = api_->state_size(inst_, &size);
+  if (failed(s)) fail("state_size", s);
+  std::vector<uint8_t> blob(size);
+  uint64_t written = 0;
+  s = api_->save_state(inst_, blob.data(), size, &written);
+  if (failed(s)) fail("save_state", s);
+  blob.resize(written);
+  return blob;
+}
+
+void Learner::load(const std::vector<uint8_t> &blob) {
+  const aidrl_status s = api_->load_state(inst_, blob.data(), blob.size());
+  if (failed(s)) fail("load_state", s);
+  pending_ = false;
+}
+
+}  // namespace aidrl

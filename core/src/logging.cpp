@@ -1,0 +1,21 @@
+#include <aidrl/core/logging.hpp>
+#include <aidrl/plugin.h>
+
+#include <cstdio>
+
+namespace aidrl {
+
+void StderrLogger::log(int level, const std::string &source, const std::string &message) {
+  if (level < min_level_.load(std::memory_order_relaxed)) return;
+  static const char *const names[] = {"debug", "info", "warning", "error"};
+  const char *name = level >= AIDRL_LOG_DEBUG && level <= AIDRL_LOG_ERROR ? names[level] : "log";
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::fprintf(stderr, "aidrl: %s: %s%s%s\n", name, source.c_str(), source.empty() ? "" : ": ", message.c_str());
+}
+
+StderrLogger &default_logger() {
+  static StderrLogger logger(AIDRL_LOG_WARNING);
+  return logger;
+}
+
+}  // namespace aidrl

@@ -1,0 +1,244 @@
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/manifest.hpp>
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace aidrl {
+
+const std::vector<std::string> &manifest_sections() {
+  static const std::vector<std::string> names = {"plant", "prior", "learner", "task", "training", "evaluation"};
+  return names;
+}
+
+Manifest::Manifest() : root_(std::make_unique<toml::table>()) {}
+Manifest::Manifest(Manifest &&) noexcept = default;
+Manifest &Manifest::operator=(Manifest &&) noexcept = default;
+Manifest::Manifest(const Manifest &other)
+    : path_(other.path_), base_dir_(other.base_dir_), root_(std::make_unique<toml::table>(*other.root_)) {}
+Manifest::~Manifest() = default;
+
+static std::string where(const std::string &path, const toml::node &node) {
+  const auto line = node.source().begin.line;
+  const auto &origin = node.source().path;
+  if (line == 0 || (origin && *origin == "command line")) return path + " (command-line override)";
+  return path + ":" + std::to_string(line);
+}
+
+Manifest Manifest::parse(const std::string &text, const std::string &display_path,
+                         const std::string &base_dir) {
+  Manifest m;
+  m.path_ = display_path;
+  m.base_dir_ = base_dir;
+  try {
+    *m.root_ = toml::parse(text, display_path);
+  } catch (const toml::parse_error &e) {
+    const auto &src = e.source();
+    throw ManifestError(display_path + ":" + std::to_string(src.begin.line) + ":" +
+                        std::to_string(src.begin.column) + ": TOML syntax error: " +
+                        std::string(e.description()));
+  }
+  for (auto &&[key, node] : *m.root_) {
+    const std::string name(key.str());
+    const auto &known = manifest_sections();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string hint = closest_match(name, known);
+      throw ManifestError(where(display_path, node) + ": unknown section [" + name + "]" +
+                          (hint.empty() ? "" : "; did you mean [" + hint + "]?") +
+                          " Known sections: plant, prior, learner, task, training, evaluation.");
+    }
+    if (!node.is_table())
+      throw ManifestError(where(display_path, node) + ": '" + name + "' must be a table ([" + name + "]), not a value");
+  }
+  return m;
+}
+
+Manifest Manifest::load(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw IoError("cannot read manifest '" + path + "': " +
+                  (fs::exists(path) ? "permission denied or not a file" : "no such file"));
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string dir = fs::absolute(fs::path(path)).parent_path().string();
+  return parse(text.str(), path, dir);
+}
+
+bool Manifest::has_section(const std::string &name) const { return root_->contains(name); }
+
+std::string Manifest::plugin_of(const std::string &section) const {
+  const toml::table *t = (*root_)[section].as_table();
+  if (t == nullptr) throw ManifestError(path_ + ": missing section [" + section + "] (it must name a plugin)");
+  const toml::node *p = t->get("plugin");
+  if (p == nullptr)
+    throw ManifestError(where(path_, *t) + ": section [" + section +
+                        "] has no 'plugin' key; add e.g. plugin = \"name\" (run 'aidrl plugins' to list them)");
+  if (!p->is_string())
+    throw ManifestError(where(path_, *p) + ": [" + section + "] plugin must be a string, e.g. plugin = \"name\"");
+  return p->as_string()->get();
+}
+
+namespace {
+
+struct Converter {
+  const std::string &path;
+  const std::string &section;
+  const Schema &schema;
+
+  [[noreturn]] void fail(const toml::node &node, const std::string &key, const std::string &what) const {
+    throw ManifestError(where(path, node) + ": [" + section + "] " + key + ": " + what);
+  }
+
+  double number(const toml::node &node, const std::string &key, const aidrl_param_info &p, bool integral) const {
+    double v = 0.0;
+    if (node.is_integer()) {
+      v = static_cast<double>(node.as_integer()->get());
+    } else if (node.is_floating_point()) {
+      if (integral) fail(node, key, std::string("wrong type: expected an integer, got a real (") +
+                                        std::to_string(node.as_floating_point()->get()) + ")");
+      v = node.as_floating_point()->get();
+    } else {
+      fail(node, key, std::string("wrong type: expected ") + (integral ? "an integer" : "a number") + ", got " +
+                          type_of(node));
+    }
+    if (std::isnan(v)) fail(node, key, "value is NaN; give a finite number");
+    if (v < p.min_value || v > p.max_value) {
+      std::ostringstream msg;
+      msg << "value " << format_value(ParamValue{p.type, v, {}, {}, 0}) << " is out of range [" << p.min_value
+          << ", " << p.max_value << "]" << (p.unit && *p.unit ? std::string(" ") + p.unit : "");
+      fail(node, key, msg.str());
+    }
+    return v;
+  }
+
+  static std::string type_of(const toml::node &node) {
+    switch (node.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a real";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "a list";
+      case toml::node_type::table: return "a table";
+      default: return "a date or time";
+    }
+  }
+
+  ParamValue convert(const toml::node &node, const std::string &key, const aidrl_param_info &p) const {
+    ParamValue v;
+    v.type = p.type;
+    v.line = static_cast<int>(node.source().begin.line);
+    switch (p.type) {
+      case AIDRL_PARAM_REAL: v.number = number(node, key, p, false); break;
+      case AIDRL_PARAM_INT: v.number = number(node, key, p, true); break;
+      case AIDRL_PARAM_BOOL:
+        if (!node.is_boolean()) fail(node, key, "wrong type: expected true or false, got " + type_of(node));
+        v.number = node.as_boolean()->get() ? 1.0 : 0.0;
+        break;
+      case AIDRL_PARAM_STRING: {
+        if (!node.is_string()) fail(node, key, "wrong type: expected a string, got " + type_of(node));
+        v.text = node.as_string()->get();
+        if (p.choices != nullptr) {
+          std::vector<std::string> options;
+          std::istringstream in(p.choices);
+          for (std::string o; std::getline(in, o, '|');) options.push_back(o);
+          if (std::find(options.begin(), options.end(), v.text) == options.end()) {
+            std::string hint = closest_match(v.text, options);
+            fail(node, key, "'" + v.text + "' is not one of " + p.choices +
+                                (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+          }
+        }
+        break;
+      }
+      case AIDRL_PARAM_REAL_LIST:
+      case AIDRL_PARAM_INT_LIST: {
+        const toml::array *arr = node.as_array();
+        if (arr == nullptr) fail(node, key, "wrong type: expected a list, e.g. [1, 2], got " + type_of(node));
+        for (const toml::node &item : *arr)
+          v.list.push_back(number(item, key, p, p.type == AIDRL_PARAM_INT_LIST));
+        break;
+      }
+      default: fail(node, key, "schema has an unknown type");
+    }
+    return v;
+  }
+};
+
+}  // namespace
+
+ParamSet Manifest::resolve(const std::string &section, const Schema &schema,
+                           const std::vector<std::string> &reserved) const {
+  ParamSet set = ParamSet::defaults(schema);
+  const toml::table *t = (*root_)[section].as_table();
+  if (t == nullptr) return set;
+  Converter conv{path_, section, schema};
+  for (auto &&[k, node] : *t) {
+    const std::string key(k.str());
+    if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
+    const aidrl_param_info *p = schema.find(key);
+    if (p == nullptr) {
+      std::vector<std::string> names;
+      for (const aidrl_param_info *q : schema.params) names.push_back(q->name);
+      std::string hint = closest_match(key, names);
+      std::string known;
+      for (const std::string &n : names) known += (known.empty() ? "" : ", ") + n;
+      throw ManifestError(where(path_, node) + ": [" + section + "] unknown key '" + key + "' for " + schema.owner +
+                          (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
+                          (known.empty() ? " (it takes no parameters)" : " Known keys: " + known + "."));
+    }
+    set.set(key, conv.convert(node, key, *p));
+  }
+  return set;
+}
+
+void Manifest::set_override(const std::string &section, const std::string &key, const std::string &value_text) {
+  toml::table parsed;
+  try {
+    parsed = toml::parse(std::string_view("v = " + value_text), std::string_view("command line"));
+  } catch (const toml::parse_error &e) {
+    throw ManifestError("override " + section + "." + key + " = " + value_text +
+                        ": not a TOML value (strings need quotes): " + std::string(e.description()));
+  }
+  const auto &known = manifest_sections();
+  if (std::find(known.begin(), known.end(), section) == known.end())
+    throw ManifestError("override " + section + "." + key + ": unknown section [" + section + "]");
+  toml::table *t = (*root_)[section].as_table();
+  if (t == nullptr) {
+    root_->insert_or_assign(section, toml::table{});
+    t = (*root_)[section].as_table();
+  }
+  // Copy the node: it then carries no source line, and messages say "command line".
+  toml::node *v = parsed.get("v");
+  v->visit([&](auto &&n) { t->insert_or_assign(key, n); });
+}
+
+std::string Manifest::resolve_path(const std::string &relative) const {
+  fs::path p(relative);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(base_dir_) / p).lexically_normal().string();
+}
+
+std::string format_resolved_manifest(const std::vector<ResolvedSection> &sections, const std::string &header) {
+  std::ostringstream out;
+  std::istringstream h(header);
+  for (std::string line; std::getline(h, line);) out << "# " << line << "\n";
+  for (const ResolvedSection &s : sections) {
+    out << "\n[" << s.name << "]\n";
+    if (!s.plugin.empty()) out << "plugin = \"" << s.plugin << "\"\n";
+    for (const auto &[name, value] : s.values.values()) {
+      out << name << " = " << format_value(value);
+      const aidrl_param_info *p = s.schema ? s.schema->find(name) : nullptr;
+      if (p && p->unit && *p->unit) out << "  # " << p->unit;
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+}  // namespace aidrl

@@ -1,0 +1,100 @@
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/random.hpp>
+#include <aidrl/core/session.hpp>
+
+#include "schema_builder.hpp"
+
+namespace aidrl {
+
+const Schema &training_schema() {
+  static const Schema schema =
+      detail::SchemaBuilder("[training]")
+          .integer("seed", 1, 0, 9.2e18, "", "Seed of the run: set points, initial states, plant noise and the learner.")
+          .integer("total_steps", 50000, 0, 1e12, "steps", "Environment steps (samples) to train for.")
+          .integer("episodes_per_update", 5, 1, 1e6, "episodes",
+                   "M: episodes, each with its own set point, collected per learner update (TASK.md: 5).")
+          .integer("eval_every", 5000, 0, 1e12, "steps",
+                   "Evaluate on the fixed set every this many steps, and at step 0 and at the end (0: only then).")
+          .integer("checkpoint_every", 0, 0, 1e12, "steps",
+                   "Write a checkpoint every this many steps (0: at every evaluation). Always at the end.")
+          .build();
+  return schema;
+}
+
+uint64_t learner_seed(uint64_t training_seed) { return splitmix64(training_seed ^ 0x6C6561726E6572ull); }
+
+Session::Session(Manifest manifest, SessionOptions options)
+    : manifest_(std::move(manifest)),
+      logger_(options.logger ? options.logger : &default_logger()),
+      stop_(options.stop) {
+  PluginSearchPath search;
+  for (const std::string &d : options.plugin_dirs) search.append(d);
+  const PluginSearchPath standard = PluginSearchPath::standard(manifest_.base_dir());
+  for (const std::string &d : standard.dirs()) search.append(d);
+
+  auto load_section = [&](const std::string &section, int32_t kind) {
+    const std::string name = manifest_.plugin_of(section);
+    auto lib = load_plugin(search, name, kind, manifest_.path() + ": [" + section + "]");
+    ParamSet values = manifest_.resolve(section, lib->schema());
+    resolved_.push_back({section, name, &lib->schema(), values});
+    return std::make_pair(lib, values);
+  };
+
+  // Validate everything before creating anything, so a typo in [learner]
+  // is reported before a real-time plant is opened.
+  auto plant_part = load_section("plant", AIDRL_KIND_PLANT);
+  std::optional<std::pair<std::shared_ptr<PluginLibrary>, ParamSet>> prior_part, learner_part;
+  if (manifest_.has_section("prior")) prior_part = load_section("prior", AIDRL_KIND_PRIOR);
+  if (manifest_.has_section("learner")) learner_part = load_section("learner", AIDRL_KIND_LEARNER);
+  ParamSet task_values = manifest_.resolve("task", task_schema(), {});
+  training_ = manifest_.resolve("training", training_schema(), {});
+  evaluation_ = manifest_.resolve("evaluation", evaluation_schema(), {});
+  resolved_.push_back({"task", "", &task_schema(), task_values});
+  resolved_.push_back({"training", "", &training_schema(), training_});
+  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_});
+
+  plant_ = std::make_unique<Plant>(plant_part.first, plant_part.second, logger_, stop_);
+  task_ = Task::from_params(task_values, plant_->info());
+  if (prior_part) prior_ = std::make_unique<Prior>(prior_part->first, prior_part->second, plant_->info(), logger_, stop_);
+  if (learner_part) {
+    aidrl_learner_config config{};
+    config.struct_size = sizeof config;
+    config.n_obs = task_.n_obs(plant_->info());
+    config.n_action = plant_->info().n_input;
+    config.residual = prior_ ? 1 : 0;
+    config.seed = learner_seed(seed());
+    config.steps_per_update =
+        static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
+    learner_ = std::make_unique<Learner>(learner_part->first, learner_part->second, config, logger_, stop_);
+  }
+  loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_);
+}
+
+Session::~Session() {
+  // Destroy in reverse order of dependence: the loop, the learner and prior,
+  // then the plant (which leaves a device safe).
+  loop_.reset();
+  learner_.reset();
+  prior_.reset();
+  plant_.reset();
+}
+
+const std::vector<EvalEpisode> &Session::eval_episodes() {
+  if (!eval_episodes_) {
+    const std::string path = manifest_.resolve_path(evaluation_.text("episodes"));
+    eval_episodes_ = load_eval_episodes(path, plant_->info().n_output, plant_->info().n_state);
+  }
+  return *eval_episodes_;
+}
+
+EvalResult Session::evaluate() {
+  const auto &episodes = eval_episodes();
+  return aidrl::evaluate(*loop_, episodes, task_.episode_steps, static_cast<uint64_t>(evaluation_.integer("seed")));
+}
+
+std::string Session::resolved_manifest() const {
+  return format_resolved_manifest(resolved_, "Resolved from " + manifest_.path() +
+                                                 " by aidrl: every value that ran, defaults included.");
+}
+
+}  // namespace aidrl

@@ -1,0 +1,65 @@
+/**
+ * @file gemm.hpp
+ * The matrix products of the hot path: C = A * op(B) with an optional
+ * per-row bias and accumulation, and a fast square-tile transpose.
+ *
+ * Why not just Eigen's product: at the sizes of the paper's networks
+ * (128 x 128 weights times 128 x 256 minibatches) Eigen 3.4's GEMM reaches
+ * about 150 GFLOP/s on one core of the target machine (an AVX-512 EPYC),
+ * because it repacks both operands on every call and its 48 x 4 register
+ * tile leaves half of the 32 vector registers unused. The operands here
+ * already sit in L1/L2, so a 64 x 6 register tile that streams A's columns
+ * and broadcasts B's elements straight from memory runs at about 225 GFLOP/s
+ * (the FMA peak measured on that core is 231). See tests/ppo/ppo_bench.cpp.
+ *
+ * The kernel is written with Eigen's packet primitives, so it is generic in
+ * the scalar (float for training, double for the gradient tests). It is used
+ * when the target has 32 vector registers (AVX-512) and A's row count is a
+ * multiple of the packet size; everything else, or a build with
+ * AIDRL_NN_EIGEN_GEMM defined, falls back to Eigen's product (which honours
+ * EIGEN_USE_BLAS).
+ */
+#ifndef AIDRL_NN_GEMM_HPP
+#define AIDRL_NN_GEMM_HPP
+
+#include "nn/tensor.hpp"
+
+namespace aidrl::nn {
+
+/** How the right operand B enters a product. */
+enum class Op {
+  kNormal,      ///< use B as given
+  kTransposed,  ///< use B^T
+};
+
+/**
+ * C = A * op(B), or C += A * op(B) when accumulate; then, if row_bias is
+ * not NULL, row_bias[i] is added to every element of row i of C.
+ * A is (m x k), op(B) is (k x n), C is (m x n); C must not alias A or B.
+ * Never allocates.
+ */
+template <class S>
+void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
+          bool accumulate = false, const S* row_bias = nullptr);
+
+/** dst = src^T without allocating (dst must be src.cols() x src.rows()). */
+template <class S>
+void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src);
+
+/** True when gemm() uses the register-blocked kernel for an A with m rows
+ *  (false: Eigen's product). Exposed for tests and the benchmark. */
+template <class S>
+bool gemm_uses_kernel(Index m);
+
+extern template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float>&,
+                                 const ConstMatrixRef<float>&, Op, bool, const float*);
+extern template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double>&,
+                                  const ConstMatrixRef<double>&, Op, bool, const double*);
+extern template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float>&);
+extern template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double>&);
+extern template bool gemm_uses_kernel<float>(Index);
+extern template bool gemm_uses_kernel<double>(Index);
+
+}  // namespace aidrl::nn
+
+#endif  // AIDRL_NN_GEMM_HPP

@@ -1,0 +1,211 @@
+// The P prior plugin through its C table: descriptor, the law
+// u = kp*(r - y) + u0 per channel, clamping, get_param and rejected calls.
+#include "descriptor_checks.hpp"
+#include "plugin_test_host.hpp"
+
+#include <aidrl/plugin.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+using aidrl_test::PluginLibrary;
+using aidrl_test::TestHost;
+
+namespace {
+
+const aidrl_prior_api &prior_api(const aidrl_plugin_descriptor &d) {
+  return *static_cast<const aidrl_prior_api *>(d.api);
+}
+
+/** A plant info for m channels and n states with input bounds [0, 10] V,
+ *  standing in for the one a plant plugin would give. */
+struct FakePlantInfo {
+  FakePlantInfo(uint32_t n_state, uint32_t n_output, uint32_t n_input) {
+    info.struct_size = sizeof(aidrl_plant_info);
+    info.flags = AIDRL_PLANT_FLAG_SIMULATOR;
+    info.n_state = n_state;
+    info.n_output = n_output;
+    info.n_input = n_input;
+    info.sample_time_s = 2.0;
+    info.input_min = u_min;
+    info.input_max = u_max;
+  }
+  double u_min[3] = {0.0, 0.0, 0.0};
+  double u_max[3] = {10.0, 10.0, 10.0};
+  aidrl_plant_info info{};
+};
+
+/** A prior instance created through the C table; destroyed with it. */
+class Prior {
+ public:
+  Prior(const aidrl_plugin_descriptor &d, const TestHost &host, const aidrl_plant_info &plant)
+      : api_(prior_api(d)) {
+    char err[256] = "";
+    status_ = api_.create(host.services(), &plant, &prior_, err, sizeof err);
+    error_ = err;
+  }
+  ~Prior() { api_.destroy(prior_); }
+  Prior(const Prior &) = delete;
+  Prior &operator=(const Prior &) = delete;
+
+  aidrl_status create_status() const { return status_; }
+  const std::string &create_error() const { return error_; }
+  aidrl_prior *get() const { return prior_; }
+  const aidrl_prior_api &api() const { return api_; }
+  std::string last_error() const { return api_.last_error(prior_); }
+
+  /** u for one channel of a 2-state plant. */
+  double compute(double y, double r) {
+    const double x[2] = {0.0, y};
+    double u = std::nan("");
+    last_status_ = api_.compute(prior_, x, 2, &y, 1, &r, 1, &u, 1);
+    return u;
+  }
+  aidrl_status last_status() const { return last_status_; }
+
+ private:
+  const aidrl_prior_api &api_;
+  aidrl_prior *prior_ = nullptr;
+  aidrl_status status_ = AIDRL_E_INTERNAL;
+  aidrl_status last_status_ = AIDRL_E_INTERNAL;
+  std::string error_;
+};
+
+}  // namespace
+
+TEST_CASE("p_controller: descriptor and parameter schema", "[p_controller][abi]") {
+  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor *d = lib.descriptor();
+  aidrl_test::check_descriptor(d, AIDRL_KIND_PRIOR, "p_controller");
+  const aidrl_prior_api &api = prior_api(*d);
+  CHECK(api.struct_size == sizeof(aidrl_prior_api));
+  CHECK(api.create != nullptr);
+  CHECK(api.destroy != nullptr);
+  CHECK(api.last_error != nullptr);
+  CHECK(api.reset != nullptr);
+  CHECK(api.compute != nullptr);
+  CHECK(api.tune == nullptr);
+  CHECK(api.get_param != nullptr);
+
+  CHECK(d->n_params == 3);
+  const aidrl_param_info *kp = aidrl_test::find_param(*d, "kp");
+  const aidrl_param_info *u0 = aidrl_test::find_param(*d, "u0");
+  const aidrl_param_info *clamp = aidrl_test::find_param(*d, "clamp");
+  REQUIRE(kp != nullptr);
+  REQUIRE(u0 != nullptr);
+  REQUIRE(clamp != nullptr);
+  CHECK(kp->default_value == 2.0);  // TASK.md
+  CHECK(std::string(kp->unit) == "V/cm");
+  CHECK(u0->default_value == 5.0);
+  CHECK(std::string(u0->unit) == "V");
+  CHECK(clamp->type == AIDRL_PARAM_BOOL);
+  CHECK(clamp->default_value == 0.0);
+}
+
+TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
+  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = *lib.descriptor();
+  const FakePlantInfo plant(2, 1, 1);
+
+  SECTION("defaults kp = 2 V/cm, u0 = 5 V, no clamping") {
+    TestHost host(d);
+    Prior prior(d, host, plant.info);
+    REQUIRE(prior.create_status() == AIDRL_OK);
+    REQUIRE(prior.api().reset(prior.get()) == AIDRL_OK);
+    const struct {
+      double y, r;
+    } cases[] = {{0.767284, 3.797369}, {5.0, 5.0}, {9.0, 1.0}, {0.0, 10.0}, {4.25, 3.5}};
+    for (const auto &c : cases) {
+      INFO("y = " << c.y << ", r = " << c.r);
+      CHECK(prior.compute(c.y, c.r) == 2.0 * (c.r - c.y) + 5.0);
+      CHECK(prior.last_status() == AIDRL_OK);
+    }
+    // More level error gives more pump voltage: the sign TASK.md settles.
+    CHECK(prior.compute(1.0, 3.0) > prior.compute(1.0, 2.0));
+    // Unclamped: the plant saturates, so a residual can still act.
+    CHECK(prior.compute(0.0, 10.0) == 25.0);
+    CHECK(prior.compute(10.0, 0.0) == -15.0);
+    double value = 0.0;
+    REQUIRE(prior.api().get_param(prior.get(), "kp", &value) == AIDRL_OK);
+    CHECK(value == 2.0);
+    REQUIRE(prior.api().get_param(prior.get(), "u0", &value) == AIDRL_OK);
+    CHECK(value == 5.0);
+    CHECK(prior.api().get_param(prior.get(), "clamp", &value) == AIDRL_E_INVALID_ARG);
+    CHECK_THAT(prior.last_error(), Catch::Contains("clamp"));
+  }
+  SECTION("other gains from the manifest") {
+    TestHost host(d);
+    host.set("kp", 0.5);
+    host.set("u0", 2.22);
+    Prior prior(d, host, plant.info);
+    REQUIRE(prior.create_status() == AIDRL_OK);
+    CHECK(prior.compute(4.0, 6.0) == 0.5 * (6.0 - 4.0) + 2.22);
+    double value = 0.0;
+    REQUIRE(prior.api().get_param(prior.get(), "kp", &value) == AIDRL_OK);
+    CHECK(value == 0.5);
+  }
+  SECTION("clamp = true limits u to the plant's input bounds") {
+    TestHost host(d);
+    host.set("clamp", 1.0);
+    Prior prior(d, host, plant.info);
+    REQUIRE(prior.create_status() == AIDRL_OK);
+    CHECK(prior.compute(0.0, 10.0) == 10.0);
+    CHECK(prior.compute(10.0, 0.0) == 0.0);
+    CHECK(prior.compute(2.0, 3.0) == 7.0);
+  }
+  SECTION("several channels act independently") {
+    TestHost host(d);
+    const FakePlantInfo three(4, 3, 3);
+    Prior prior(d, host, three.info);
+    REQUIRE(prior.create_status() == AIDRL_OK);
+    const double x[4] = {0, 0, 0, 0}, y[3] = {1.0, 2.0, 3.0}, r[3] = {3.0, 2.0, 1.0};
+    double u[3];
+    REQUIRE(prior.api().compute(prior.get(), x, 4, y, 3, r, 3, u, 3) == AIDRL_OK);
+    CHECK(u[0] == 9.0);
+    CHECK(u[1] == 5.0);
+    CHECK(u[2] == 1.0);
+  }
+}
+
+TEST_CASE("p_controller: rejected calls return a code and a message", "[p_controller][abi]") {
+  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = *lib.descriptor();
+  TestHost host(d);
+
+  SECTION("a plant with n_output != n_input") {
+    const FakePlantInfo mismatched(2, 1, 2);
+    Prior prior(d, host, mismatched.info);
+    CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
+    CHECK(prior.get() == nullptr);
+    CHECK_THAT(prior.create_error(),
+               Catch::Contains("n_output = 1") && Catch::Contains("n_input = 2"));
+  }
+  SECTION("a non-finite gain") {
+    host.set("kp", std::numeric_limits<double>::infinity());
+    const FakePlantInfo plant(2, 1, 1);
+    Prior prior(d, host, plant.info);
+    CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
+    CHECK_THAT(prior.create_error(), Catch::Contains("'kp'"));
+  }
+  SECTION("compute with bad values or lengths") {
+    const FakePlantInfo plant(2, 1, 1);
+    Prior prior(d, host, plant.info);
+    REQUIRE(prior.create_status() == AIDRL_OK);
+    prior.compute(std::nan(""), 3.0);
+    CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
+    CHECK_THAT(prior.last_error(), Catch::Contains("finite"));
+    prior.compute(1.0, std::numeric_limits<double>::infinity());
+    CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
+    const double x[2] = {0, 0}, y[2] = {1, 1}, r[2] = {2, 2};
+    double u[2];
+    CHECK(prior.api().compute(prior.get(), x, 2, y, 2, r, 2, u, 2) == AIDRL_E_INVALID_ARG);
+    CHECK_THAT(prior.last_error(), Catch::Contains("length 2, expected 1"));
+    CHECK(prior.api().compute(prior.get(), x, 1, y, 1, r, 1, u, 1) == AIDRL_E_INVALID_ARG);
+    // A good call afterwards clears the message.
+    CHECK(prior.compute(1.0, 2.0) == 7.0);
+    CHECK(prior.last_error().empty());
+  }
+}
