@@ -9,8 +9,10 @@ add_library(aidrl_core SHARED
   src/manifest.cpp
   src/params.cpp
   src/plugin_library.cpp
+  src/safety.cpp
   src/session.cpp
   src/task.cpp
+  src/tuning.cpp
   src/trainer.cpp)
 add_library(aidrl::core ALIAS aidrl_core)
 target_include_directories(aidrl_core PUBLIC
@@ -21,7 +23,7 @@ target_compile_options(aidrl_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(aidrl_core PRIVATE
   AIDRL_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"
   AIDRL_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/aidrl/plugins"
-  AIDRL_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+  AIDRL_BUILD_CORE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 set_target_properties(aidrl_core PROPERTIES EXPORT_NAME core OUTPUT_NAME aidrl_core
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   INSTALL_RPATH "$ORIGIN")

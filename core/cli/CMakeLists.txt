@@ -3,6 +3,7 @@ add_executable(aidrl
   main.cpp
   commands_info.cpp
   commands_run.cpp
+  commands_tune.cpp
   output.cpp
   progress.cpp)
 target_link_libraries(aidrl PRIVATE aidrl_core CLI11::CLI11 nlohmann_json::nlohmann_json)

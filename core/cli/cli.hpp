@@ -39,5 +39,7 @@ void install_interrupt_handler();
 void add_info_commands(CLI::App &app);
 /// Registers `evaluate`, `simulate` and `train`.
 void add_run_commands(CLI::App &app);
+/// Registers `tune`.
+void add_tune_command(CLI::App &app);
 
 }  // namespace aidrl::cli

@@ -69,6 +69,7 @@ int main(int argc, char **argv) {
   app.set_version_flag("--version", "aidrl " AIDRL_VERSION_STRING);
   aidrl::cli::add_info_commands(app);
   aidrl::cli::add_run_commands(app);
+  aidrl::cli::add_tune_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {

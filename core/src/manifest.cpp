@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 namespace aidrl {
 
 const std::vector<std::string> &manifest_sections() {
-  static const std::vector<std::string> names = {"plant", "prior", "learner", "task", "training", "evaluation"};
+  static const std::vector<std::string> names = {"plant",    "prior",      "learner", "task",
+                                                 "training", "evaluation", "safety",  "tuning"};
   return names;
 }
 
@@ -52,7 +53,7 @@ Manifest Manifest::parse(const std::string &text, const std::string &display_pat
       std::string hint = closest_match(name, known);
       throw ManifestError(where(display_path, node) + ": unknown section [" + name + "]" +
                           (hint.empty() ? "" : "; did you mean [" + hint + "]?") +
-                          " Known sections: plant, prior, learner, task, training, evaluation.");
+                          " Known sections: plant, prior, learner, task, training, evaluation, safety, tuning.");
     }
     if (!node.is_table())
       throw ManifestError(where(display_path, node) + ": '" + name + "' must be a table ([" + name + "]), not a value");
@@ -71,10 +72,15 @@ Manifest Manifest::load(const std::string &path) {
   return parse(text.str(), path, dir);
 }
 
-bool Manifest::has_section(const std::string &name) const { return root_->contains(name); }
+// A section may be a dotted path to a subtable ("prior.tuning_plant").
+static const toml::table *section_table(const toml::table &root, const std::string &section) {
+  return root.at_path(section).as_table();
+}
+
+bool Manifest::has_section(const std::string &name) const { return section_table(*root_, name) != nullptr; }
 
 std::string Manifest::plugin_of(const std::string &section) const {
-  const toml::table *t = (*root_)[section].as_table();
+  const toml::table *t = section_table(*root_, section);
   if (t == nullptr) throw ManifestError(path_ + ": missing section [" + section + "] (it must name a plugin)");
   const toml::node *p = t->get("plugin");
   if (p == nullptr)
@@ -175,7 +181,7 @@ struct Converter {
 ParamSet Manifest::resolve(const std::string &section, const Schema &schema,
                            const std::vector<std::string> &reserved) const {
   ParamSet set = ParamSet::defaults(schema);
-  const toml::table *t = (*root_)[section].as_table();
+  const toml::table *t = section_table(*root_, section);
   if (t == nullptr) return set;
   Converter conv{path_, section, schema};
   for (auto &&[k, node] : *t) {
@@ -218,6 +224,46 @@ void Manifest::set_override(const std::string &section, const std::string &key, 
   v->visit([&](auto &&n) { t->insert_or_assign(key, n); });
 }
 
+std::vector<ManifestRange> Manifest::ranges(const std::string &section, const std::string &key) const {
+  std::vector<ManifestRange> out;
+  const toml::table *t = section_table(*root_, section);
+  if (t == nullptr || !t->contains(key)) return out;
+  const toml::node &node = *t->get(key);
+  const toml::table *sub = node.as_table();
+  if (sub == nullptr)
+    throw ManifestError(where(path_, node) + ": [" + section + "] " + key +
+                        " must be a table of ranges, e.g. " + key + " = { c1 = [0.0015, 0.0024] }");
+  for (auto &&[k, v] : *sub) {
+    const std::string name(k.str());
+    const toml::array *arr = v.as_array();
+    auto bad = [&](const std::string &why) {
+      throw ManifestError(where(path_, v) + ": [" + section + "] " + key + "." + name + ": " + why +
+                          "; give [low, high], e.g. " + name + " = [0.0015, 0.0024]");
+    };
+    if (arr == nullptr || arr->size() != 2) bad("expected a list of two numbers");
+    double lim[2];
+    for (std::size_t i = 0; i < 2; ++i) {
+      const toml::node &e = *arr->get(i);
+      if (e.is_integer())
+        lim[i] = static_cast<double>(e.as_integer()->get());
+      else if (e.is_floating_point())
+        lim[i] = e.as_floating_point()->get();
+      else
+        bad("expected numbers");
+      if (!std::isfinite(lim[i])) bad("the limits must be finite");
+    }
+    if (lim[0] > lim[1]) bad("low must not exceed high");
+    out.push_back({name, lim[0], lim[1], static_cast<int>(v.source().begin.line)});
+  }
+  return out;
+}
+
+std::string Manifest::location(const std::string &section, const std::string &key) const {
+  const toml::table *t = section_table(*root_, section);
+  const toml::node *n = t ? t->get(key) : nullptr;
+  return n ? where(path_, *n) : path_;
+}
+
 std::string Manifest::resolve_path(const std::string &relative) const {
   fs::path p(relative);
   if (p.is_absolute()) return p.string();
@@ -237,6 +283,7 @@ std::string format_resolved_manifest(const std::vector<ResolvedSection> &section
       if (p && p->unit && *p->unit) out << "  # " << p->unit;
       out << "\n";
     }
+    out << s.extra;
   }
   return out.str();
 }

@@ -18,8 +18,8 @@ namespace fs = std::filesystem;
 #ifndef AIDRL_INSTALL_PLUGIN_DIR
 #define AIDRL_INSTALL_PLUGIN_DIR ""
 #endif
-#ifndef AIDRL_INSTALL_LIBDIR
-#define AIDRL_INSTALL_LIBDIR "lib"
+#ifndef AIDRL_BUILD_CORE_DIR
+#define AIDRL_BUILD_CORE_DIR ""
 #endif
 
 namespace aidrl {
@@ -147,10 +147,15 @@ PluginLibrary::~PluginLibrary() {
   if (handle_ != nullptr && std::getenv("AIDRL_KEEP_PLUGINS") == nullptr) dlclose(handle_);
 }
 
-static std::string executable_dir() {
+// The folder libaidrl_core.so was loaded from: plugins are found relative
+// to it, so an installed tree can be moved, and the build tree's plugins are
+// searched only by a core that runs from the build tree.
+static std::string core_library_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void *>(&core_library_dir), &info) == 0 || info.dli_fname == nullptr) return {};
   std::error_code ec;
-  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : exe.parent_path().string();
+  fs::path lib = fs::canonical(info.dli_fname, ec);
+  return ec ? std::string() : lib.parent_path().string();
 }
 
 PluginSearchPath PluginSearchPath::standard(const std::string &manifest_dir) {
@@ -169,9 +174,12 @@ PluginSearchPath PluginSearchPath::standard(const std::string &manifest_dir) {
       start = end + 1;
     }
   }
-  if (*AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR);
-  const std::string exe = executable_dir();
-  if (!exe.empty()) p.append((fs::path(exe) / ".." / AIDRL_INSTALL_LIBDIR / "aidrl" / "plugins").lexically_normal().string());
+  const std::string lib_dir = core_library_dir();
+  std::error_code ec;
+  const bool in_build_tree = !lib_dir.empty() && *AIDRL_BUILD_CORE_DIR &&
+                             fs::equivalent(lib_dir, AIDRL_BUILD_CORE_DIR, ec);
+  if (in_build_tree && *AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR);
+  if (!in_build_tree && !lib_dir.empty()) p.append((fs::path(lib_dir) / "aidrl" / "plugins").string());
   if (*AIDRL_INSTALL_PLUGIN_DIR) p.append(AIDRL_INSTALL_PLUGIN_DIR);
   return p;
 }

@@ -21,6 +21,17 @@ const Schema &training_schema() {
   return schema;
 }
 
+const Schema &tuning_schema() {
+  static const Schema schema =
+      detail::SchemaBuilder("[tuning]")
+          .integer("seed", 1, 0, 9.2e18, "", "Seed of the tuning episodes (set points and initial states, drawn like "
+                                             "training episodes) and of a stochastic tuning algorithm.")
+          .integer("episodes", 20, 1, 1e6, "episodes", "Number of closed-loop episodes the tuning cost averages over.")
+          .integer("episode_steps", 0, 0, 1e9, "steps", "Steps per tuning episode (0: the task's episode_steps).")
+          .build();
+  return schema;
+}
+
 uint64_t learner_seed(uint64_t training_seed) { return splitmix64(training_seed ^ 0x6C6561726E6572ull); }
 
 Session::Session(Manifest manifest, SessionOptions options)
@@ -35,8 +46,12 @@ Session::Session(Manifest manifest, SessionOptions options)
   auto load_section = [&](const std::string &section, int32_t kind) {
     const std::string name = manifest_.plugin_of(section);
     auto lib = load_plugin(search, name, kind, manifest_.path() + ": [" + section + "]");
-    ParamSet values = manifest_.resolve(section, lib->schema());
-    resolved_.push_back({section, name, &lib->schema(), values});
+    // [prior] may hold a [prior.tuning_plant] subtable, [task] an ensemble;
+    // the core reads those itself.
+    const std::vector<std::string> reserved =
+        section == "prior" ? std::vector<std::string>{"plugin", "tuning_plant"} : std::vector<std::string>{"plugin"};
+    ParamSet values = manifest_.resolve(section, lib->schema(), reserved);
+    resolved_.push_back({section, name, &lib->schema(), values, {}});
     return std::make_pair(lib, values);
   };
 
@@ -46,20 +61,53 @@ Session::Session(Manifest manifest, SessionOptions options)
   std::optional<std::pair<std::shared_ptr<PluginLibrary>, ParamSet>> prior_part, learner_part;
   if (manifest_.has_section("prior")) prior_part = load_section("prior", AIDRL_KIND_PRIOR);
   if (manifest_.has_section("learner")) learner_part = load_section("learner", AIDRL_KIND_LEARNER);
-  ParamSet task_values = manifest_.resolve("task", task_schema(), {});
+  std::optional<std::pair<std::shared_ptr<PluginLibrary>, ParamSet>> tuning_part;
+  if (manifest_.has_section("prior.tuning_plant")) tuning_part = load_section("prior.tuning_plant", AIDRL_KIND_PLANT);
+  ParamSet task_values = manifest_.resolve("task", task_schema(), {"ensemble"});
   training_ = manifest_.resolve("training", training_schema(), {});
   evaluation_ = manifest_.resolve("evaluation", evaluation_schema(), {});
-  resolved_.push_back({"task", "", &task_schema(), task_values});
-  resolved_.push_back({"training", "", &training_schema(), training_});
-  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_});
+  ParamSet safety_values = manifest_.resolve("safety", safety_schema(), {});
+  tuning_ = manifest_.resolve("tuning", tuning_schema(), {});
+  const std::vector<ManifestRange> ensemble = manifest_.ranges("task", "ensemble");
+  std::string ensemble_text;
+  for (const ManifestRange &r : ensemble) {
+    ParamValue lims;
+    lims.type = AIDRL_PARAM_REAL_LIST;
+    lims.list = {r.lo, r.hi};
+    ensemble_text += (ensemble_text.empty() ? "" : ", ") + r.name + " = " + format_value(lims);
+  }
+  if (!ensemble_text.empty()) ensemble_text = "ensemble = { " + ensemble_text + " }\n";
+  resolved_.push_back({"task", "", &task_schema(), task_values, ensemble_text});
+  resolved_.push_back({"training", "", &training_schema(), training_, {}});
+  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_, {}});
+  resolved_.push_back({"safety", "", &safety_schema(), safety_values, {}});
+  resolved_.push_back({"tuning", "", &tuning_schema(), tuning_, {}});
 
   plant_ = std::make_unique<Plant>(plant_part.first, plant_part.second, logger_, stop_);
   task_ = Task::from_params(task_values, plant_->info());
+  for (const ManifestRange &range : ensemble) {
+    if (!plant_->can_vary(range.name)) {
+      std::string varying;
+      for (const aidrl_param_info *p : plant_part.first->schema().params)
+        if (plant_->can_vary(p->name)) varying += (varying.empty() ? "" : ", ") + std::string(p->name);
+      throw ManifestError(manifest_.path() + ":" + std::to_string(range.line) + ": [task] ensemble." + range.name +
+                          ": plant '" + plant_part.first->name() + "' does not let '" + range.name +
+                          "' vary between episodes" + (varying.empty() ? " (it varies none)" : "; it varies: " + varying));
+    }
+    task_.ensemble.push_back({range.name, range.lo, range.hi, plant_part.second.real(range.name)});
+  }
+  safety_ = std::make_unique<SafetySupervisor>(safety_values, plant_->info(), logger_);
+  if (tuning_part) {
+    tuning_plant_ = std::make_unique<Plant>(tuning_part->first, tuning_part->second, logger_, stop_);
+    if (!tuning_plant_->info().simulator)
+      throw ManifestError(manifest_.path() + ": [prior.tuning_plant] plugin '" + tuning_part->first->name() +
+                          "' is not a simulator; tuning needs a plant that can be reset to a given state");
+  }
   if (prior_part) prior_ = std::make_unique<Prior>(prior_part->first, prior_part->second, plant_->info(), logger_, stop_);
   if (learner_part) {
     aidrl_learner_config config{};
     config.struct_size = sizeof config;
-    config.n_obs = task_.n_obs(plant_->info());
+    config.n_obs = task_.n_obs(plant_->info());  // after the task options
     config.n_action = plant_->info().n_input;
     config.residual = prior_ ? 1 : 0;
     config.seed = learner_seed(seed());
@@ -67,7 +115,31 @@ Session::Session(Manifest manifest, SessionOptions options)
         static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
     learner_ = std::make_unique<Learner>(learner_part->first, learner_part->second, config, logger_, stop_);
   }
-  loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_);
+  loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_, safety_.get());
+}
+
+void Session::restore_nominal_plant() {
+  for (const EnsembleRange &e : task_.ensemble) plant_->set_param(e.name, e.nominal);
+}
+
+const ParamSet *Session::prior_params() const {
+  for (const ResolvedSection &s : resolved_)
+    if (s.name == "prior") return &s.values;
+  return nullptr;
+}
+
+std::string Session::resolved_manifest_with_prior(const std::map<std::string, double> &values) const {
+  std::vector<ResolvedSection> sections = resolved_;
+  for (ResolvedSection &s : sections) {
+    if (s.name != "prior") continue;
+    for (const auto &[name, v] : values) {
+      ParamValue pv = s.values.at(name);
+      pv.number = v;
+      s.values.set(name, pv);
+    }
+  }
+  return format_resolved_manifest(sections, "Resolved from " + manifest_.path() +
+                                                " by aidrl tune: the prior's tuned values filled in.");
 }
 
 Session::~Session() {
@@ -76,6 +148,7 @@ Session::~Session() {
   loop_.reset();
   learner_.reset();
   prior_.reset();
+  tuning_plant_.reset();
   plant_.reset();
 }
 
@@ -89,6 +162,7 @@ const std::vector<EvalEpisode> &Session::eval_episodes() {
 
 EvalResult Session::evaluate() {
   const auto &episodes = eval_episodes();
+  restore_nominal_plant();
   return aidrl::evaluate(*loop_, episodes, task_.episode_steps, static_cast<uint64_t>(evaluation_.integer("seed")));
 }
 

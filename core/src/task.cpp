@@ -3,6 +3,7 @@
 
 #include "schema_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace aidrl {
@@ -31,6 +32,13 @@ const Schema &task_schema() {
                 "Input at zero action when there is no prior: u = action_offset + action_scale * a (TASK.md: 5 V).")
           .text("reward", "abs_error", "abs_error|squared_error",
                 "Reward after each step: -|r - y| (TASK.md) or -(r - y)^2, summed over outputs.")
+          .boolean("integral_error", false,
+                   "Add the integrated tracking error z = sum(e*Ts) to the observation (the follow-up paper's "
+                   "integrator input); it stops integrating while the input is saturated against it (anti-windup).")
+          .real("integral_scale", 100.0, 1e-9, HUGE_VAL, "output unit*s",
+                "The integrated error is observed as z / integral_scale; pick it so that typical |z| maps to about 1.")
+          .real("integral_clip", 3.0, 0.0, HUGE_VAL, "",
+                "The scaled integrated error is clipped to +-integral_clip in the observation (0: no clipping).")
           .build();
   return schema;
 }
@@ -62,15 +70,24 @@ Task Task::from_params(const ParamSet &p, const PlantInfo &plant) {
   t.action_scale = p.real("action_scale");
   t.action_offset = p.real("action_offset");
   t.reward = p.text("reward") == "squared_error" ? RewardKind::SquaredError : RewardKind::AbsError;
+  t.integral_error = p.boolean("integral_error");
+  t.integral_scale = p.real("integral_scale");
+  t.integral_clip = p.real("integral_clip");
   return t;
 }
 
-void Task::observe(const double *x, const double *r, uint32_t nx, uint32_t ny, double *obs) const {
+void Task::observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny, double *obs) const {
   // Linear map of each nominal range onto [-1, 1], not clipped (TASK.md).
   for (uint32_t i = 0; i < nx; ++i)
     obs[i] = 2.0 * (x[i] - obs_state_min[i]) / (obs_state_max[i] - obs_state_min[i]) - 1.0;
   for (uint32_t j = 0; j < ny; ++j)
     obs[nx + j] = 2.0 * (r[j] - setpoint_min[j]) / (setpoint_max[j] - setpoint_min[j]) - 1.0;
+  if (!integral_error) return;
+  for (uint32_t j = 0; j < ny; ++j) {
+    double v = z[j] / integral_scale;
+    if (integral_clip > 0.0) v = std::clamp(v, -integral_clip, integral_clip);
+    obs[nx + ny + j] = v;
+  }
 }
 
 double Task::reward_of(const double *y, const double *r, uint32_t ny) const {

@@ -56,6 +56,9 @@ void Trainer::collect_rollout() {
     for (uint32_t j = 0; j < info.n_output; ++j) r[j] = rng_.uniform(task.setpoint_min[j], task.setpoint_max[j]);
     for (uint32_t i = 0; i < info.n_state; ++i) x0[i] = rng_.uniform(task.initial_min[i], task.initial_max[i]);
     const uint64_t plant_seed = rng_.bits();
+    // A model ensemble: this episode's plant parameters, drawn after the
+    // episode's other draws so a manifest without one draws the same.
+    for (const EnsembleRange &e : task.ensemble) session_.plant().set_param(e.name, rng_.uniform(e.lo, e.hi));
     loop.start(plant_seed, info.simulator ? x0.data() : nullptr, r.data());
     for (int t = 0; t < task.episode_steps; ++t) loop.step(true, true, t == task.episode_steps - 1);
   }

@@ -18,6 +18,13 @@ class table;
 
 namespace aidrl {
 
+/// A [low, high] range from a manifest table (e.g. a model ensemble).
+struct ManifestRange {
+  std::string name;   ///< key
+  double lo = 0, hi = 0;
+  int line = 0;       ///< manifest line
+};
+
 /// A parsed manifest file.
 class Manifest {
  public:
@@ -38,7 +45,8 @@ class Manifest {
   /// The folder relative paths in the manifest are resolved against.
   const std::string &base_dir() const { return base_dir_; }
 
-  /// Whether the manifest has section name.
+  /// Whether the manifest has section name (a dotted name is a subtable,
+  /// e.g. "prior.tuning_plant").
   bool has_section(const std::string &name) const;
   /// The "plugin" key of a section; throws ManifestError if missing.
   std::string plugin_of(const std::string &section) const;
@@ -47,6 +55,12 @@ class Manifest {
   /// section resolves to the defaults.
   ParamSet resolve(const std::string &section, const Schema &schema,
                    const std::vector<std::string> &reserved = {"plugin"}) const;
+
+  /// The entries of table section.key, each a [low, high] list. Empty when
+  /// absent; throws ManifestError for anything else.
+  std::vector<ManifestRange> ranges(const std::string &section, const std::string &key) const;
+  /// "file:line" of section.key (or the file name), for messages.
+  std::string location(const std::string &section, const std::string &key) const;
 
   /// Sets section.key from TOML value text ("3", "[1,2]", "\"x\""), as a
   /// command-line override; the value is validated when resolved.
@@ -73,6 +87,7 @@ struct ResolvedSection {
   std::string plugin;    ///< "" for core sections
   const Schema *schema;  ///< for the comments (units)
   ParamSet values;       ///< resolved values
+  std::string extra;     ///< TOML lines the core adds (e.g. an ensemble table)
 };
 /// The TOML text of a resolved manifest.
 std::string format_resolved_manifest(const std::vector<ResolvedSection> &sections,

@@ -9,8 +9,10 @@
 #include <aidrl/core/logging.hpp>
 #include <aidrl/core/manifest.hpp>
 #include <aidrl/core/plugin_library.hpp>
+#include <aidrl/core/safety.hpp>
 #include <aidrl/core/task.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +22,8 @@ namespace aidrl {
 
 /// The schema of the [training] section.
 const Schema &training_schema();
+/// The schema of the [tuning] section.
+const Schema &tuning_schema();
 
 /// How a session is opened.
 struct SessionOptions {
@@ -53,6 +57,17 @@ class Session {
   const ParamSet &training() const { return training_; }
   /// Resolved [evaluation] values.
   const ParamSet &evaluation() const { return evaluation_; }
+  /// Resolved [tuning] values.
+  const ParamSet &tuning() const { return tuning_; }
+  /// The safety supervisor (enabled or not).
+  SafetySupervisor &safety() { return *safety_; }
+  /// A separate simulation plant for tuning the prior ([prior.tuning_plant]),
+  /// or nullptr when the manifest names none.
+  Plant *tuning_plant() { return tuning_plant_.get(); }
+  /// Sets every ensemble parameter of the plant back to its manifest value.
+  void restore_nominal_plant();
+  /// The resolved values of the prior's section (for writing tuned gains).
+  const ParamSet *prior_params() const;
   /// The training seed.
   uint64_t seed() const { return static_cast<uint64_t>(training_.integer("seed")); }
   /// The logger.
@@ -67,14 +82,17 @@ class Session {
 
   /// The manifest with every default made explicit, as TOML text.
   std::string resolved_manifest() const;
+  /// The same with some of the prior's values replaced (tuned gains).
+  std::string resolved_manifest_with_prior(const std::map<std::string, double> &values) const;
 
  private:
   Manifest manifest_;
   Logger *logger_;
   const StopFlag *stop_;
   std::vector<ResolvedSection> resolved_;
-  ParamSet training_, evaluation_;
-  std::unique_ptr<Plant> plant_;
+  ParamSet training_, evaluation_, tuning_;
+  std::unique_ptr<SafetySupervisor> safety_;
+  std::unique_ptr<Plant> plant_, tuning_plant_;
   std::unique_ptr<Prior> prior_;
   std::unique_ptr<Learner> learner_;
   Task task_;

@@ -1,0 +1,132 @@
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/random.hpp>
+#include <aidrl/core/tuning.hpp>
+
+#include <cmath>
+
+namespace aidrl {
+
+namespace {
+
+// The C callbacks of aidrl_tuning_plant over a core Plant: exceptions stop here.
+struct LentPlant {
+  Plant *plant;
+  std::string error;
+};
+
+aidrl_status lent_reset(void *ctx, uint64_t seed, const double *x0, double *x, double *y) {
+  auto *lp = static_cast<LentPlant *>(ctx);
+  try {
+    lp->plant->reset(seed, x0, x, y);
+    return AIDRL_OK;
+  } catch (const PluginCallError &e) {
+    lp->error = e.what();
+    return e.status();
+  } catch (const std::exception &e) {
+    lp->error = e.what();
+    return AIDRL_E_INTERNAL;
+  }
+}
+
+aidrl_status lent_step(void *ctx, const double *u, double *x, double *y, double *u_applied) {
+  auto *lp = static_cast<LentPlant *>(ctx);
+  try {
+    lp->plant->step(u, x, y, u_applied);
+    return AIDRL_OK;
+  } catch (const PluginCallError &e) {
+    lp->error = e.what();
+    return e.status();
+  } catch (const std::exception &e) {
+    lp->error = e.what();
+    return AIDRL_E_INTERNAL;
+  }
+}
+
+std::map<std::string, double> prior_values(Session &s) {
+  std::map<std::string, double> out;
+  for (const aidrl_param_info *p : s.prior()->library().schema().params) {
+    if (p->type != AIDRL_PARAM_REAL) continue;
+    try {
+      out[p->name] = s.prior()->get_param(p->name);
+    } catch (const PluginCallError &) {
+      // Not every REAL parameter is reported (e.g. bounds of the search).
+    }
+  }
+  return out;
+}
+
+double mean_abs_error(Plant &plant, Session &s, const std::vector<EvalEpisode> &episodes, int steps) {
+  ClosedLoop loop(plant, s.prior(), nullptr, s.task());
+  const EvalResult r = evaluate(loop, episodes, steps, 0);
+  return r.abs_error_spread.mean;
+}
+
+}  // namespace
+
+TuneReport tune_prior(Session &s) {
+  if (s.prior() == nullptr) throw ManifestError(s.manifest().path() + ": tuning needs a [prior] section");
+  if (!s.prior()->can_tune())
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + s.prior()->library().name() +
+                                                   "' has no tuning; use a prior that can be tuned, e.g. pi_controller");
+  Plant *plant = s.tuning_plant();
+  if (plant == nullptr) {
+    if (!s.plant().info().simulator)
+      throw ManifestError(s.manifest().path() + ": plant '" + s.plant().library().name() +
+                          "' is a real-time device; name a model to tune on in [prior.tuning_plant], e.g. "
+                          "plugin = \"double_tank\"");
+    plant = &s.plant();
+  }
+  const PlantInfo &info = plant->info();
+  const Task &task = s.task();
+  const ParamSet &t = s.tuning();
+  const int steps = t.integer("episode_steps") > 0 ? static_cast<int>(t.integer("episode_steps")) : task.episode_steps;
+  const auto n = static_cast<std::size_t>(t.integer("episodes"));
+  if (info.n_state != s.plant().info().n_state || info.n_output != s.plant().info().n_output ||
+      info.n_input != s.plant().info().n_input)
+    throw ManifestError(s.manifest().path() + ": [prior.tuning_plant] has other sizes than [plant]");
+
+  // Episodes drawn like training episodes, from their own seeded generator.
+  Random rng(static_cast<uint64_t>(t.integer("seed")));
+  std::vector<EvalEpisode> episodes(n);
+  std::vector<double> setpoints, initial;
+  for (std::size_t i = 0; i < n; ++i) {
+    EvalEpisode &e = episodes[i];
+    e.index = static_cast<int>(i);
+    for (uint32_t j = 0; j < info.n_output; ++j) e.setpoint.push_back(rng.uniform(task.setpoint_min[j], task.setpoint_max[j]));
+    for (uint32_t k = 0; k < info.n_state; ++k) e.initial.push_back(rng.uniform(task.initial_min[k], task.initial_max[k]));
+    setpoints.insert(setpoints.end(), e.setpoint.begin(), e.setpoint.end());
+    initial.insert(initial.end(), e.initial.begin(), e.initial.end());
+  }
+
+  TuneReport report;
+  report.plant_name = plant->library().name();
+  report.before = prior_values(s);
+  report.cost_before = mean_abs_error(*plant, s, episodes, steps);
+  if (s.plant().info().simulator) report.eval_before = s.evaluate();
+
+  LentPlant lent{plant, {}};
+  aidrl_tuning_plant tp{};
+  tp.struct_size = sizeof tp;
+  tp.ctx = &lent;
+  tp.info = info.raw;
+  tp.reset = &lent_reset;
+  tp.step = &lent_step;
+  tp.n_episodes = static_cast<uint32_t>(n);
+  tp.episode_steps = static_cast<uint32_t>(steps);
+  tp.setpoints = setpoints.data();
+  tp.initial_states = initial.data();
+  tp.seed = rng.bits();
+  try {
+    s.prior()->tune(tp);
+  } catch (const PluginCallError &e) {
+    if (!lent.error.empty()) throw PluginCallError(e.status(), std::string(e.what()) + " (plant: " + lent.error + ")");
+    throw;
+  }
+
+  report.after = prior_values(s);
+  report.cost_after = mean_abs_error(*plant, s, episodes, steps);
+  if (s.plant().info().simulator) report.eval_after = s.evaluate();
+  return report;
+}
+
+}  // namespace aidrl
