@@ -2,6 +2,8 @@
 add_executable(aidrl
   main.cpp
   commands_info.cpp
+  commands_experiment.cpp
+  commands_report.cpp
   commands_run.cpp
   commands_tune.cpp
   output.cpp

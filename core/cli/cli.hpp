@@ -41,5 +41,9 @@ void add_info_commands(CLI::App &app);
 void add_run_commands(CLI::App &app);
 /// Registers `tune`.
 void add_tune_command(CLI::App &app);
+/// Registers `experiment`.
+void add_experiment_command(CLI::App &app);
+/// Registers `report`.
+void add_report_command(CLI::App &app);
 
 }  // namespace aidrl::cli

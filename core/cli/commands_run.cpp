@@ -153,17 +153,6 @@ struct TrainOptions : ManifestOptions {
   bool no_progress = false;
 };
 
-std::string latest_checkpoint(const std::string &dir) {
-  std::string best;
-  std::error_code ec;
-  for (fs::directory_iterator it(fs::path(dir) / "checkpoints", ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    if (name.rfind("step_", 0) == 0 && it->path().extension() == ".ckpt" && (best.empty() || name > fs::path(best).filename().string()))
-      best = it->path().string();
-  }
-  return best;
-}
-
 void run_train(TrainOptions o) {
   Manifest manifest = load_manifest(o);
   if (o.seed >= 0) manifest.set_override("training", "seed", std::to_string(o.seed));
@@ -171,7 +160,7 @@ void run_train(TrainOptions o) {
   auto session = open_session(std::move(manifest), o);
   if (o.out.empty())
     o.out = (fs::path("runs") / (fs::path(o.manifest).stem().string() + "-seed" + std::to_string(session->seed()))).string();
-  const std::string previous = latest_checkpoint(o.out);
+  const std::string previous = find_latest_checkpoint(o.out);
   if (!previous.empty() && !o.resume)
     throw Error("run folder '" + o.out + "' already holds checkpoints (" + previous +
                 "); add --resume to continue that run, or choose another --out");

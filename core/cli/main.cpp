@@ -70,6 +70,8 @@ int main(int argc, char **argv) {
   aidrl::cli::add_info_commands(app);
   aidrl::cli::add_run_commands(app);
   aidrl::cli::add_tune_command(app);
+  aidrl::cli::add_experiment_command(app);
+  aidrl::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {

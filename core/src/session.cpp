@@ -79,7 +79,14 @@ Session::Session(Manifest manifest, SessionOptions options)
   if (!ensemble_text.empty()) ensemble_text = "ensemble = { " + ensemble_text + " }\n";
   resolved_.push_back({"task", "", &task_schema(), task_values, ensemble_text});
   resolved_.push_back({"training", "", &training_schema(), training_, {}});
-  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_, {}});
+  // The resolved manifest lives in a run folder: its paths must be absolute.
+  ParamSet evaluation_resolved = evaluation_;
+  {
+    ParamValue episodes = evaluation_.at("episodes");
+    episodes.text = manifest_.resolve_path(episodes.text);
+    evaluation_resolved.set("episodes", episodes);
+  }
+  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_resolved, {}});
   resolved_.push_back({"safety", "", &safety_schema(), safety_values, {}});
   resolved_.push_back({"tuning", "", &tuning_schema(), tuning_, {}});
 

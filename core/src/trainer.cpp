@@ -132,6 +132,7 @@ TrainOutcome Trainer::run(TrainObserver *observer, uint64_t max_updates) {
       while (next_eval_ <= progress_.steps) next_eval_ += eval_every_ > 0 ? eval_every_ : UINT64_MAX;
     }
     write_logs();
+    if (!out_dir_.empty() && latest_every_update_) save_checkpoint((fs::path(out_dir_) / "checkpoints" / "latest.ckpt").string());
     if (!out_dir_.empty() && !finished && checkpoint_every_ > 0 && progress_.steps >= next_checkpoint_) {
       checkpoint(checkpoint_path(progress_.steps));
       while (next_checkpoint_ <= progress_.steps) next_checkpoint_ += checkpoint_every_;
@@ -232,6 +233,21 @@ void Trainer::resume(const std::string &path) {
   training_log_ = c.training_log;
   eval_log_ = c.eval_log;
   started_ = true;
+}
+
+std::string find_latest_checkpoint(const std::string &dir) {
+  const fs::path latest = fs::path(dir) / "checkpoints" / "latest.ckpt";
+  std::error_code ec;
+  if (fs::is_regular_file(latest, ec)) return latest.string();
+  std::string best;
+  for (fs::directory_iterator it(fs::path(dir) / "checkpoints", ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    // Step files carry zero-padded step counts, so the names sort by steps.
+    if (name.rfind("step_", 0) == 0 && it->path().extension() == ".ckpt" &&
+        (best.empty() || name > fs::path(best).filename().string()))
+      best = it->path().string();
+  }
+  return best;
 }
 
 void load_learner_from_checkpoint(Session &session, const std::string &path) {

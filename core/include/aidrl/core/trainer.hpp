@@ -52,6 +52,9 @@ class Trainer {
 
   /// Total steps to reach (default: [training] total_steps).
   void set_total_steps(uint64_t steps) { progress_.total_steps = steps; }
+  /// Also write checkpoints/latest.ckpt after every update, so an interrupted
+  /// run loses at most one update (experiments use this).
+  void set_checkpoint_every_update(bool on) { latest_every_update_ = on; }
   /// Continues from a checkpoint written by this trainer. Throws DataError.
   void resume(const std::string &checkpoint_path);
   /// Trains until total_steps or a stop request. `max_updates` bounds the
@@ -79,7 +82,12 @@ class Trainer {
   uint64_t next_eval_ = 0, next_checkpoint_ = 0;
   std::string training_log_, eval_log_;  // CSV text so far (kept in checkpoints)
   bool started_ = false;
+  bool latest_every_update_ = false;
 };
+
+/// The newest checkpoint in a run folder (checkpoints/latest.ckpt, else the
+/// step_*.ckpt with the most steps), or "" if there is none.
+std::string find_latest_checkpoint(const std::string &run_dir);
 
 /// Loads only the learner state from a checkpoint into a session (for
 /// `evaluate --checkpoint` and `simulate --checkpoint`). Throws DataError.

@@ -1,0 +1,95 @@
+/// @file experiment.hpp
+/// An experiment: several methods (manifests, or grids over manifest keys)
+/// times several seeds, each (method, seed) an independent, deterministic
+/// unit trained into its own run folder. Units run in parallel on a pool of
+/// threads (each run single-threaded), skip when finished, resume when
+/// interrupted, and can be split into shards for a cluster job array.
+#pragma once
+
+#include <aidrl/core/logging.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace aidrl {
+
+/// One method of an experiment: a manifest with overrides.
+struct ExperimentMethod {
+  std::string id;        ///< folder-safe, unique: "ResidualPPO" or "ResidualPPO__log_std_init=-1"
+  std::string label;     ///< for plots and tables: "ResidualPPO (log_std_init=-1)"
+  std::string manifest;  ///< absolute path of the method's manifest
+  std::vector<std::pair<std::string, std::string>> overrides;  ///< "section.key" -> TOML value text
+};
+
+/// A prior (or any controller without a learner) shown as a reference level.
+struct ExperimentBaseline {
+  std::string id;        ///< folder-safe name
+  std::string label;     ///< for plots
+  std::string manifest;  ///< absolute path
+};
+
+/// A parsed experiment file.
+struct ExperimentSpec {
+  std::string path;                 ///< the file
+  std::string name;                 ///< [experiment] name
+  std::vector<uint64_t> seeds;      ///< default 1..10
+  uint64_t total_steps = 50000;     ///< per run
+  uint64_t eval_every = 5000;       ///< evaluation schedule
+  std::vector<ExperimentMethod> methods;      ///< grids expanded
+  std::vector<ExperimentBaseline> baselines;  ///< reference levels
+  std::vector<double> tracking_setpoints{2, 6, 9, 4, 1};  ///< tracking plot
+  int tracking_steps_each = 200;
+
+  /// Parses and validates the file (methods' manifests must exist). Throws
+  /// ManifestError naming file, line and key.
+  static ExperimentSpec load(const std::string &path);
+};
+
+/// One (method, seed) unit.
+struct ExperimentUnit {
+  const ExperimentMethod *method = nullptr;
+  uint64_t seed = 0;
+  std::string dir;  ///< run folder
+};
+
+/// The units of spec in a fixed order (methods in file order, then seeds),
+/// restricted to shard `index` of `count` (unit k belongs to shard k % count).
+std::vector<ExperimentUnit> experiment_units(const ExperimentSpec &spec, const std::string &out_dir,
+                                             unsigned shard_index = 0, unsigned shard_count = 1);
+
+/// Progress of the whole experiment, for one display.
+struct ExperimentProgress {
+  std::size_t units = 0, finished = 0, skipped = 0, failed = 0, running = 0;
+  uint64_t steps = 0, total_steps = 0;
+  double elapsed_s = 0;
+};
+
+/// How to run an experiment.
+struct ExperimentOptions {
+  std::string out_dir;        ///< where run folders go
+  unsigned jobs = 0;          ///< threads (0: the machine's cores)
+  unsigned shard_index = 0;   ///< this shard
+  unsigned shard_count = 1;   ///< of this many
+  Logger *logger = nullptr;   ///< nullptr: default_logger()
+  const StopFlag *stop = nullptr;
+  /// Called about twice a second from the calling thread.
+  std::function<void(const ExperimentProgress &)> on_progress;
+};
+
+/// What happened.
+struct ExperimentOutcome {
+  ExperimentProgress progress;
+  std::vector<std::string> failures;  ///< "run dir: message"
+  bool stopped = false;
+};
+
+/// Runs (or resumes) every unit of this shard and the baselines.
+ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOptions &options);
+
+/// A folder-safe form of text.
+std::string folder_safe(const std::string &text);
+
+}  // namespace aidrl

@@ -1,0 +1,3 @@
+/// @file metrics.hpp
+/// Control-engineering figures of a closed-loop run (being written).
+#pragma once

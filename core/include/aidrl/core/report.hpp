@@ -1,0 +1,3 @@
+/// @file report.hpp
+/// Experiment reports (being written).
+#pragma once

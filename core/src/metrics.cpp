@@ -1,0 +1,1 @@
+#include <aidrl/core/metrics.hpp>
