@@ -212,11 +212,12 @@ typedef struct aidrl_host {
    *  re-enters the plugin. */
   void (*log)(void *ctx, int32_t level, const char *message);
   /** Reads a REAL, INT or BOOL parameter's resolved value into *value.
-   *  AIDRL_E_INVALID_ARG for an unknown name or a non-scalar type. */
+   *  AIDRL_E_DISCARD for a name without a value (unknown, or an optional
+   *  parameter left unset); AIDRL_E_INVALID_ARG for a non-scalar type. */
   aidrl_status (*param_real)(void *ctx, const char *name, double *value);
   /** Copies a STRING parameter (NUL-terminated) into buf of capacity cap.
    *  *needed (may be NULL) receives the length without the NUL. Returns
-   *  AIDRL_INCOMPLETE when cap is too small. */
+   *  AIDRL_INCOMPLETE when cap is too small; errors as for param_real. */
   aidrl_status (*param_text)(void *ctx, const char *name, char *buf, uint32_t cap,
                              uint32_t *needed);
   /** Copies a list parameter into values of capacity cap; *count receives
@@ -351,7 +352,9 @@ typedef struct aidrl_tuning_plant {
   void *ctx;
   /** The simulator's sizes and ranges. */
   const aidrl_plant_info *info;
-  /** Resets the simulator to x0 (n_state); writes x and y. */
+  /** Resets the simulator to x0 (n_state); writes x and y. seed drives the
+   *  plant's noise; by convention a tuner passes seed + episode index, so
+   *  every evaluation of the cost sees the same noise. */
   aidrl_status (*reset)(void *ctx, uint64_t seed, const double *x0, double *x, double *y);
   /** One sample period with input u (n_input); writes x, y, u_applied. */
   aidrl_status (*step)(void *ctx, const double *u, double *x, double *y, double *u_applied);
@@ -366,6 +369,10 @@ typedef struct aidrl_tuning_plant {
   /** Seed for any random choice the tuner makes. */
   uint64_t seed;
 } aidrl_tuning_plant;
+/* The cost a tuner minimises is its own choice (documented in its schema);
+ * the host reports mean |r - y| per step before and after. tune() returns
+ * AIDRL_OK with the best gains found also when it stopped early on a stop
+ * request. */
 
 /** Function table of a prior plugin. */
 typedef struct aidrl_prior_api {

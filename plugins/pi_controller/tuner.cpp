@@ -1,0 +1,300 @@
+/**
+ * @file tuner.cpp
+ * The NLopt search of tuner.hpp.
+ */
+#include "tuner.hpp"
+
+#include "format.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aidrl::pi_controller {
+namespace {
+
+constexpr double kHuge = std::numeric_limits<double>::max();
+
+/** Initial step of a local search from the manifest's gains, as a fraction
+ *  of each gain's range: large enough to leave a poor start quickly, small
+ *  enough that the first simplex stays near the start. */
+constexpr double kInitialStepFraction = 0.1;
+/** Initial step of the polish after a global search: the global search has
+ *  already located the basin, so the polish starts with a finer simplex. */
+constexpr double kPolishStepFraction = 0.02;
+
+std::string describe(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "converged";
+    case nlopt::STOPVAL_REACHED:
+      return "stop value reached";
+    case nlopt::FTOL_REACHED:
+      return "tune_ftol_rel reached";
+    case nlopt::XTOL_REACHED:
+      return "tune_xtol_rel reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget used";
+    case nlopt::MAXTIME_REACHED:
+      return "time limit reached";
+    default:
+      return "NLopt result " + std::to_string(static_cast<int>(r));
+  }
+}
+
+std::string gains_text(const Gains &g) {
+  return "kp " + number(g.kp, 6) + " V/cm, ki " + number(g.ki, 6) + " V/(cm*s), u0 " +
+         number(g.u0, 6) + " V";
+}
+
+std::string cost_text(const CostTerms &c) {
+  return number(c.total, 6) + " (mean |e| " + number(c.mean_abs_error, 6) +
+         " cm, input variation " + number(c.input_variation, 4) + " V/step, overshoot " +
+         number(c.overshoot, 4) + " cm)";
+}
+
+/** The search state shared by the NLopt phases. */
+class Search {
+ public:
+  Search(const PiLaw &law, const aidrl_tuning_plant &plant, const TuneSettings &settings,
+         const LogFn &log, const StopFn &stop)
+      : settings_(settings),
+        log_(log),
+        stop_(stop),
+        seed_(plant.seed),
+        cost_(plant, law, settings.weights),
+        fixed_(law.gains()) {
+    lower_ = {settings.kp.min, settings.ki.min};
+    upper_ = {settings.kp.max, settings.ki.max};
+    if (settings.tune_u0) {
+      lower_.push_back(settings.u0.min);
+      upper_.push_back(settings.u0.max);
+    }
+  }
+
+  /** Measures the gains before tuning; false if a stop came first. */
+  bool measure_start(TuneReport &report) {
+    const std::optional<CostTerms> c = cost_.evaluate(fixed_, stop_);
+    if (!c) return false;
+    report.cost_before = *c;
+    report.has_cost_before = true;
+    const std::vector<double> x = to_vector(fixed_);
+    if (inside(x)) consider(x, *c);  // only a point in the box may be the result
+    return true;
+  }
+
+  /** The start of the search: the gains before tuning, clipped into the box. */
+  std::vector<double> start_point() const {
+    std::vector<double> x = to_vector(fixed_);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(x[i], lower_[i], upper_[i]);
+    return x;
+  }
+
+  /** Runs one phase from x with at most budget evaluations; a local
+   *  algorithm's first steps are step_fraction of each range. Returns why
+   *  the phase ended. Rethrows a plant failure. */
+  std::string run(const AlgorithmInfo &algorithm, std::int64_t budget, std::vector<double> x,
+                  double step_fraction = kInitialStepFraction) {
+    nlopt::opt opt(algorithm.algorithm, static_cast<unsigned>(x.size()));
+    opt.set_lower_bounds(lower_);
+    opt.set_upper_bounds(upper_);
+    opt.set_min_objective(&Search::objective, this);
+    opt.set_maxeval(
+        static_cast<int>(std::min<std::int64_t>(budget, std::numeric_limits<int>::max())));
+    opt.set_xtol_rel(settings_.xtol_rel);
+    opt.set_ftol_rel(settings_.ftol_rel);
+    if (!algorithm.global) {
+      std::vector<double> step(x.size());
+      for (std::size_t i = 0; i < x.size(); ++i) step[i] = step_fraction * (upper_[i] - lower_[i]);
+      opt.set_initial_step(step);
+    }
+    // NLopt's generator is per thread (thread-local in Debian's build), so
+    // seeding right before the phase makes it reproducible without
+    // disturbing other instances on other threads.
+    nlopt::srand(static_cast<unsigned long>(seed_));
+    double f = 0.0;
+    std::string outcome;
+    try {
+      outcome = describe(opt.optimize(x, f));
+    } catch (const nlopt::forced_stop &) {
+      outcome = stopped_ ? "stopped by request" : "forced stop";
+    } catch (const nlopt::roundoff_limited &) {
+      outcome = "limited by round-off";
+    } catch (const std::exception &e) {
+      // NLopt itself failed (a generic failure, or arguments it refused):
+      // every point evaluated so far is still a valid result, so the best of
+      // them is kept rather than the tuning lost.
+      outcome = std::string("NLopt failed: ") + e.what();
+      if (!failure_)
+        log_(AIDRL_LOG_WARNING, "pi_controller: tune: " + std::string(algorithm.name) + ": " +
+                                    outcome + "; keeping the best gains so far");
+    }
+    if (failure_) std::rethrow_exception(failure_);
+    return std::string(algorithm.name) + ": " + outcome;
+  }
+
+  /** Evaluations so far. */
+  std::int64_t evaluations() const { return evaluations_; }
+  /** Whether a stop request ended the search. */
+  bool stopped() const { return stopped_; }
+  /** Whether any point in the box has been evaluated. */
+  bool has_best() const { return has_best_; }
+  /** The best point so far. */
+  const std::vector<double> &best_x() const { return best_x_; }
+  /** Its cost. */
+  const CostTerms &best_cost() const { return best_cost_; }
+
+  /** The gains a point stands for (u0 fixed unless tuned). */
+  Gains to_gains(const std::vector<double> &x) const {
+    Gains g = fixed_;
+    g.kp = x[0];
+    g.ki = x[1];
+    if (x.size() > 2) g.u0 = x[2];
+    return g;
+  }
+
+ private:
+  std::vector<double> to_vector(const Gains &g) const {
+    std::vector<double> x = {g.kp, g.ki};
+    if (settings_.tune_u0) x.push_back(g.u0);
+    return x;
+  }
+
+  bool inside(const std::vector<double> &x) const {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (x[i] < lower_[i] || x[i] > upper_[i]) return false;
+    return true;
+  }
+
+  void consider(const std::vector<double> &x, const CostTerms &c) {
+    if (has_best_ && !(c.total < best_cost_.total)) return;  // ties keep the earlier point
+    best_x_ = x;
+    best_cost_ = c;
+    has_best_ = true;
+  }
+
+  // NLopt's C++ wrapper turns any exception from the objective into a
+  // forced stop and loses it, so a plant failure is kept here and rethrown
+  // by run(); a stop request is a forced stop as well.
+  static double objective(unsigned n, const double *x, double *grad, void *data) {
+    (void)grad;  // derivative-free algorithms only
+    auto *self = static_cast<Search *>(data);
+    try {
+      const std::vector<double> point(x, x + n);
+      const std::optional<CostTerms> c = self->cost_.evaluate(self->to_gains(point), self->stop_);
+      if (!c) {
+        self->stopped_ = true;
+        throw nlopt::forced_stop();
+      }
+      ++self->evaluations_;
+      CostTerms terms = *c;
+      if (!std::isfinite(terms.total)) terms.total = kHuge;  // steer away, never pick it
+      self->consider(point, terms);
+      self->log_progress();
+      return terms.total;
+    } catch (const nlopt::forced_stop &) {
+      throw;
+    } catch (...) {
+      self->failure_ = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+  }
+
+  void log_progress() const {
+    if (settings_.log_every <= 0 || evaluations_ % settings_.log_every != 0) return;
+    log_(AIDRL_LOG_INFO, "pi_controller: tune: " + std::to_string(evaluations_) + "/" +
+                             std::to_string(settings_.max_evaluations) +
+                             " evaluations, best cost " + number(best_cost_.total, 6) + " at " +
+                             gains_text(to_gains(best_x_)));
+  }
+
+  const TuneSettings &settings_;
+  const LogFn &log_;
+  const StopFn &stop_;
+  uint64_t seed_;
+  ClosedLoopCost cost_;
+  Gains fixed_;
+  std::vector<double> lower_, upper_;
+  std::vector<double> best_x_;
+  CostTerms best_cost_;
+  bool has_best_ = false;
+  std::int64_t evaluations_ = 0;
+  bool stopped_ = false;
+  std::exception_ptr failure_;
+};
+
+}  // namespace
+
+TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
+                      const TuneSettings &settings, const LogFn &log, const StopFn &stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  TuneReport report;
+  report.before = report.after = law.gains();
+  Search search(law, plant, settings, log, stop);
+
+  log(AIDRL_LOG_INFO,
+      "pi_controller: tune: " + std::string(settings.algorithm->name) +
+          (settings.algorithm->global && settings.polish
+               ? std::string(" + ") + settings.polish->name
+               : "") +
+          ", kp in [" + number(settings.kp.min) + ", " + number(settings.kp.max) + "], ki in [" +
+          number(settings.ki.min) + ", " + number(settings.ki.max) + "]" +
+          (settings.tune_u0
+               ? ", u0 in [" + number(settings.u0.min) + ", " + number(settings.u0.max) + "]"
+               : "") +
+          ", budget " + std::to_string(settings.max_evaluations) + " evaluations of " +
+          std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) +
+          " steps");
+
+  if (!search.measure_start(report)) {
+    report.stopped = true;
+    report.outcome = "stopped by request before the first evaluation";
+  } else {
+    log(AIDRL_LOG_INFO, "pi_controller: tune: start " + gains_text(report.before) + ", cost " +
+                            cost_text(report.cost_before));
+    const AlgorithmInfo &main = *settings.algorithm;
+    const bool polish = main.global && settings.polish != nullptr;
+    std::int64_t budget = settings.max_evaluations;
+    if (polish) {
+      const double share =
+          std::round(static_cast<double>(budget) * (1.0 - settings.polish_fraction));
+      budget = std::max<std::int64_t>(1, static_cast<std::int64_t>(share));
+    }
+    report.outcome = search.run(main, budget, search.start_point());
+    const std::int64_t left = settings.max_evaluations - search.evaluations();
+    if (polish && !search.stopped() && left > 0 && search.has_best())
+      report.outcome +=
+          "; " + search.run(*settings.polish, left, search.best_x(), kPolishStepFraction);
+    report.stopped = search.stopped();
+    if (search.has_best()) {
+      report.after = search.to_gains(search.best_x());
+      report.cost_after = search.best_cost();
+    } else {
+      report.cost_after = report.cost_before;  // nothing in the box was evaluated
+    }
+  }
+  report.evaluations = search.evaluations();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  if (report.stopped)
+    log(AIDRL_LOG_WARNING, "pi_controller: tune: stopped by request after " +
+                               std::to_string(report.evaluations) +
+                               " evaluations; keeping the best gains so far");
+  std::string summary = "pi_controller: tune: done (" + report.outcome + ", " +
+                        std::to_string(report.evaluations) + " evaluations, " +
+                        number(report.seconds, 3) + " s): " + gains_text(report.before) + " -> " +
+                        gains_text(report.after);
+  if (report.has_cost_before)
+    summary += "; cost " + cost_text(report.cost_before) + " -> " + cost_text(report.cost_after);
+  log(AIDRL_LOG_INFO, summary);
+  return report;
+}
+
+}  // namespace aidrl::pi_controller
