@@ -64,6 +64,9 @@ std::vector<EvalEpisode> load_eval_episodes(const std::string &path, uint32_t n_
         throw DataError(path + ":" + std::to_string(line_no) + ": column " + std::to_string(c + 1) + ": '" + cells[c] +
                         "' is not a finite number");
     }
+    if (!(v[0] >= 0.0 && v[0] <= 2147483647.0) || v[0] != std::floor(v[0]))
+      throw DataError(path + ":" + std::to_string(line_no) + ": episode number '" + cells[0] +
+                      "' must be a non-negative integer");
     EvalEpisode e;
     e.index = static_cast<int>(v[0]);
     e.setpoint.assign(v.begin() + 1, v.begin() + 1 + n_output);

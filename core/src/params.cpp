@@ -99,8 +99,19 @@ std::string format_value(const ParamValue &value) {
     case AIDRL_PARAM_STRING: {
       std::string out = "\"";
       for (char c : value.text) {
-        if (c == '"' || c == '\\') out += '\\';
-        out += c;
+        const auto b = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+          out += '\\';
+          out += c;
+        } else if (c == '\n') {
+          out += "\\n";
+        } else if (b < 0x20 || b == 0x7F) {
+          char esc[8];
+          std::snprintf(esc, sizeof esc, "\\u%04X", b);
+          out += esc;
+        } else {
+          out += c;
+        }
       }
       return out + "\"";
     }

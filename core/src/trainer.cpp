@@ -139,6 +139,12 @@ TrainOutcome Trainer::run(TrainObserver *observer, uint64_t max_updates) {
     }
   }
   outcome.completed = progress_.steps >= progress_.total_steps;
+  if (!progress_.has_eval && (outcome.completed || outcome.stopped)) {
+    // A resumed run that trained nothing since: the evaluation is
+    // deterministic, so this equals the last row logged (not logged again).
+    progress_.last_eval = session_.evaluate();
+    progress_.has_eval = true;
+  }
   if (!out_dir_.empty() && (outcome.completed || outcome.stopped)) {
     checkpoint(checkpoint_path(progress_.steps));
     const std::string final_path = (fs::path(out_dir_) / (outcome.completed ? "final.ckpt" : "interrupted.ckpt")).string();

@@ -1,3 +1,142 @@
 /// @file metrics.hpp
-/// Control-engineering figures of a closed-loop run (being written).
+/// Control-engineering figures of a closed-loop run, the ones a reader looks
+/// for next to the RL return: IAE, overshoot, settling time, steady-state
+/// error, input total variation and time at saturation. Pure functions over
+/// a sampled single-output, single-input trajectory; no plugin, no session.
+///
+/// A trajectory is cut into segments where the set point is constant. Each
+/// segment is one set-point step: from the previous set point (the first
+/// segment: from the initial output) to the new one.
 #pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace aidrl {
+
+/// A sampled closed-loop run, in the convention of the reward: sample k is
+/// the k-th sample period, [k*Ts, (k+1)*Ts). It holds the set point in force
+/// over that period, the input applied over it (zero-order hold, after
+/// saturation) and the output measured at its end. So |setpoint[k] -
+/// output[k]| is exactly the k-th step's |e| that the reward and the
+/// evaluation's "mean |e| per step" count, and IAE = Ts * sum |e|.
+struct Trajectory {
+  double sample_time_s = 0.0;    ///< Ts
+  double initial_output = 0.0;   ///< the output at time 0, before the first period
+  std::vector<double> time_s;    ///< end of each period: (k+1)*Ts from the start
+  std::vector<double> setpoint;  ///< set point in force over period k
+  std::vector<double> output;    ///< output measured at time_s[k]
+  std::vector<double> input;     ///< input applied over period k
+
+  /// Appends one period.
+  void add(double r, double u, double y) {
+    time_s.push_back(static_cast<double>(time_s.size() + 1) * sample_time_s);
+    setpoint.push_back(r);
+    input.push_back(u);
+    output.push_back(y);
+  }
+  /// Number of periods.
+  std::size_t size() const { return output.size(); }
+};
+
+/// The input's saturation limits (the plant's declared input bounds).
+struct InputBounds {
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// The conventions behind the figures; the defaults are the report's.
+struct MetricOptions {
+  /// Settling band, as a fraction of the step size (0.02: the 2 % band).
+  double settling_band = 0.02;
+  /// Steady-state error is the mean |e| over this tail fraction of a segment.
+  double steady_state_fraction = 0.10;
+  /// Steps smaller than this (output units) get no relative figures
+  /// (overshoot in %, settling time): 2 % of a tiny step is a band below
+  /// the sensor's resolution, and 1 mm of overshoot on a 1 mm step is 100 %.
+  double min_step = 0.0;
+  /// An input within this fraction of the input range from a bound counts
+  /// as saturated (the plant reports the clamped value, so this only absorbs
+  /// rounding).
+  double saturation_tolerance = 1e-9;
+};
+
+/// The figures of one segment (one set-point step).
+struct SegmentMetrics {
+  std::size_t first = 0;          ///< index of its first period
+  std::size_t periods = 0;        ///< its length
+  double start_time_s = 0.0;      ///< when its set point took effect (first * Ts)
+  double setpoint = 0.0;          ///< its set point
+  double step_size = 0.0;         ///< set point minus the previous one (first segment: minus the initial output)
+  double iae = 0.0;               ///< Ts * sum |e| (output units * s)
+  double mean_abs_error = 0.0;    ///< mean |e| per period
+  /// Whether the relative figures are defined (|step_size| >= min_step and > 0).
+  bool rated = false;
+  /// Largest excursion beyond the set point in the step's direction (output
+  /// units, >= 0); measured whether rated or not.
+  double overshoot = 0.0;
+  /// overshoot / |step_size| in % (rated segments only).
+  std::optional<double> overshoot_pct;
+  /// Time from the step until the output enters the band |e| <= settling_band
+  /// * |step_size| and stays there to the segment's end; empty when it is
+  /// outside at the segment's last sample ("not settled") or not rated.
+  std::optional<double> settling_time_s;
+  double steady_state_error = 0.0;  ///< mean |e| over the tail of the segment
+  /// Sum of |u[k] - u[k-1]| over the segment's periods, including the change
+  /// into its first period, so the segments' values add up to the run's.
+  double input_total_variation = 0.0;
+  double saturation_time_s = 0.0;   ///< time with the input at a bound
+};
+
+/// The figures of a whole trajectory.
+struct TrajectoryMetrics {
+  std::vector<SegmentMetrics> segments;
+  double duration_s = 0.0;              ///< periods * Ts
+  double iae = 0.0;                     ///< Ts * sum |e| over the run
+  double mean_abs_error = 0.0;          ///< mean |e| per period over the run
+  std::size_t segments_rated = 0;       ///< segments with relative figures
+  std::size_t segments_settled = 0;     ///< rated segments that settled
+  std::optional<double> overshoot_pct_mean;   ///< over rated segments
+  std::optional<double> overshoot_pct_max;    ///< over rated segments
+  std::optional<double> settling_time_s_mean; ///< over settled segments
+  std::optional<double> settling_time_s_max;  ///< over settled segments
+  double steady_state_error_mean = 0.0; ///< over all segments
+  double input_total_variation = 0.0;   ///< sum |du| over the run
+  double saturation_time_s = 0.0;       ///< time with the input at a bound
+  double saturation_fraction = 0.0;     ///< saturation_time_s / duration_s
+};
+
+/// Splits a trajectory where the set point changes: [first, first+periods)
+/// ranges, in order. Exact comparison: a set point is a value held, not a
+/// measured signal.
+std::vector<SegmentMetrics> split_segments(const Trajectory &t);
+
+/// Every figure of a trajectory. Throws std::invalid_argument when the
+/// vectors differ in length, Ts <= 0, or the trajectory is empty.
+TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds, const MetricOptions &options = {});
+
+/// The figures of a set of episodes (the evaluation set: one segment per
+/// episode), averaged over the episodes. Relative figures average over the
+/// episodes where they are defined, and the counts say how many those were.
+struct EpisodeSetMetrics {
+  std::size_t episodes = 0;
+  double iae = 0.0;                      ///< mean over episodes
+  double mean_abs_error = 0.0;           ///< mean over episodes
+  std::size_t segments = 0;              ///< segments over all episodes
+  std::size_t segments_rated = 0;        ///< with relative figures
+  std::size_t segments_settled = 0;      ///< rated and settled
+  std::optional<double> overshoot_pct_mean;   ///< over rated segments
+  std::optional<double> settling_time_s_mean; ///< over settled segments
+  double settled_fraction = 0.0;         ///< settled / rated (0 if none rated)
+  double steady_state_error = 0.0;       ///< mean over episodes
+  double input_total_variation = 0.0;    ///< mean over episodes
+  double saturation_time_s = 0.0;        ///< mean over episodes
+  double saturation_fraction = 0.0;      ///< mean over episodes
+};
+
+/// Averages per-episode figures; relative figures are pooled over all the
+/// episodes' rated (settled) segments.
+EpisodeSetMetrics average_over_episodes(const std::vector<TrajectoryMetrics> &episodes);
+
+}  // namespace aidrl

@@ -55,7 +55,8 @@ class Trainer {
   /// Also write checkpoints/latest.ckpt after every update, so an interrupted
   /// run loses at most one update (experiments use this).
   void set_checkpoint_every_update(bool on) { latest_every_update_ = on; }
-  /// Continues from a checkpoint written by this trainer. Throws DataError.
+  /// Continues from a checkpoint written by this trainer. Throws DataError
+  /// (corrupt, other version, other learner) or IoError (cannot read).
   void resume(const std::string &checkpoint_path);
   /// Trains until total_steps or a stop request. `max_updates` bounds the
   /// updates done by this call (0: no bound), so a caller can train in slices.
