@@ -95,7 +95,10 @@ EvalResult evaluate(ClosedLoop &loop, const std::vector<EvalEpisode> &episodes, 
   result.steps_per_episode = steps;
   const uint32_t ny = static_cast<uint32_t>(loop.r().size());
   for (const EvalEpisode &e : episodes) {
-    loop.start(seed + static_cast<uint64_t>(e.index), e.initial.data(), e.setpoint.data());
+    // A real-time device starts from whatever state it is in; only the set
+    // points of the evaluation set apply to it.
+    const bool given_state = loop.plant().info().simulator;
+    loop.start(seed + static_cast<uint64_t>(e.index), given_state ? e.initial.data() : nullptr, e.setpoint.data());
     double ret = 0.0, abs_err = 0.0;
     for (int t = 0; t < steps; ++t) {
       ret += loop.step(false, false, t == steps - 1);
