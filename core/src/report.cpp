@@ -90,6 +90,11 @@ void note_unfinished(const MethodReport &m, std::vector<std::string> &warnings) 
                        std::to_string(m.final.seeds) + " of " + std::to_string(m.runs.runs.size()) + " seeds");
 }
 
+// A stop request ends the report: a half-made one would look complete.
+void check_stop(const ReportOptions &o) {
+  if (o.stop != nullptr && o.stop->load()) throw Error("report stopped on request; nothing written");
+}
+
 void run_method_policies(MethodReport &m, const ReportOptions &o, const ControllerRunOptions &ro,
                          std::vector<std::string> &warnings) {
   std::vector<PolicySource> sources;
@@ -111,9 +116,11 @@ void run_method_policies(MethodReport &m, const ReportOptions &o, const Controll
   try {
     m.closed_loop = run_controller(m.runs.label, sources, tracking, ro);
   } catch (const Error &e) {
+    check_stop(o);
     warnings.push_back(m.runs.label + ": closed-loop runs failed: " + e.what());
     return;
   }
+  for (const std::string &n : m.closed_loop->notes) warnings.push_back(n);
   for (std::size_t i = 0; i < used.size(); ++i) {
     const double again = m.closed_loop->evaluation_mean_abs_error_cm[i];
     const double logged = used[i]->evaluations.empty() ? again : used[i]->evaluations.back().mean_abs_error_cm;
@@ -124,13 +131,16 @@ void run_method_policies(MethodReport &m, const ReportOptions &o, const Controll
   }
 }
 
-void run_baseline_policy(BaselineReport &b, const ControllerRunOptions &ro, std::vector<std::string> &warnings) {
+void run_baseline_policy(BaselineReport &b, const ReportOptions &o, const ControllerRunOptions &ro,
+                         std::vector<std::string> &warnings) {
   try {
     b.closed_loop = run_controller(b.folder.label, {{0, b.folder.manifest_path(), ""}}, 0, ro);
   } catch (const Error &e) {
+    check_stop(o);
     warnings.push_back(b.folder.label + ": closed-loop runs failed: " + e.what());
     return;
   }
+  for (const std::string &n : b.closed_loop->notes) warnings.push_back(n);
   const double again = b.closed_loop->evaluation_mean_abs_error_cm[0];
   if (!same_figure(again, b.folder.mean_abs_error_cm))
     warnings.push_back(b.folder.label + ": the report's evaluation gives mean |e| " + csv_number(again) +
@@ -182,8 +192,9 @@ ReportData collect_report(const ReportOptions &o) {
     ro.logger = o.logger;
     ro.stop = o.stop;
     ro.plugin_dirs = o.plugin_dirs;
-    for (BaselineReport &b : data.baselines) run_baseline_policy(b, ro, data.warnings);
+    for (BaselineReport &b : data.baselines) run_baseline_policy(b, o, ro, data.warnings);
     for (MethodReport &m : data.methods) run_method_policies(m, o, ro, data.warnings);
+    check_stop(o);
   }
   // The plant's names, units and limits, from the first closed-loop run.
   auto adopt = [&](const std::optional<ControllerRuns> &c) {

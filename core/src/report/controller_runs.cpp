@@ -56,6 +56,8 @@ Trajectory tracking_run(Session &s, const TrackingPlan &plan) {
 ControllerRuns run_controller(const std::string &label, const std::vector<PolicySource> &sources,
                               std::size_t tracking_index, const ControllerRunOptions &o) {
   if (sources.empty()) throw Error(label + ": no policy to run");
+  if (o.tracking.setpoints.empty() || o.tracking.steps_each <= 0)
+    throw Error(label + ": the tracking run needs at least one set point and tracking_steps_each > 0");
   if (tracking_index >= sources.size()) tracking_index = 0;
   ControllerRuns out;
   out.label = label;
@@ -82,6 +84,10 @@ ControllerRuns run_controller(const std::string &label, const std::vector<Policy
       out.input_name = info.input_names[0];
       out.output_unit = info.output_units[0];
       out.input_unit = info.input_units[0];
+      if (info.n_output != 1 || info.n_input != 1)
+        out.notes.push_back(label + ": the plant has " + std::to_string(info.n_output) + " outputs and " +
+                            std::to_string(info.n_input) + " inputs; the control metrics are of the first of each (" +
+                            out.output_name + ", " + out.input_name + ")");
     }
     s.restore_nominal_plant();
 

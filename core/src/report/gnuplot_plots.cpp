@@ -276,8 +276,16 @@ std::vector<std::string> write_plots(const ReportData &d, const std::string &out
   if (gnuplot.empty()) return files;
   render(gnuplot, out_dir, "plots.gp");
   files.push_back("gnuplot.log");
+  // gnuplot exits 0 after some errors inside a loop; a missing plot is one.
   for (const std::string &name : plot_names(d))
-    for (const char *ext : {".png", ".svg"}) files.push_back(name + ext);
+    for (const char *ext : {".png", ".svg"}) {
+      std::error_code ec;
+      const fs::path plot = fs::path(out_dir) / (name + ext);
+      if (!fs::is_regular_file(plot, ec) || fs::file_size(plot, ec) == 0)
+        throw Error("gnuplot did not write " + plot.string() + "; its messages are in " +
+                    (fs::path(out_dir) / "gnuplot.log").string());
+      files.push_back(name + ext);
+    }
   return files;
 }
 

@@ -154,6 +154,7 @@ struct ControllerRuns {
   InputBounds input_bounds;               ///< the plant's input limits
   std::string output_name, input_name;    ///< the first output and input (metrics are SISO)
   std::string output_unit, input_unit;
+  std::vector<std::string> notes;         ///< for the report's warnings
 };
 
 /// The tracking run of the paper's Fig. 3b: set points held in turn from
@@ -259,8 +260,8 @@ ReportData collect_report(const ReportOptions &options);
 /// when plots are asked for and it is missing.
 ReportResult make_report(const ReportOptions &options);
 
-/// The path of the gnuplot program, or "" if it is not found (a name is
-/// searched on PATH).
+/// The path of a program (gnuplot), or "" if it is not found: a name is
+/// searched on PATH, a path is checked as given.
 std::string find_program(const std::string &name_or_path);
 
 }  // namespace aidrl
