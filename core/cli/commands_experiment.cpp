@@ -6,6 +6,7 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/experiment.hpp>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -49,8 +50,14 @@ void run(ExperimentCliOptions o) {
   if (!o.shard.empty()) parse_shard(o.shard, eo.shard_index, eo.shard_count);
   eo.stop = &stop_flag();
   const bool tty = isatty(2) != 0;
+  auto last_line = std::chrono::steady_clock::now() - std::chrono::hours(1);
   eo.on_progress = [&](const ExperimentProgress &p) {
     if (o.json) return;
+    // In a log (not a terminal) one line every 10 s and the last one are enough.
+    const auto now = std::chrono::steady_clock::now();
+    const bool last = p.finished + p.skipped + p.failed == p.units;
+    if (!tty && !last && now - last_line < std::chrono::seconds(10)) return;
+    last_line = now;
     const double rate = p.elapsed_s > 0 ? static_cast<double>(p.steps) / p.elapsed_s : 0;
     const double frac = p.total_steps ? static_cast<double>(p.steps) / static_cast<double>(p.total_steps) : 1.0;
     const double left = frac > 0 ? p.elapsed_s * (1 - frac) / frac : 0;

@@ -213,7 +213,8 @@ std::string tracking_input(const ReportData &d, const std::vector<Tracked> &t) {
 // Runs gnuplot on the script in the report folder; its messages go to
 // gnuplot.log there.
 void render(const std::string &gnuplot, const std::string &out_dir, const std::string &script) {
-  const std::string log = (fs::path(out_dir) / "gnuplot.log").string();
+  // Absolute: the child changes into out_dir before it opens the log.
+  const std::string log = (fs::absolute(out_dir) / "gnuplot.log").string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addchdir_np(&actions, out_dir.c_str());
