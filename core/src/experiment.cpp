@@ -134,7 +134,11 @@ ExperimentSpec ExperimentSpec::load(const std::string &path) {
         spec.tracking_setpoints.push_back(*v);
       }
     }
-    if (auto v = (*e)["tracking_steps_each"].value<int64_t>()) spec.tracking_steps_each = static_cast<int>(*v);
+    if (const toml::node *n = e->get("tracking_steps_each")) {
+      if (!n->is_integer() || n->as_integer()->get() < 1 || n->as_integer()->get() > 1000000000)
+        throw ManifestError(at(path, *n) + ": [experiment] tracking_steps_each must be a positive integer");
+      spec.tracking_steps_each = static_cast<int>(n->as_integer()->get());
+    }
   }
 
   const toml::array *methods = root["method"].as_array();
@@ -250,6 +254,26 @@ nlohmann::json run_info(const ExperimentSpec &spec, const ExperimentUnit &u, con
           {"overrides", overrides},   {"status", status}};
 }
 
+// A run folder made with other settings (steps, overrides, manifest) is not
+// this unit: skipping or resuming it would mix two experiments.
+void check_same_settings(const ExperimentSpec &spec, const ExperimentUnit &u) {
+  const fs::path info = fs::path(u.dir) / "run.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(info, ec)) return;
+  nlohmann::json old;
+  try {
+    old = nlohmann::json::parse(read_file(info.string()));
+  } catch (const std::exception &e) {
+    throw DataError(info.string() + " is not readable JSON (" + e.what() + "); remove the run folder to retrain it");
+  }
+  const nlohmann::json now = run_info(spec, u, "");
+  for (const char *key : {"manifest", "seed", "total_steps", "eval_every", "overrides"}) {
+    if (old.value(key, nlohmann::json()) != now[key])
+      throw Error("run folder " + u.dir + " was made with another " + key + " (" + old.value(key, nlohmann::json()).dump() +
+                  ", now " + now[key].dump() + "); remove it, or choose another --out, to train this experiment");
+  }
+}
+
 void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const ExperimentOptions &o,
               std::atomic<uint64_t> &steps) {
   Manifest m = Manifest::load(u.method->manifest);
@@ -325,6 +349,14 @@ ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOpt
       if (k >= units.size() || stop_requested()) return;
       const ExperimentUnit &u = units[k];
       std::error_code ec;
+      try {
+        check_same_settings(spec, u);
+      } catch (const std::exception &e) {
+        ++failed;
+        std::lock_guard<std::mutex> lock(failures_mutex);
+        outcome.failures.push_back(e.what());
+        continue;
+      }
       if (fs::is_regular_file(fs::path(u.dir) / "final.ckpt", ec)) {
         ++skipped;
         steps += spec.total_steps;
