@@ -50,6 +50,14 @@ void check_keys(const std::string &path, const toml::table &t, const std::string
 }
 
 std::string value_text(const toml::node &n) {
+  // Reals in their shortest exact form (toml++ prints 17 digits), so method
+  // names read "log_std_init=-0.5", not "-0.50000000000000000".
+  if (const auto *f = n.as_floating_point()) {
+    ParamValue v;
+    v.type = AIDRL_PARAM_REAL;
+    v.number = f->get();
+    return format_value(v);
+  }
   std::ostringstream s;
   n.visit([&](auto &&v) { s << v; });
   return s.str();
@@ -392,10 +400,14 @@ ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOpt
     return p;
   };
   // The calling thread only reports progress; the pool does the work.
-  while (finished + skipped + failed < units.size() && !(stop_requested() && running == 0 && next >= units.size())) {
-    if (o.on_progress) o.on_progress(snapshot());
+  auto last_report = clock::now() - std::chrono::seconds(1);
+  while (finished + skipped + failed < units.size()) {
+    if (o.on_progress && clock::now() - last_report >= std::chrono::milliseconds(500)) {
+      o.on_progress(snapshot());
+      last_report = clock::now();
+    }
     if (stop_requested() && running == 0) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   for (std::thread &t : pool) t.join();
   outcome.progress = snapshot();
