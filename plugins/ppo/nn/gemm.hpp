@@ -14,10 +14,10 @@
  *
  * The kernel is written with Eigen's packet primitives, so it is generic in
  * the scalar (float for training, double for the gradient tests). It is used
- * when the target has 32 vector registers (AVX-512) and A's row count is a
- * multiple of the packet size; everything else, or a build with
- * AIDRL_NN_EIGEN_GEMM defined, falls back to Eigen's product (which honours
- * EIGEN_USE_BLAS).
+ * when the target has 32 vector registers (AVX-512), A's row count is a
+ * multiple of the packet size and C has more than one column; everything
+ * else, or a build with AIDRL_NN_EIGEN_GEMM defined, falls back to Eigen's
+ * product (which honours EIGEN_USE_BLAS).
  */
 #ifndef AIDRL_NN_GEMM_HPP
 #define AIDRL_NN_GEMM_HPP
@@ -32,29 +32,51 @@ enum class Op {
   kTransposed,  ///< use B^T
 };
 
+/** What gemm() applies to each element of the result before storing it.
+ *  Fusing it into the store saves a pass over C, which at these sizes costs
+ *  as much as a tenth of the product. */
+enum class Epilogue {
+  kNone,      ///< store the value
+  kTanh,      ///< store tanh(value) (a hidden layer's forward pass)
+  kRelu,      ///< store max(0, value)
+  kTanhGrad,  ///< store value * (1 - H^2): dZ of a tanh layer with output H
+  kReluGrad,  ///< store value * [H > 0]: dZ of a ReLU layer with output H
+};
+
+/** Optional parts of a product: accumulation, bias, epilogue. */
+template <class S>
+struct GemmOptions {
+  bool accumulate = false;              ///< add the product to C instead of replacing C
+  const S* row_bias = nullptr;          ///< if set, row_bias[i] is added to row i of C
+  Epilogue epilogue = Epilogue::kNone;  ///< applied last, after bias and accumulation
+  const S* h = nullptr;                 ///< H for the *Grad epilogues: same shape as C
+  Index h_stride = 0;                   ///< column stride of H
+};
+
 /**
- * C = A * op(B), or C += A * op(B) when accumulate; then, if row_bias is
- * not NULL, row_bias[i] is added to every element of row i of C.
- * A is (m x k), op(B) is (k x n), C is (m x n); C must not alias A or B.
- * Never allocates.
+ * C = epilogue(A * op(B) + bias + (accumulate ? C : 0)).
+ * A is (m x k), op(B) is (k x n), C is (m x n); C must not alias A or B
+ * (H may alias nothing written either). Never allocates.
  */
 template <class S>
 void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
-          bool accumulate = false, const S* row_bias = nullptr);
+          const GemmOptions<S>& options = {});
 
 /** dst = src^T without allocating (dst must be src.cols() x src.rows()). */
 template <class S>
 void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src);
 
 /** True when gemm() uses the register-blocked kernel for an A with m rows
- *  (false: Eigen's product). Exposed for tests and the benchmark. */
+ *  and a C of more than one column (a single column goes to Eigen's GEMV,
+ *  as does everything when this is false). Exposed for tests and the
+ *  benchmark. */
 template <class S>
 bool gemm_uses_kernel(Index m);
 
 extern template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float>&,
-                                 const ConstMatrixRef<float>&, Op, bool, const float*);
+                                 const ConstMatrixRef<float>&, Op, const GemmOptions<float>&);
 extern template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double>&,
-                                  const ConstMatrixRef<double>&, Op, bool, const double*);
+                                  const ConstMatrixRef<double>&, Op, const GemmOptions<double>&);
 extern template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float>&);
 extern template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double>&);
 extern template bool gemm_uses_kernel<float>(Index);

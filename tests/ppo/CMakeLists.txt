@@ -1,0 +1,47 @@
+# Tests of the PPO learner's internals and of its plugin table (dlopen),
+# and its benchmark (ppo_bench, not a test: run it by hand).
+add_executable(ppo_tests
+  test_gemm.cpp
+  test_gradcheck.cpp
+  test_nn_parts.cpp
+  test_gae.cpp
+  test_loss.cpp
+  test_learner.cpp
+  test_plugin_abi.cpp)
+target_link_libraries(ppo_tests PRIVATE aidrl_ppo_core Catch2::Catch2WithMain ${CMAKE_DL_LIBS})
+target_compile_options(ppo_tests PRIVATE ${AIDRL_PPO_WARNINGS})
+target_compile_definitions(ppo_tests PRIVATE AIDRL_PPO_PLUGIN_PATH="$<TARGET_FILE:aidrl_ppo>")
+add_dependencies(ppo_tests aidrl_ppo)
+catch_discover_tests(ppo_tests TEST_PREFIX "ppo: ")
+
+# Its own binary: it replaces malloc to count allocations.
+add_executable(ppo_alloc_tests test_no_alloc.cpp)
+target_link_libraries(ppo_alloc_tests PRIVATE aidrl_ppo_core Catch2::Catch2WithMain)
+target_compile_options(ppo_alloc_tests PRIVATE ${AIDRL_PPO_WARNINGS})
+catch_discover_tests(ppo_alloc_tests TEST_PREFIX "ppo: ")
+
+if(AIDRL_BUILD_BENCHMARKS)
+  add_executable(ppo_bench ppo_bench.cpp)
+  target_link_libraries(ppo_bench PRIVATE aidrl_ppo_core)
+  target_compile_options(ppo_bench PRIVATE ${AIDRL_PPO_WARNINGS})
+
+  # The same benchmark over the alternatives the kernel was chosen against:
+  # Eigen's own GEMM, and Eigen over OpenBLAS. Not built by default.
+  add_library(aidrl_ppo_core_eigen STATIC EXCLUDE_FROM_ALL ${AIDRL_PPO_CORE_SOURCES})
+  target_compile_definitions(aidrl_ppo_core_eigen PUBLIC AIDRL_NN_EIGEN_GEMM)
+  target_include_directories(aidrl_ppo_core_eigen PUBLIC "${PROJECT_SOURCE_DIR}/plugins/ppo")
+  target_link_libraries(aidrl_ppo_core_eigen PUBLIC aidrl_abi Eigen3::Eigen)
+  add_executable(ppo_bench_eigen EXCLUDE_FROM_ALL ppo_bench.cpp)
+  target_link_libraries(ppo_bench_eigen PRIVATE aidrl_ppo_core_eigen)
+
+  set(BLA_VENDOR OpenBLAS)
+  find_package(BLAS QUIET)
+  if(BLAS_FOUND)
+    add_library(aidrl_ppo_core_openblas STATIC EXCLUDE_FROM_ALL ${AIDRL_PPO_CORE_SOURCES})
+    target_compile_definitions(aidrl_ppo_core_openblas PUBLIC AIDRL_NN_EIGEN_GEMM EIGEN_USE_BLAS)
+    target_include_directories(aidrl_ppo_core_openblas PUBLIC "${PROJECT_SOURCE_DIR}/plugins/ppo")
+    target_link_libraries(aidrl_ppo_core_openblas PUBLIC aidrl_abi Eigen3::Eigen BLAS::BLAS)
+    add_executable(ppo_bench_openblas EXCLUDE_FROM_ALL ppo_bench.cpp)
+    target_link_libraries(ppo_bench_openblas PRIVATE aidrl_ppo_core_openblas)
+  endif()
+endif()
