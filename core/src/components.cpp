@@ -274,8 +274,8 @@ void Learner::fail(const char *call, aidrl_status s) const {
 }
 
 void Learner::act(const double *obs, bool explore, double *action) {
-  if (explore && pending_)
-    throw PluginCallError(AIDRL_E_BAD_STATE, "learner '" + lib_->name() + "': act before observe of the last transition");
+  // An exploring act with a transition still open (an episode aborted by a
+  // plant error) drops that transition, as plugin.h specifies.
   const aidrl_status s = api_->act(inst_, obs, n_obs_, explore ? 1 : 0, action, n_action_);
   if (failed(s)) fail("act", s);
   pending_ = explore;

@@ -432,10 +432,11 @@ typedef struct aidrl_learner_config {
   uint32_t steps_per_update;
 } aidrl_learner_config;
 
-/** Named statistics of one update. Owned by the learner, valid until the
- *  next call on it. */
+/** Named statistics of one update. The host owns the struct and sets
+ *  struct_size; the plugin writes only the members that fit in it. The
+ *  arrays it points to are owned by the learner, valid until the next call. */
 typedef struct aidrl_learner_stats {
-  /** sizeof(aidrl_learner_stats) as the plugin was compiled. */
+  /** sizeof(aidrl_learner_stats) as the host was compiled. */
   uint32_t struct_size;
   /** Number of statistics. */
   uint32_t count;
@@ -459,9 +460,11 @@ typedef struct aidrl_learner_api {
   const char *(*last_error)(aidrl_learner *learner);
   /** Computes an action (na = n_action) for observation obs (no = n_obs).
    *  With explore nonzero the action is sampled and the learner remembers
-   *  the transition's start (obs, action, its log-probability, value) until
-   *  the matching observe(); with explore zero it is the deterministic
-   *  (mean) action and nothing is remembered. */
+   *  whatever it needs of the transition's start (obs, action, its
+   *  log-probability) until the matching observe(); with explore zero it is
+   *  the deterministic (mean) action and nothing is remembered. A transition
+   *  left open (an episode aborted by a plant error) is dropped by the next
+   *  exploring act() or by update(). */
   aidrl_status (*act)(aidrl_learner *learner, const double *obs, uint32_t no, int32_t explore,
                       double *action, uint32_t na);
   /** Completes the transition begun by the last exploring act(): the reward,
@@ -477,8 +480,9 @@ typedef struct aidrl_learner_api {
   aidrl_status (*state_size)(aidrl_learner *learner, uint64_t *bytes);
   /** Writes the complete state (weights, optimiser moments, generator state)
    *  into buf of capacity cap; *written receives the bytes written. The blob
-   *  carries its own format version; the host adds the file header,
-   *  checksum and atomic write. */
+   *  carries its own format version (and may carry its own checksum); the
+   *  host adds the file header, a checksum of the whole file and the atomic
+   *  write. */
   aidrl_status (*save_state)(aidrl_learner *learner, void *buf, uint64_t cap, uint64_t *written);
   /** Replaces the complete state with one written by save_state(). A blob of
    *  another format version gives AIDRL_E_VERSION, a malformed one
