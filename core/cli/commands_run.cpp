@@ -103,6 +103,9 @@ void run_simulate(const SimulateOptions &o) {
   for (uint32_t i = 0; i < info.n_state; ++i) csv += info.state_names[i] + "_" + info.state_units[i] + ",";
   for (uint32_t k = 0; k < info.n_input; ++k)
     csv += info.input_names[k] + "_applied," + info.input_names[k] + "_prior,";
+  const bool with_z = session->task().integral_error;
+  if (with_z)
+    for (uint32_t j = 0; j < info.n_output; ++j) csv += "z_" + info.output_names[j] + ",z_observed_" + info.output_names[j] + ",";
   csv += "reward\n";
   auto row = [&](int step, double reward) {
     csv += csv_number(step * info.sample_time_s) + "," + std::to_string(step) + ",";
@@ -111,6 +114,9 @@ void run_simulate(const SimulateOptions &o) {
     for (uint32_t k = 0; k < info.n_input; ++k)
       csv += (step == 0 ? std::string() : csv_number(loop.u_applied()[k])) + "," +
              (step == 0 ? std::string() : csv_number(loop.u_prior()[k])) + ",";
+    if (with_z)
+      for (uint32_t j = 0; j < info.n_output; ++j)
+        csv += csv_number(loop.z()[j]) + "," + csv_number(loop.observation()[info.n_state + info.n_output + j]) + ",";
     csv += (step == 0 ? std::string() : csv_number(reward)) + "\n";
   };
   double total_reward = 0.0, abs_error = 0.0;
