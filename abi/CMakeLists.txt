@@ -7,3 +7,9 @@ target_include_directories(aidrl_abi INTERFACE
 set_target_properties(aidrl_abi PROPERTIES EXPORT_NAME abi)
 install(TARGETS aidrl_abi EXPORT aidrlTargets)
 install(DIRECTORY include/aidrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# libaidrl, the host C API (aidrl.h): a layer over the core, so only when
+# the core is built.
+if(AIDRL_BUILD_CORE)
+  add_subdirectory(src)
+endif()

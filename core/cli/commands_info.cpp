@@ -7,6 +7,8 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/evaluation.hpp>
 #include <aidrl/core/plugin_library.hpp>
+#include <aidrl/core/safety.hpp>
+#include <aidrl/core/session.hpp>
 #include <aidrl/core/task.hpp>
 
 #include <cmath>
@@ -71,10 +73,15 @@ void describe_schema(const std::string &title, const std::string &subtitle, cons
   if (o.markdown) {
     std::printf("### %s\n\n%s\n\n| key | type | default | range | unit | description |\n|---|---|---|---|---|---|\n",
                 title.c_str(), subtitle.c_str());
+    // A '|' inside a cell would end it: escape it.
+    auto cell = [](std::string text) {
+      for (std::size_t i = text.find('|'); i != std::string::npos; i = text.find('|', i + 2)) text.replace(i, 1, "\\|");
+      return text;
+    };
     for (const aidrl_param_info *p : schema.params)
-      std::printf("| `%s` | %s | `%s` | %s | %s | %s%s |\n", p->name, param_type_name(p->type), default_text(*p).c_str(),
-                  range_text(*p).c_str(), p->unit, p->doc,
-                  (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " May vary per episode (ensembles)." : "");
+      std::printf("| `%s` | %s | `%s` | %s | %s | %s%s |\n", p->name, param_type_name(p->type),
+                  cell(default_text(*p)).c_str(), cell(range_text(*p)).c_str(), cell(p->unit).c_str(),
+                  cell(p->doc).c_str(), (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " May vary per episode (ensembles)." : "");
     std::printf("\n");
     return;
   }
@@ -126,8 +133,8 @@ void add_info_commands(CLI::App &app) {
   });
 
   CLI::App *describe = app.add_subcommand(
-      "describe", "Show the parameters of a plugin, or of a core section (task, training, evaluation)");
-  describe->add_option("name", o->name, "Plugin name, or task / training / evaluation")->required();
+      "describe", "Show the parameters of a plugin, or of a core section (task, training, evaluation, safety, tuning)");
+  describe->add_option("name", o->name, "Plugin name, or task / training / evaluation / safety / tuning")->required();
   describe->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
   describe->add_flag("--json", o->json, "Print one JSON object instead of text");
   describe->add_flag("--markdown", o->markdown, "Print a Markdown table (for the manifest reference)");
@@ -137,6 +144,10 @@ void add_info_commands(CLI::App &app) {
       return describe_schema("[training]", "Algorithm 1: the training loop (core).", training_schema(), *o);
     if (o->name == "evaluation")
       return describe_schema("[evaluation]", "The fixed evaluation set (core).", evaluation_schema(), *o);
+    if (o->name == "safety")
+      return describe_schema("[safety]", "The safety supervisor between controller and plant (core).", safety_schema(), *o);
+    if (o->name == "tuning")
+      return describe_schema("[tuning]", "Tuning a prior on a simulation plant (core).", tuning_schema(), *o);
     auto lib = load_plugin(search_path(*o), o->name, 0, "describe");
     const auto &d = lib->descriptor();
     describe_schema(std::string(d.name) + " (" + kind_name(d.kind) + " plugin, version " + d.version + ")",

@@ -534,6 +534,8 @@ AIDRL_PLUGIN_EXPORT const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_
 
 /** @} */
 
+/** @} */ /* end of group abi */
+
 #ifdef __cplusplus
 }
 #endif

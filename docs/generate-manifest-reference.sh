@@ -1,0 +1,113 @@
+#!/bin/sh
+# Writes the manifest reference (Markdown) to stdout, from the parameter
+# schemas the plugins and the core declare, so the page cannot drift from
+# the code:
+#
+#   docs/generate-manifest-reference.sh build/bin/aidrl > docs/manifest-reference.md
+#   docs/generate-manifest-reference.sh build/bin/aidrl OUT.md
+#
+# Every plugin `aidrl plugins` finds (plants, then priors, then learners) and
+# the core sections are described with `aidrl describe NAME --markdown`. The
+# docs target runs this; the test docs/manifest_reference_up_to_date fails
+# when the committed file differs from what it prints.
+set -eu
+cli=${1:?usage: generate-manifest-reference.sh path/to/aidrl [OUT.md]}
+case $cli in /*) ;; */*) cli=$(pwd)/$cli ;; esac  # a bare name is looked up on PATH
+if [ $# -ge 2 ]; then
+  # Into a file: written whole or not at all.
+  out=$2
+  sh "$0" "$cli" > "$out.tmp" && mv "$out.tmp" "$out"
+  exit
+fi
+# Run from an empty folder: the search path starts at the current folder,
+# and AIDRL_PLUGIN_PATH could add plugins that are not part of aidrl.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+unset AIDRL_PLUGIN_PATH
+
+# Table rows are printed as cells joined by " | "; a cell may itself hold a
+# '|' ("rk4|euler", "-|r - y|"), which would split the row. Escape those.
+escape_cells() {
+  awk '
+    function esc(c,   out, i, ch) {
+      out = ""
+      for (i = 1; i <= length(c); i++) {
+        ch = substr(c, i, 1)
+        if (ch == "|" && substr(c, i - 1, 1) != "\\") out = out "\\|"; else out = out ch
+      }
+      return out
+    }
+    /^\| .* \|$/ {
+      body = substr($0, 3, length($0) - 4)
+      n = split(body, cells, / \| /)
+      line = "|"
+      for (i = 1; i <= n; i++) line = line " " esc(cells[i]) " |"
+      print line
+      next
+    }
+    { print }'
+}
+
+# describe prints the plugin's file path under its description; paths
+# differ between machines, so they are left out.
+describe() {
+  "$cli" describe "$1" --markdown | grep -v '^  /.*\.so$' | escape_cells
+}
+
+cat <<'HEAD'
+# Manifest reference
+
+A manifest is a TOML file with one table per part of the experiment. This
+page is generated from the parameter schemas the plugins and the core
+declare (`docs/generate-manifest-reference.sh`, run by the `docs` target), so
+it lists exactly what this build accepts; `aidrl describe NAME` prints the
+same for one plugin or section.
+
+| table | what it holds |
+|---|---|
+| `[plant]` | `plugin = "..."` and that plant's parameters (required) |
+| `[prior]` | `plugin = "..."` and that prior controller's parameters (absent: plain RL); a `[prior.tuning_plant]` subtable names a plant to tune on |
+| `[learner]` | `plugin = "..."` and that learner's parameters (absent: evaluate the prior alone) |
+| `[task]` | the set-point task: episodes, reward, observation and action mapping; an `ensemble` table of `[low, high]` plant parameter ranges |
+| `[training]` | Algorithm 1: seed, steps, episodes per update, evaluation schedule |
+| `[evaluation]` | the fixed evaluation episodes |
+| `[safety]` | the safety supervisor between controller and plant |
+| `[tuning]` | how a prior with a `tune` function is tuned |
+
+Every key is checked: an unknown key, a wrong type or a value out of range is
+an error that names the file, the line and the key, and suggests the closest
+known key. Keys left out take the defaults below, which reproduce the paper
+(shared TASK.md).
+
+HEAD
+
+printf '## Core sections\n\n'
+for section in task training evaluation safety tuning; do
+  if out=$("$cli" describe "$section" --markdown 2>/dev/null); then
+    printf '%s\n' "$out" | escape_cells
+    printf '\n'
+  else
+    # A core section this CLI cannot describe yet: say so instead of failing,
+    # so the page still builds and names what is missing.
+    printf '### [%s]\n\n`aidrl describe %s` is not available in this build; run `aidrl describe --help`.\n\n' \
+      "$section" "$section"
+    echo "generate-manifest-reference.sh: warning: 'aidrl describe $section' failed" >&2
+  fi
+done
+
+# Plugin names by kind, from the text listing (NAME KIND VERSION ...).
+"$cli" plugins > plugins.txt
+for kind in plant prior learner; do
+  names=$(awk -v k="$kind" '$2 == k { print $1 }' plugins.txt | sort)
+  [ -n "$names" ] || continue
+  case $kind in
+    plant) printf '## Plants: `[plant]`\n\n' ;;
+    prior) printf '## Priors: `[prior]`\n\n' ;;
+    learner) printf '## Learners: `[learner]`\n\n' ;;
+  esac
+  for name in $names; do
+    describe "$name"
+    printf '\n'
+  done
+done

@@ -1,0 +1,7 @@
+function aidrl_close(h)
+%AIDRL_CLOSE Close an aidrl session and free everything it holds.
+%   AIDRL_CLOSE(H) destroys the session's plant, prior and learner (a real
+%   device is left at its safe input). H is invalid afterwards; closing 0 is
+%   a no-op. Sessions still open when the MEX file is cleared are closed.
+  aidrl_mex('close', h);
+end
