@@ -57,7 +57,8 @@ void ClosedLoop::compute_input(bool explore) {
     bool finite = true;
     for (uint32_t i = 0; i < nu_; ++i) finite &= std::isfinite(action_[i]);
     if (!finite && safety_ != nullptr && safety_->fallback()) {
-      safety_->note_fallback();  // u stays the prior's input
+      safety_->note_fallback();  // u stays the prior's input; with no prior, the safe input
+      if (prior_ == nullptr) u_ = plant_.info().input_safe;
     } else {
       for (uint32_t i = 0; i < nu_; ++i) u_[i] = u_prior_[i] + task_.action_scale * action_[i];
     }

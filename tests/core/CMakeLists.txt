@@ -33,7 +33,8 @@ add_executable(test_core
   test_determinism.cpp
   test_params_io.cpp
   test_safety_and_options.cpp
-  test_experiment.cpp)
+  test_experiment.cpp
+  test_experiment_processes.cpp)
 target_link_libraries(test_core PRIVATE aidrl_core Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_options(test_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_core PRIVATE

@@ -51,7 +51,7 @@ std::vector<Row> rows_of(const std::string &path) {
 TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
   TempDir tmp;
   const std::string examples = source_dir() + "/examples";
-  write_text(tmp.at("tiny.toml"), "[experiment]\nname = \"tiny\"\nseeds = [1, 2]\ntotal_steps = 2000\neval_every = 1000\n"
+  write_text(tmp.at("tiny.toml"), "[experiment]\nname = \"tiny\"\nseeds = [1, 2]\ntotal_steps = 5000\neval_every = 2500\n"
                                   "tracking_setpoints = [3, 7]\ntracking_steps_each = 100\n\n"
                                   "[[baseline]]\nname = \"P prior\"\nmanifest = \"" + examples + "/p_prior.toml\"\n\n"
                                   "[[method]]\nname = \"ResidualPPO\"\nmanifest = \"" + examples + "/residual_ppo.toml\"\n");
@@ -81,6 +81,31 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
     INFO(f);
     CHECK(exists(tmp.at("report/" + f)));
   }
+  if (o.plots) {
+    // Each PNG is a real image of the size the script asks for (IHDR width
+    // and height, big-endian, after the 8-byte signature and chunk header),
+    // and carries more than a blank canvas would compress to.
+    const std::pair<const char *, std::pair<uint32_t, uint32_t>> sizes[] = {
+        {"learning_curve_abs_error", {1000, 600}}, {"learning_curve_return", {1000, 600}},
+        {"tracking_output", {1000, 550}}, {"tracking_input", {1000, 550}}};
+    for (const auto &[name, wh] : sizes) {
+      INFO(name);
+      const std::string png = read_text(tmp.at(std::string("report/") + name + ".png"));
+      REQUIRE(png.size() > 24);
+      CHECK(png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+      CHECK(png.compare(12, 4, "IHDR") == 0);
+      auto be32 = [&](std::size_t at) {
+        return (uint32_t(uint8_t(png[at])) << 24) | (uint32_t(uint8_t(png[at + 1])) << 16) |
+               (uint32_t(uint8_t(png[at + 2])) << 8) | uint32_t(uint8_t(png[at + 3]));
+      };
+      CHECK(be32(16) == wh.first);
+      CHECK(be32(20) == wh.second);
+      CHECK(png.size() > 10000);
+      const std::string svg = read_text(tmp.at(std::string("report/") + name + ".svg"));
+      CHECK(svg.find("<svg") != std::string::npos);
+      CHECK(svg.find("width=\"" + std::to_string(wh.first)) != std::string::npos);
+    }
+  }
 
   const json j = json::parse(read_text(tmp.at("report/summary.json")));
   CHECK(j["experiment"] == "tiny");
@@ -104,7 +129,7 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
     CHECK(p["mean_return"].get<double>() == Approx((s1[i].mean_return + s2[i].mean_return) / 2));
     CHECK(p["std_return"].get<double>() == Approx(std::fabs(s1[i].mean_return - s2[i].mean_return) / 2));
   }
-  CHECK(m["final_steps"] == 2000);
+  CHECK(m["final_steps"] == 5000);
   CHECK(m["mean_abs_error_cm"] == m["curve"][2]["mean_abs_error_cm"]);
   CHECK(m["std_return"] == m["curve"][2]["std_return"]);
 
