@@ -6,6 +6,8 @@
 
 #include "format.hpp"
 
+#include <aidrl/plugin_support.hpp>
+
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -86,7 +88,10 @@ class Search {
     report.cost_before = *c;
     report.has_cost_before = true;
     const std::vector<double> x = to_vector(fixed_);
-    if (inside(x)) consider(x, *c);  // only a point in the box may be the result
+    // A non-finite start must lose to any finite point found later (a NaN
+    // best would compare false against everything and never be replaced).
+    CostTerms terms = sanitized(*c);
+    if (inside(x)) consider(x, terms);  // only a point in the box may be the result
     return true;
   }
 
@@ -144,6 +149,8 @@ class Search {
   std::int64_t evaluations() const { return evaluations_; }
   /** Whether a stop request ended the search. */
   bool stopped() const { return stopped_; }
+  /** Whether any evaluation, the start's included, gave a finite cost. */
+  bool finite_seen() const { return finite_seen_; }
   /** Whether any point in the box has been evaluated. */
   bool has_best() const { return has_best_; }
   /** The best point so far. */
@@ -165,6 +172,16 @@ class Search {
     std::vector<double> x = {g.kp, g.ki};
     if (settings_.tune_u0) x.push_back(g.u0);
     return x;
+  }
+
+  /** c with a non-finite total replaced by kHuge (steer away, never pick
+   *  it over a finite point); notes whether a finite cost was seen. */
+  CostTerms sanitized(CostTerms c) {
+    if (std::isfinite(c.total))
+      finite_seen_ = true;
+    else
+      c.total = kHuge;
+    return c;
   }
 
   bool inside(const std::vector<double> &x) const {
@@ -194,8 +211,7 @@ class Search {
         throw nlopt::forced_stop();
       }
       ++self->evaluations_;
-      CostTerms terms = *c;
-      if (!std::isfinite(terms.total)) terms.total = kHuge;  // steer away, never pick it
+      const CostTerms terms = self->sanitized(*c);
       self->consider(point, terms);
       self->log_progress();
       return terms.total;
@@ -225,6 +241,7 @@ class Search {
   std::vector<double> best_x_;
   CostTerms best_cost_;
   bool has_best_ = false;
+  bool finite_seen_ = false;
   std::int64_t evaluations_ = 0;
   bool stopped_ = false;
   std::exception_ptr failure_;
@@ -273,6 +290,13 @@ TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
       report.outcome +=
           "; " + search.run(*settings.polish, left, search.best_x(), kPolishStepFraction);
     report.stopped = search.stopped();
+    if (!search.finite_seen() && !report.stopped)
+      throw aidrl::plugin::Error(
+          AIDRL_E_INTERNAL,
+          "pi_controller: tune: the closed-loop cost was not finite at any of the " +
+              std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
+              gains_text(report.before) + ": " + cost_text(report.cost_before) +
+              "); the tuning plant gives non-finite levels; the gains are unchanged");
     if (search.has_best()) {
       report.after = search.to_gains(search.best_x());
       report.cost_after = search.best_cost();

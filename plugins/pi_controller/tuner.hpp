@@ -56,7 +56,9 @@ using StopFn = std::function<bool()>;
 
 /** Tunes law's gains on plant (checked with check_tuning_plant) within
  *  settings. Does not modify law; the caller installs report.after. Throws
- *  aidrl::plugin::Error with the plant's status when the plant fails; when
+ *  aidrl::plugin::Error with the plant's status when the plant fails, and
+ *  with AIDRL_E_INTERNAL when no evaluation gave a finite cost (a point
+ *  with a non-finite cost is otherwise just worse than any finite one); when
  *  NLopt itself fails it logs a warning and keeps the best gains so far. */
 TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
                       const TuneSettings &settings, const LogFn &log, const StopFn &stop);

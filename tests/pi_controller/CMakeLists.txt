@@ -10,7 +10,8 @@ target_include_directories(aidrl_pi_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_
 target_link_libraries(aidrl_pi_test_support PUBLIC aidrl_abi aidrl_double_tank_model ${CMAKE_DL_LIBS})
 target_compile_options(aidrl_pi_test_support PRIVATE ${AIDRL_WARNINGS})
 
-add_executable(test_pi_controller test_pi_schema.cpp test_pi_law.cpp test_pi_tuning.cpp)
+add_executable(test_pi_controller test_pi_schema.cpp test_pi_law.cpp test_pi_tuning.cpp
+  test_pi_failures.cpp)
 target_link_libraries(test_pi_controller PRIVATE aidrl_pi_test_support Catch2::Catch2WithMain)
 target_compile_definitions(test_pi_controller PRIVATE
   AIDRL_PI_CONTROLLER_PLUGIN="$<TARGET_FILE:aidrl_pi_controller>"
