@@ -1,5 +1,6 @@
 // Merging runs into methods: the across-seed learning curve and the samples
 // each method needs to reach a level (the prior's mean |e| per step).
+#include <cmath>
 #include <aidrl/core/report.hpp>
 
 #include <algorithm>
@@ -56,7 +57,13 @@ SamplesToLevel samples_to_level(const MethodRuns &method, double level_cm, bool 
   SamplesToLevel s;
   s.level_cm = level_cm;
   s.strict = strict;
-  auto reaches = [&](double abs_error) { return strict ? abs_error < level_cm : abs_error <= level_cm; };
+  // "At the level" allows the rounding of an average over seeds: the mean of
+  // n copies of the prior's figure may differ from it in the last bit, and a
+  // learner that starts as the prior must count as at its level.
+  const double tie = 1e-12 * std::fabs(level_cm);
+  auto reaches = [&](double abs_error) {
+    return strict ? abs_error < level_cm - tie : abs_error <= level_cm + tie;
+  };
   for (const CurvePoint &p : method.curve)
     if (reaches(p.mean_abs_error_cm.mean)) {
       s.of_mean = p.steps;
