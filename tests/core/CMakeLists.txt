@@ -34,7 +34,8 @@ add_executable(test_core
   test_params_io.cpp
   test_safety_and_options.cpp
   test_experiment.cpp
-  test_experiment_processes.cpp)
+  test_experiment_processes.cpp
+  test_learning.cpp)
 target_link_libraries(test_core PRIVATE aidrl_core Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_options(test_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_core PRIVATE
@@ -42,5 +43,5 @@ target_compile_definitions(test_core PRIVATE
   AIDRL_TEST_FIXTURE_DIR="${AIDRL_TEST_PLUGIN_DIR}"
   AIDRL_TEST_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"
   AIDRL_TEST_CLI="$<TARGET_FILE:aidrl>")
-add_dependencies(test_core aidrl aidrl_test_fixtures aidrl_double_tank aidrl_p_controller aidrl_pi_controller)
+add_dependencies(test_core aidrl aidrl_test_fixtures aidrl_double_tank aidrl_p_controller aidrl_pi_controller aidrl_ppo)
 catch_discover_tests(test_core TEST_PREFIX "core/")
