@@ -166,32 +166,12 @@ const char *const kInputUnits[] = {"V"};
  *  generator of the running episode. */
 struct aidrl_plant {
   explicit aidrl_plant(const Parameters &p) : model(make_model(p)), pending(p) {
-    input_min[0] = p.u_min;
-    input_max[0] = p.u_max;
-    input_safe[0] = p.safe_input;
-    state_min[0] = state_min[1] = 0.0;
-    state_max[0] = state_max[1] = p.level_max_nominal;
-    output_min[0] = 0.0;
-    output_max[0] = p.level_max_nominal;
-    info.struct_size = sizeof(aidrl_plant_info);
-    info.flags = AIDRL_PLANT_FLAG_SIMULATOR;
-    info.n_state = 2;
-    info.n_output = 1;
-    info.n_input = 1;
-    info.sample_time_s = p.sample_time;
-    info.input_min = input_min;
-    info.input_max = input_max;
-    info.input_safe = input_safe;
-    info.state_min = state_min;
-    info.state_max = state_max;
-    info.output_min = output_min;
-    info.output_max = output_max;
-    info.state_names = kStateNames;
-    info.state_units = kStateUnits;
-    info.output_names = kOutputNames;
-    info.output_units = kOutputUnits;
-    info.input_names = kInputNames;
-    info.input_units = kInputUnits;
+    shape.input_min[0] = p.u_min;
+    shape.input_max[0] = p.u_max;
+    shape.input_safe[0] = p.safe_input;
+    shape.state_max[0] = shape.state_max[1] = p.level_max_nominal;
+    shape.output_max[0] = p.level_max_nominal;
+    shape.link(AIDRL_PLANT_FLAG_SIMULATOR, p.sample_time, {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
   }
 
   /** The model of the running episode. */
@@ -205,11 +185,8 @@ struct aidrl_plant {
   SeededRandom random;
   /** Text of the last failed call. */
   std::string last_error;
-  /** Sizes and ranges returned by info(); points into the arrays below. */
-  aidrl_plant_info info{};
-  double input_min[1]{}, input_max[1]{}, input_safe[1]{};
-  double state_min[2]{}, state_max[2]{};
-  double output_min[1]{}, output_max[1]{};
+  /** Sizes and ranges returned by info(). */
+  aidrl::plugin::PlantInfoStore<2, 1, 1> shape;
 };
 
 namespace {
@@ -223,7 +200,7 @@ void plant_destroy(aidrl_plant *plant) { delete plant; }
 
 const char *plant_last_error(aidrl_plant *plant) { return plant->last_error.c_str(); }
 
-const aidrl_plant_info *plant_info(aidrl_plant *plant) { return &plant->info; }
+const aidrl_plant_info *plant_info(aidrl_plant *plant) { return &plant->shape.info; }
 
 void write_state(const aidrl_plant &plant, double *x, double *y) {
   x[0] = plant.levels.x1;

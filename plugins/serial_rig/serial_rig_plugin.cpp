@@ -38,41 +38,20 @@ struct aidrl_plant {
   aidrl_plant(const aidrl_host *host, const RigConfig &config)
       : rig(std::make_unique<RigPlant>(config, HostHooks(host))) {
     const auto &p = config.plant;
-    input_min[0] = p.u_min;
-    input_max[0] = p.u_max;
-    input_safe[0] = p.safe_input;
-    state_max[0] = state_max[1] = p.level_max_nominal;
-    output_max[0] = p.level_max_nominal;
-    info.struct_size = sizeof(aidrl_plant_info);
-    info.flags = AIDRL_PLANT_FLAG_REALTIME;
-    info.n_state = 2;
-    info.n_output = 1;
-    info.n_input = 1;
-    info.sample_time_s = p.sample_time_s;
-    info.input_min = input_min;
-    info.input_max = input_max;
-    info.input_safe = input_safe;
-    info.state_min = state_min;
-    info.state_max = state_max;
-    info.output_min = output_min;
-    info.output_max = output_max;
-    info.state_names = kStateNames;
-    info.state_units = kStateUnits;
-    info.output_names = kOutputNames;
-    info.output_units = kOutputUnits;
-    info.input_names = kInputNames;
-    info.input_units = kInputUnits;
+    shape.input_min[0] = p.u_min;
+    shape.input_max[0] = p.u_max;
+    shape.input_safe[0] = p.safe_input;
+    shape.state_max[0] = shape.state_max[1] = p.level_max_nominal;
+    shape.output_max[0] = p.level_max_nominal;
+    shape.link(AIDRL_PLANT_FLAG_REALTIME, p.sample_time_s, {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
   }
 
   /** The driver; its destructor leaves the pump at the safe input. */
   std::unique_ptr<RigPlant> rig;
   /** Text of the last failed call. */
   std::string last_error;
-  /** What info() returns; points into the arrays below. */
-  aidrl_plant_info info{};
-  double input_min[1]{}, input_max[1]{}, input_safe[1]{};
-  double state_min[2]{}, state_max[2]{};
-  double output_min[1]{}, output_max[1]{};
+  /** What info() returns. */
+  aidrl::plugin::PlantInfoStore<2, 1, 1> shape;
 };
 
 namespace {
@@ -91,7 +70,7 @@ void plant_destroy(aidrl_plant *plant) {
 
 const char *plant_last_error(aidrl_plant *plant) { return plant->last_error.c_str(); }
 
-const aidrl_plant_info *plant_info(aidrl_plant *plant) { return &plant->info; }
+const aidrl_plant_info *plant_info(aidrl_plant *plant) { return &plant->shape.info; }
 
 aidrl_status plant_reset(aidrl_plant *plant, uint64_t seed, const double *x0, uint32_t nx, double *x,
                          double *y) {
