@@ -19,6 +19,7 @@ find_package(Doxygen 1.9 QUIET COMPONENTS dot)
 option(AIDRL_BUILD_DOCS "Add the Doxygen 'docs' target and its tests" ${DOXYGEN_FOUND})
 option(AIDRL_NATIVE "Compile for this machine's CPU (-march=native): the PPO update relies on AVX2/AVX-512" ON)
 option(AIDRL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(AIDRL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies AIDRL_SANITIZE)" OFF)
 option(AIDRL_BUILD_CORE "Build the core, the CLI and the C API (OFF builds plugins and their tests only)" ON)
 
 include(GNUInstallDirs)
@@ -32,9 +33,41 @@ set(AIDRL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 if(AIDRL_NATIVE)
   add_compile_options(-march=native)
 endif()
+if(AIDRL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AIDRL_FUZZ=ON needs clang for libFuzzer (this is ${CMAKE_CXX_COMPILER_ID}); configure a "
+                        "fresh build folder with -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(AIDRL_SANITIZE ON)
+  # Coverage feedback from every library the fuzz targets reach, plugins too.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+# The sanitizer flags, kept in variables so that code built outside this
+# project against a sanitized build (tests/install) gets the same ones.
+set(AIDRL_SANITIZER_COMPILE_FLAGS "")
+set(AIDRL_SANITIZER_LINK_FLAGS "")
 if(AIDRL_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  set(AIDRL_SANITIZER_COMPILE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  set(AIDRL_SANITIZER_LINK_FLAGS -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # clang links its sanitizer runtime statically into executables only, so
+    # plugins (linked with --no-undefined) would not link; the shared runtime
+    # serves the programs, the libraries and the plugins they dlopen alike.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-runtime-dir OUTPUT_VARIABLE _aidrl_sanitizer_runtime_dir
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND AIDRL_SANITIZER_LINK_FLAGS -shared-libsan "-Wl,-rpath,${_aidrl_sanitizer_runtime_dir}")
+  endif()
+  add_compile_options(${AIDRL_SANITIZER_COMPILE_FLAGS})
+  add_link_options(${AIDRL_SANITIZER_LINK_FLAGS})
+endif()
+# Sanitized code runs several times slower: tests scale their timeouts by
+# this factor (override with -DAIDRL_TEST_TIMEOUT_SCALE=<n>).
+if(NOT DEFINED AIDRL_TEST_TIMEOUT_SCALE)
+  if(AIDRL_SANITIZE)
+    set(AIDRL_TEST_TIMEOUT_SCALE 4)
+  else()
+    set(AIDRL_TEST_TIMEOUT_SCALE 1)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

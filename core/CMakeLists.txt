@@ -11,7 +11,9 @@ add_library(aidrl_core SHARED
   src/metrics.cpp
   src/params.cpp
   src/plugin_library.cpp
+  src/quote.cpp
   src/report.cpp src/report/aggregate.cpp src/report/controller_runs.cpp src/report/gnuplot_plots.cpp src/report/markdown_page.cpp src/report/run_folders.cpp src/report/summary_files.cpp
+  src/run_lock.cpp
   src/safety.cpp
   src/session.cpp
   src/task.cpp

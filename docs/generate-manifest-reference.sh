@@ -19,8 +19,9 @@ if [ $# -ge 2 ]; then
   sh "$0" "$cli" > "$out.tmp" && mv "$out.tmp" "$out"
   exit
 fi
-# Run from an empty folder: the search path starts at the current folder,
-# and AIDRL_PLUGIN_PATH could add plugins that are not part of aidrl.
+# Run from an empty folder (the current folder is not searched, but a
+# relative path printed would differ), and AIDRL_PLUGIN_PATH could add
+# plugins that are not part of aidrl.
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -74,11 +75,25 @@ same for one plugin or section.
 | `[evaluation]` | the fixed evaluation episodes |
 | `[safety]` | the safety supervisor between controller and plant |
 | `[tuning]` | how a prior with a `tune` function is tuned |
+| `[plugins]` | `path = ["folder", ...]`: folders to search for plugins, relative to the manifest (see below) |
 
 Every key is checked: an unknown key, a wrong type or a value out of range is
 an error that names the file, the line and the key, and suggests the closest
 known key. Keys left out take the defaults below, which reproduce the paper
-(shared TASK.md).
+(shared TASK.md). A value a command-line option overrides (`--steps`,
+`--set`) is still checked. Set points and initial states, in `[task]` and in
+every row of the evaluation CSV, must be finite and inside the plant's
+nominal range widened by its width on each side (the double tank's nominal
+levels [0, 10] cm admit [-10, 20] cm). A manifest, an evaluation CSV or a
+checkpoint must be a regular file (a FIFO or a device such as `/dev/zero` is
+refused at once); a manifest or a CSV must hold no NUL byte and at most
+64 MiB.
+
+Plugins are searched in the `--plugin-path` folders, then the folders of
+`[plugins] path`, `AIDRL_PLUGIN_PATH`, the build tree and the install
+prefix. The manifest's own folder is searched only when `path` names it
+(`path = ["."]`); a folder or plugin file that others can write is refused.
+`aidrl report` ignores the `[plugins]` path of a run folder's manifest.
 
 HEAD
 

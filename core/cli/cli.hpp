@@ -30,10 +30,17 @@ Manifest load_manifest(const ManifestOptions &o);
 /// Opens a session for the options (logger, stop flag).
 std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &o);
 
-/// Set by Ctrl-C; long commands stop cleanly at the next safe point.
+/// Set by SIGINT, SIGTERM or SIGHUP once install_stop_handlers() ran; the
+/// loops that drive a plant check it every sample.
 StopFlag &stop_flag();
-/// Installs the Ctrl-C handler (a second Ctrl-C ends the process at once).
-void install_interrupt_handler();
+/// Installs the handlers of SIGINT, SIGTERM and SIGHUP (sigaction): each
+/// sets stop_flag() and nothing else, so the command unwinds within one
+/// sample and the plant's safe_stop runs on the way out. Further signals
+/// only print a note: nothing ends the process before the plant is safe.
+/// Every command that opens a plant calls it before opening the session.
+void install_stop_handlers();
+/// 128 + the number of the signal that asked first (130 without one).
+int stop_exit_status();
 
 /// Registers `plugins` and `describe`.
 void add_info_commands(CLI::App &app);

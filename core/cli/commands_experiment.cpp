@@ -41,6 +41,7 @@ void parse_shard(const std::string &text, unsigned &index, unsigned &count) {
 }
 
 void run(ExperimentCliOptions o) {
+  install_stop_handlers();  // before any plant is opened
   if (o.verbose) default_logger().set_min_level(AIDRL_LOG_INFO);
   const ExperimentSpec spec = ExperimentSpec::load(o.file);
   if (o.out.empty()) o.out = (fs::path("runs") / folder_safe(spec.name)).string();
@@ -70,7 +71,6 @@ void run(ExperimentCliOptions o) {
     else
       std::fprintf(stderr, "aidrl: experiment: %s\n", line);
   };
-  install_interrupt_handler();
   const ExperimentOutcome r = run_experiment(spec, eo);
   if (tty && !o.json) std::fputc('\n', stderr);
   for (const std::string &f : r.failures) std::fprintf(stderr, "aidrl: error: run failed: %s\n", f.c_str());

@@ -13,7 +13,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 namespace aidrl::cli {
 
@@ -26,12 +25,13 @@ struct InfoOptions {
   std::string name;
 };
 
-PluginSearchPath search_path(const InfoOptions &o) {
-  PluginSearchPath p;
-  for (const auto &d : o.plugin_dirs) p.append(d);
-  const PluginSearchPath standard = PluginSearchPath::standard(std::filesystem::current_path().string());
-  for (const auto &d : standard.dirs()) p.append(d);
-  return p;
+// The current folder is not searched: `aidrl plugins` run in a folder others
+// can write must not load what they left there. --plugin-path . asks for it.
+PluginSearchPath search_path(const InfoOptions &o) { return PluginSearchPath::standard(o.plugin_dirs); }
+
+// "from build tree /x" : where a listed plugin was found and why that folder is searched.
+std::string found_in(const FoundPlugin &f) {
+  return std::string("from ") + origin_name(f.folder.origin) + " " + f.folder.dir;
 }
 
 std::string range_text(const aidrl_param_info &p) {
@@ -106,29 +106,42 @@ void add_info_commands(CLI::App &app) {
     const PluginSearchPath path = search_path(*o);
     nlohmann::json list = nlohmann::json::array();
     if (!o->json) std::printf("%-16s %-8s %-8s %s\n", "NAME", "KIND", "VERSION", "DESCRIPTION / PATH");
-    for (const std::string &file : path.list()) {
+    for (const FoundPlugin &found : path.list()) {
+      const nlohmann::json where = {{"path", found.path},
+                                    {"folder", found.folder.dir},
+                                    {"origin", origin_key(found.folder.origin)}};
       try {
-        auto lib = PluginLibrary::open(file);
+        auto lib = PluginLibrary::open(found.path);
         const auto &d = lib->descriptor();
-        if (o->json)
-          list.push_back({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
-                          {"path", file}, {"description", d.description},
-                          {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
-        else
-          std::printf("%-16s %-8s %-8s %s\n%35s%s\n", d.name, kind_name(d.kind), d.version, d.description, "",
-                      file.c_str());
+        if (o->json) {
+          nlohmann::json entry = where;
+          entry.update({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
+                        {"description", d.description},
+                        {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
+          list.push_back(entry);
+        } else {
+          std::printf("%-16s %-8s %-8s %s\n%35s%s\n%35s(%s)\n", d.name, kind_name(d.kind), d.version, d.description,
+                      "", found.path.c_str(), "", found_in(found).c_str());
+        }
       } catch (const Error &e) {
-        if (o->json)
-          list.push_back({{"path", file}, {"error", e.what()}});
-        else
-          std::printf("%-16s %-8s %-8s %s\n", "?", "broken", "", e.what());
+        if (o->json) {
+          nlohmann::json entry = where;
+          entry["error"] = e.what();
+          list.push_back(entry);
+        } else {
+          std::printf("%-16s %-8s %-8s %s\n%35s(%s)\n", "?", "broken", "", e.what(), "", found_in(found).c_str());
+        }
       }
     }
+    nlohmann::json folders = nlohmann::json::array();
+    for (const PluginFolder &f : path.folders())
+      folders.push_back({{"folder", f.dir}, {"origin", origin_key(f.origin)}});
     if (o->json) {
-      print_json({{"plugins", list}, {"search_path", path.dirs()}});
+      print_json({{"plugins", list}, {"search_path", path.dirs()}, {"search_folders", folders}});
     } else {
-      std::printf("\nSearch path (first match wins; add folders with AIDRL_PLUGIN_PATH):\n");
-      for (const auto &d : path.dirs()) std::printf("  %s\n", d.c_str());
+      std::printf("\nSearch path (first match wins; the current folder is searched only if named):\n");
+      for (const PluginFolder &f : path.folders()) std::printf("  %-50s %s\n", f.dir.c_str(), origin_name(f.origin));
+      std::printf("Add folders with --plugin-path, AIDRL_PLUGIN_PATH or a manifest's [plugins] path.\n");
     }
   });
 

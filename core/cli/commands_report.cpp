@@ -63,6 +63,7 @@ void print_text(const ReportResult &r) {
 }
 
 void run(const ReportCliOptions &o) {
+  install_stop_handlers();  // before the closed-loop runs open their plants
   if (o.verbose) default_logger().set_min_level(AIDRL_LOG_INFO);
   ReportOptions ro;
   ro.sources = o.sources;
@@ -73,7 +74,6 @@ void run(const ReportCliOptions &o) {
   ro.closed_loop = !o.no_closed_loop;
   ro.stop = &stop_flag();
   ro.plugin_dirs = o.plugin_dirs;
-  install_interrupt_handler();
   const ReportResult r = make_report(ro);
   for (const std::string &w : r.data.warnings) std::fprintf(stderr, "aidrl: warning: %s\n", w.c_str());
   if (o.json)

@@ -6,6 +6,7 @@
 
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/io.hpp>
+#include <aidrl/core/stop_request.hpp>
 #include <aidrl/core/trainer.hpp>
 
 #include <cmath>
@@ -43,11 +44,36 @@ std::vector<double> parse_list(const std::string &text, const char *option) {
   return out;
 }
 
-// A finished evaluation of the prior alone, to put the learner in context.
+// Default output files are never replaced silently. A file at a default
+// path (one the user did not name) is refused before anything runs, so a
+// rig is not driven for an hour only to fail at the end; --force replaces
+// it. A path given on the command line is the user's choice: it is
+// replaced, and the summary says so.
+struct OutputFile {
+  std::string path;
+  bool given = false;    ///< named on the command line
+  bool existed = false;  ///< a file was there when the command started
+};
+
+void claim_output(OutputFile &f, bool force, const char *option) {
+  if (f.path.empty()) return;
+  std::error_code ec;
+  f.existed = fs::symlink_status(f.path, ec).type() != fs::file_type::not_found;
+  if (f.existed && !f.given && !force)
+    throw Error("'" + f.path + "' already exists in " + fs::absolute(f.path).parent_path().string() +
+                " and would be replaced by the default " + option + "; pass --force to replace it, or " + option +
+                " PATH to write elsewhere");
+}
+
+std::string replaced_note(const OutputFile &f) { return f.existed ? " (replaced the file that was there)" : ""; }
+
+// A finished evaluation of the prior alone, to put the learner in context;
+// like any evaluation on a real-time plant it ends at a stop request.
 EvalResult evaluate_prior_alone(Session &s) {
   ClosedLoop prior_loop(s.plant(), s.prior(), nullptr, s.task());
   return evaluate(prior_loop, s.eval_episodes(), s.task().episode_steps,
-                  static_cast<uint64_t>(s.evaluation().integer("seed")));
+                  static_cast<uint64_t>(s.evaluation().integer("seed")),
+                  s.plant().info().realtime ? s.stop_flag() : nullptr);
 }
 
 // ---------------------------------------------------------------- evaluate
@@ -55,12 +81,20 @@ EvalResult evaluate_prior_alone(Session &s) {
 struct EvaluateOptions : ManifestOptions {
   std::string checkpoint;
   std::string csv = "evaluation.csv";
+  bool csv_given = false;
+  bool force = false;
 };
 
 void run_evaluate(const EvaluateOptions &o) {
+  OutputFile csv{o.csv, o.csv_given};
+  claim_output(csv, o.force, "--csv");
+  install_stop_handlers();  // before the plant is opened
   auto session = open_session(load_manifest(o), o);
   if (!o.checkpoint.empty()) load_learner_from_checkpoint(*session, o.checkpoint);
   const EvalResult r = session->evaluate();
+  // A simulator's evaluation runs to its end; a stop during it still means
+  // the caller asked for no result.
+  throw_if_stop_requested(&stop_flag(), "during the evaluation; no figures written");
   if (!o.csv.empty()) write_file_atomic(o.csv, evaluation_csv(session->eval_episodes(), r));
   if (o.json) {
     nlohmann::json j = eval_json(r);
@@ -70,7 +104,8 @@ void run_evaluate(const EvaluateOptions &o) {
     print_json(j);
   } else {
     std::printf("%s: %s\n", o.manifest.c_str(), eval_text(r).c_str());
-    if (!o.csv.empty()) std::printf("per-episode figures written to %s\n", o.csv.c_str());
+    if (!o.csv.empty())
+      std::printf("per-episode figures written to %s%s\n", o.csv.c_str(), replaced_note(csv).c_str());
   }
 }
 
@@ -82,20 +117,27 @@ struct SimulateOptions : ManifestOptions {
   std::string initial;
   std::string checkpoint;
   std::string out = "simulation.csv";
+  bool out_given = false;
+  bool force = false;
   uint64_t seed = 0;
 };
 
 void run_simulate(const SimulateOptions &o) {
+  OutputFile out{o.out, o.out_given};
+  claim_output(out, o.force, "--out");
+  install_stop_handlers();  // before the plant is opened
   auto session = open_session(load_manifest(o), o);
   if (!o.checkpoint.empty()) load_learner_from_checkpoint(*session, o.checkpoint);
   const PlantInfo &info = session->plant().info();
   const std::vector<double> setpoints = parse_list(o.setpoints, "--setpoints");
+  require_admissible_setpoints(info, setpoints, "--setpoints");  // before the plant is driven
   std::vector<double> x0(info.n_state, 0.0);
   if (!o.initial.empty()) {
     x0 = parse_list(o.initial, "--initial");
     if (x0.size() != info.n_state)
       throw ManifestError("--initial: " + std::to_string(x0.size()) + " values, the plant has " +
                           std::to_string(info.n_state) + " states (" + std::to_string(info.n_state) + " needed)");
+    require_admissible_initial_state(info, x0, "--initial");
   }
   ClosedLoop &loop = session->loop();
   std::string csv = "time_s,step,";
@@ -121,6 +163,7 @@ void run_simulate(const SimulateOptions &o) {
   };
   double total_reward = 0.0, abs_error = 0.0;
   int step = 0;
+  const int total_steps = static_cast<int>(setpoints.size()) * o.steps_each;
   for (std::size_t s = 0; s < setpoints.size(); ++s) {
     std::vector<double> r(info.n_output, setpoints[s]);
     if (s == 0) {
@@ -130,6 +173,8 @@ void run_simulate(const SimulateOptions &o) {
       loop.set_setpoint(r.data());
     }
     for (int t = 0; t < o.steps_each; ++t) {
+      throw_if_stop_requested(&stop_flag(), "during the tracking run at sample " + std::to_string(step) + " of " +
+                                                std::to_string(total_steps) + "; no trajectory written");
       const double reward = loop.step(false, false, false);
       ++step;
       total_reward += reward;
@@ -145,7 +190,7 @@ void run_simulate(const SimulateOptions &o) {
   } else {
     std::printf("%s: tracking run of %d steps over set points %s: mean |e| %.6f cm per step, IAE %.3f cm*s\n",
                 o.manifest.c_str(), step, o.setpoints.c_str(), mean_abs, abs_error * info.sample_time_s);
-    std::printf("trajectory written to %s\n", o.out.c_str());
+    std::printf("trajectory written to %s%s\n", o.out.c_str(), replaced_note(out).c_str());
   }
 }
 
@@ -156,10 +201,12 @@ struct TrainOptions : ManifestOptions {
   long long steps = -1;
   std::string out;
   bool resume = false;
+  bool force = false;  // --force: resume a checkpoint of other settings
   bool no_progress = false;
 };
 
 void run_train(TrainOptions o) {
+  install_stop_handlers();  // before the plant is opened
   Manifest manifest = load_manifest(o);
   if (o.seed >= 0) manifest.set_override("training", "seed", std::to_string(o.seed));
   if (o.steps >= 0) manifest.set_override("training", "total_steps", std::to_string(o.steps));
@@ -171,14 +218,14 @@ void run_train(TrainOptions o) {
     throw Error("run folder '" + o.out + "' already holds checkpoints (" + previous +
                 "); add --resume to continue that run, or choose another --out");
   Trainer trainer(*session, o.out);
-  if (o.resume && !previous.empty()) trainer.resume(previous);
-  install_interrupt_handler();
+  if (o.resume && !previous.empty()) trainer.resume(previous, o.force ? ResumeMode::Force : ResumeMode::Strict);
   ProgressDisplay progress(o.no_progress);
   TrainOutcome outcome = trainer.run(&progress);
   progress.finish();
 
   std::optional<EvalResult> prior_eval;
-  if (session->prior() != nullptr) prior_eval = evaluate_prior_alone(*session);
+  // Not after a stop: the user asked for the run to end, not for more runs.
+  if (session->prior() != nullptr && !outcome.stopped) prior_eval = evaluate_prior_alone(*session);
   const TrainProgress &p = outcome.progress;
   const double rate = p.train_seconds > 0 ? static_cast<double>(p.steps) / p.train_seconds : 0.0;
   if (o.json) {
@@ -214,8 +261,15 @@ void add_run_commands(CLI::App &app) {
   CLI::App *evaluate_cmd = app.add_subcommand("evaluate", "Run the fixed evaluation set with the deterministic policy");
   add_manifest_options(*evaluate_cmd, *eo);
   evaluate_cmd->add_option("--checkpoint", eo->checkpoint, "Load the learner from this checkpoint")->check(CLI::ExistingFile);
-  evaluate_cmd->add_option("--csv", eo->csv, "Per-episode CSV to write (\"\" for none)")->capture_default_str();
-  evaluate_cmd->callback([eo] { run_evaluate(*eo); });
+  CLI::Option *csv_opt = evaluate_cmd->add_option(
+      "--csv", eo->csv,
+      "Per-episode CSV to write (\"\" for none); an existing file at the default path is not replaced without "
+      "--force, a path given here is")->capture_default_str();
+  evaluate_cmd->add_flag("--force", eo->force, "Replace an existing file at the default --csv path");
+  evaluate_cmd->callback([eo, csv_opt] {
+    eo->csv_given = csv_opt->count() > 0;
+    run_evaluate(*eo);
+  });
 
   auto so = std::make_shared<SimulateOptions>();
   CLI::App *simulate_cmd = app.add_subcommand("simulate", "A tracking run over a list of set points, written as CSV");
@@ -224,9 +278,16 @@ void add_run_commands(CLI::App &app) {
   simulate_cmd->add_option("--steps-each", so->steps_each, "Samples per set point")->capture_default_str()->check(CLI::PositiveNumber);
   simulate_cmd->add_option("--initial", so->initial, "Initial state, comma-separated (default: all zero, empty tanks)");
   simulate_cmd->add_option("--checkpoint", so->checkpoint, "Load the learner from this checkpoint")->check(CLI::ExistingFile);
-  simulate_cmd->add_option("--out", so->out, "CSV file to write")->capture_default_str();
+  CLI::Option *out_opt = simulate_cmd->add_option(
+      "--out", so->out,
+      "CSV file to write; an existing file at the default path is not replaced without --force, a path given "
+      "here is")->capture_default_str();
+  simulate_cmd->add_flag("--force", so->force, "Replace an existing file at the default --out path");
   simulate_cmd->add_option("--seed", so->seed, "Seed of plant noise")->capture_default_str();
-  simulate_cmd->callback([so] { run_simulate(*so); });
+  simulate_cmd->callback([so, out_opt] {
+    so->out_given = out_opt->count() > 0;
+    run_simulate(*so);
+  });
 
   auto to = std::make_shared<TrainOptions>();
   CLI::App *train_cmd = app.add_subcommand("train", "Train the learner (Algorithm 1) and evaluate it on a schedule");
@@ -235,6 +296,8 @@ void add_run_commands(CLI::App &app) {
   train_cmd->add_option("--steps", to->steps, "Environment steps (overrides [training] total_steps)")->check(CLI::NonNegativeNumber);
   train_cmd->add_option("--out", to->out, "Run folder (default: runs/<manifest>-seed<N>)");
   train_cmd->add_flag("--resume", to->resume, "Continue the run in --out from its latest checkpoint");
+  train_cmd->add_flag("--force", to->force,
+                      "With --resume: continue even if the checkpoint was written under other settings (warns)");
   train_cmd->add_flag("--no-progress", to->no_progress, "No progress display");
   train_cmd->callback([to] { run_train(*to); });
 }

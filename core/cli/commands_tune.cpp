@@ -22,8 +22,8 @@ struct TuneOptions : ManifestOptions {
 
 void run_tune(TuneOptions o) {
   if (!o.json) default_logger().set_min_level(AIDRL_LOG_INFO);  // the tuner's progress lines
+  install_stop_handlers();  // before the plant is opened
   auto session = open_session(load_manifest(o), o);
-  install_interrupt_handler();
   const TuneReport r = tune_prior(*session);
   if (o.out.empty()) {
     const fs::path m(o.manifest);

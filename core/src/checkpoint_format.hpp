@@ -14,7 +14,10 @@
 namespace aidrl::detail {
 
 inline constexpr char kCheckpointMagic[8] = {'A', 'I', 'D', 'R', 'L', 'C', 'K', '\0'};
-inline constexpr uint32_t kCheckpointVersion = 1;
+// Version 2 appends the learner's setup record (what the state means);
+// version 1 files, which lack it, are still read.
+inline constexpr uint32_t kCheckpointVersion = 2;
+inline constexpr uint32_t kOldestCheckpointVersion = 1;
 
 class ByteWriter {
  public:
@@ -73,20 +76,21 @@ class ByteReader {
   std::size_t pos_ = 0;
 };
 
-// Checks magic, version and checksum; returns a reader positioned after
-// the version, over the payload without the checksum.
-inline std::string checked_payload(const std::string &data, const std::string &path) {
+// Checks magic, version and checksum; returns the payload after the version
+// without the checksum, and the version in *version_out.
+inline std::string checked_payload(const std::string &data, const std::string &path, uint32_t *version_out) {
   if (data.size() < sizeof kCheckpointMagic + 8 || std::memcmp(data.data(), kCheckpointMagic, sizeof kCheckpointMagic) != 0)
     throw DataError("'" + path + "' is not an aidrl checkpoint (bad magic)");
   uint32_t version = 0;
   std::memcpy(&version, data.data() + sizeof kCheckpointMagic, sizeof version);
-  if (version != kCheckpointVersion)
+  if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
     throw DataError("checkpoint '" + path + "' has format version " + std::to_string(version) + ", this aidrl reads " +
-                    std::to_string(kCheckpointVersion));
+                    std::to_string(kOldestCheckpointVersion) + " to " + std::to_string(kCheckpointVersion));
   uint32_t stored = 0;
   std::memcpy(&stored, data.data() + data.size() - 4, 4);
   if (crc32(data.data(), data.size() - 4) != stored)
     throw DataError("checkpoint '" + path + "' is corrupt (checksum mismatch); use another checkpoint or retrain");
+  *version_out = version;
   return data.substr(sizeof kCheckpointMagic + 4, data.size() - sizeof kCheckpointMagic - 8);
 }
 

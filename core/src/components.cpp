@@ -111,21 +111,61 @@ inline bool failed(aidrl_status s) { return s < 0; }
 
 constexpr uint32_t kErrCap = 1024;
 
+// A create() that fails must not hand back an instance; one that succeeds
+// must. The instance is adopted before anything else can throw.
+template <class Owner, class Instance>
+void adopt_created(Owner &owner, const PluginLibrary &lib, aidrl_status s, Instance *created, const char *err) {
+  if (!failed(s)) owner.adopt(created);
+  if (failed(s) || created == nullptr) {
+    const aidrl_status code = failed(s) ? s : AIDRL_E_INTERNAL;
+    throw PluginCallError(code, describe_failure(lib, "create", code, err));
+  }
+}
+
 }  // namespace
+
+namespace detail {
+
+void close_instance(const aidrl_plant_api &api, const HostServices &services, aidrl_plant *instance) noexcept {
+  if (api.safe_stop != nullptr) {
+    const aidrl_status s = api.safe_stop(instance);
+    if (failed(s) && services.logger() != nullptr) {
+      try {
+        const char *why = api.last_error(instance);
+        services.logger()->log(AIDRL_LOG_ERROR, services.source(),
+                               std::string("safe_stop failed while closing the plant (") + status_name(s) + ")" +
+                                   (why != nullptr && *why ? ": " + std::string(why) : std::string()));
+      } catch (...) {  // closing never throws
+      }
+    }
+  }
+  api.destroy(instance);
+}
+
+void close_instance(const aidrl_prior_api &api, const HostServices &, aidrl_prior *instance) noexcept {
+  api.destroy(instance);
+}
+
+void close_instance(const aidrl_learner_api &api, const HostServices &, aidrl_learner *instance) noexcept {
+  api.destroy(instance);
+}
+
+}  // namespace detail
 
 // ---------------------------------------------------------------- plant
 
 Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger, const StopFlag *stop)
-    : lib_(std::move(lib)), api_(static_cast<const aidrl_plant_api *>(lib_->descriptor().api)) {
-  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
+    : lib_(std::move(lib)),
+      api_(static_cast<const aidrl_plant_api *>(lib_->descriptor().api)),
+      services_(std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop)),
+      inst_(api_, services_.get()) {
   char err[kErrCap] = "";
-  const aidrl_status s = api_->create(services_->host(), &inst_, err, kErrCap);
-  if (failed(s) || inst_ == nullptr)
-    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
-                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
-  const aidrl_plant_info *raw = api_->info(inst_);
+  aidrl_plant *created = nullptr;
+  const aidrl_status s = api_->create(services_->host(), &created, err, kErrCap);
+  adopt_created(inst_, *lib_, s, created, err);
+  // From here on inst_ owns the instance: a throw below stops and destroys it.
+  const aidrl_plant_info *raw = api_->info(inst_.get());
   if (raw == nullptr || raw->struct_size < offsetof(aidrl_plant_info, input_units) + sizeof(void *)) {
-    api_->destroy(inst_);
     throw PluginError("plant '" + lib_->name() + "': info() returned NULL or a struct smaller than ABI 1.0's");
   }
   info_.raw = raw;
@@ -149,19 +189,12 @@ Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger
   info_.input_names = copy_names(raw->input_names, raw->n_input, "u");
   info_.input_units = copy_names(raw->input_units, raw->n_input, "");
   if (info_.n_state == 0 || info_.n_output == 0 || info_.n_input == 0 || !(info_.sample_time_s > 0.0)) {
-    api_->destroy(inst_);
     throw PluginError("plant '" + lib_->name() + "': info() declares an empty state, output or input, or a sample time <= 0");
   }
 }
 
-Plant::~Plant() {
-  if (inst_ == nullptr) return;
-  safe_stop();
-  api_->destroy(inst_);
-}
-
 void Plant::fail(const char *call, aidrl_status s) const {
-  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_.get())));
 }
 
 void Plant::reset(uint64_t seed, const double *x0, double *x, double *y) {
@@ -169,19 +202,19 @@ void Plant::reset(uint64_t seed, const double *x0, double *x, double *y) {
     throw PluginCallError(AIDRL_E_INVALID_ARG, "plant '" + lib_->name() +
                                                    "' is not a simulator: it cannot start from a given state; "
                                                    "it starts from whatever state the process is in");
-  const aidrl_status s = api_->reset(inst_, seed, x0, x0 ? info_.n_state : 0, x, y);
+  const aidrl_status s = api_->reset(inst_.get(), seed, x0, x0 ? info_.n_state : 0, x, y);
   if (failed(s)) fail("reset", s);
   started_ = true;
 }
 
 void Plant::step(const double *u, double *x, double *y, double *u_applied) {
   if (!started_) throw PluginCallError(AIDRL_E_BAD_STATE, "plant '" + lib_->name() + "': step before reset");
-  const aidrl_status s = api_->step(inst_, u, info_.n_input, x, y, u_applied);
+  const aidrl_status s = api_->step(inst_.get(), u, info_.n_input, x, y, u_applied);
   if (failed(s)) fail("step", s);
 }
 
 void Plant::safe_stop() noexcept {
-  if (inst_ != nullptr && api_->safe_stop != nullptr) api_->safe_stop(inst_);
+  if (inst_.get() != nullptr && api_->safe_stop != nullptr) api_->safe_stop(inst_.get());
 }
 
 bool Plant::can_vary(const std::string &name) const {
@@ -194,7 +227,7 @@ void Plant::set_param(const std::string &name, double value) {
   if (!can_vary(name))
     throw PluginCallError(AIDRL_E_UNSUPPORTED, "plant '" + lib_->name() + "' does not let parameter '" + name +
                                                    "' vary between episodes");
-  const aidrl_status s = api_->set_param(inst_, name.c_str(), value);
+  const aidrl_status s = api_->set_param(inst_.get(), name.c_str(), value);
   if (failed(s)) fail("set_param", s);
 }
 
@@ -204,39 +237,35 @@ Prior::Prior(std::shared_ptr<PluginLibrary> lib, ParamSet params, const PlantInf
              const StopFlag *stop)
     : lib_(std::move(lib)),
       api_(static_cast<const aidrl_prior_api *>(lib_->descriptor().api)),
+      services_(std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop)),
+      inst_(api_, services_.get()),
       nx_(plant.n_state),
       ny_(plant.n_output),
       nu_(plant.n_input) {
-  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
   char err[kErrCap] = "";
-  const aidrl_status s = api_->create(services_->host(), plant.raw, &inst_, err, kErrCap);
-  if (failed(s) || inst_ == nullptr)
-    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
-                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
-}
-
-Prior::~Prior() {
-  if (inst_ != nullptr) api_->destroy(inst_);
+  aidrl_prior *created = nullptr;
+  const aidrl_status s = api_->create(services_->host(), plant.raw, &created, err, kErrCap);
+  adopt_created(inst_, *lib_, s, created, err);
 }
 
 void Prior::fail(const char *call, aidrl_status s) const {
-  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_.get())));
 }
 
 void Prior::reset() {
-  const aidrl_status s = api_->reset(inst_);
+  const aidrl_status s = api_->reset(inst_.get());
   if (failed(s)) fail("reset", s);
 }
 
 void Prior::compute(const double *x, const double *y, const double *r, double *u) {
-  const aidrl_status s = api_->compute(inst_, x, nx_, y, ny_, r, ny_, u, nu_);
+  const aidrl_status s = api_->compute(inst_.get(), x, nx_, y, ny_, r, ny_, u, nu_);
   if (failed(s)) fail("compute", s);
 }
 
 void Prior::tune(const aidrl_tuning_plant &plant) {
   if (api_->tune == nullptr)
     throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() + "' cannot be tuned (it has no tune())");
-  const aidrl_status s = api_->tune(inst_, &plant);
+  const aidrl_status s = api_->tune(inst_.get(), &plant);
   if (failed(s)) fail("tune", s);
 }
 
@@ -244,7 +273,7 @@ double Prior::get_param(const std::string &name) {
   if (api_->get_param == nullptr)
     throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() + "' cannot report its parameters");
   double v = 0.0;
-  const aidrl_status s = api_->get_param(inst_, name.c_str(), &v);
+  const aidrl_status s = api_->get_param(inst_.get(), name.c_str(), &v);
   if (failed(s)) fail("get_param", s);
   return v;
 }
@@ -255,28 +284,24 @@ Learner::Learner(std::shared_ptr<PluginLibrary> lib, ParamSet params, const aidr
                  Logger *logger, const StopFlag *stop)
     : lib_(std::move(lib)),
       api_(static_cast<const aidrl_learner_api *>(lib_->descriptor().api)),
+      services_(std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop)),
+      inst_(api_, services_.get()),
       n_obs_(config.n_obs),
       n_action_(config.n_action) {
-  services_ = std::make_unique<HostServices>(lib_->name(), std::move(params), logger, stop);
   char err[kErrCap] = "";
-  const aidrl_status s = api_->create(services_->host(), &config, &inst_, err, kErrCap);
-  if (failed(s) || inst_ == nullptr)
-    throw PluginCallError(failed(s) ? s : AIDRL_E_INTERNAL,
-                          describe_failure(*lib_, "create", failed(s) ? s : AIDRL_E_INTERNAL, err));
-}
-
-Learner::~Learner() {
-  if (inst_ != nullptr) api_->destroy(inst_);
+  aidrl_learner *created = nullptr;
+  const aidrl_status s = api_->create(services_->host(), &config, &created, err, kErrCap);
+  adopt_created(inst_, *lib_, s, created, err);
 }
 
 void Learner::fail(const char *call, aidrl_status s) const {
-  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_)));
+  throw PluginCallError(s, describe_failure(*lib_, call, s, api_->last_error(inst_.get())));
 }
 
 void Learner::act(const double *obs, bool explore, double *action) {
   // An exploring act with a transition still open (an episode aborted by a
   // plant error) drops that transition, as plugin.h specifies.
-  const aidrl_status s = api_->act(inst_, obs, n_obs_, explore ? 1 : 0, action, n_action_);
+  const aidrl_status s = api_->act(inst_.get(), obs, n_obs_, explore ? 1 : 0, action, n_action_);
   if (failed(s)) fail("act", s);
   pending_ = explore;
 }
@@ -284,7 +309,7 @@ void Learner::act(const double *obs, bool explore, double *action) {
 void Learner::observe(double reward, const double *next_obs, bool terminated, bool truncated) {
   if (!pending_)
     throw PluginCallError(AIDRL_E_BAD_STATE, "learner '" + lib_->name() + "': observe without an exploring act");
-  const aidrl_status s = api_->observe(inst_, reward, next_obs, n_obs_, terminated ? 1 : 0, truncated ? 1 : 0);
+  const aidrl_status s = api_->observe(inst_.get(), reward, next_obs, n_obs_, terminated ? 1 : 0, truncated ? 1 : 0);
   if (failed(s)) fail("observe", s);
   pending_ = false;
 }
@@ -292,7 +317,7 @@ void Learner::observe(double reward, const double *next_obs, bool terminated, bo
 LearnerStats Learner::update() {
   aidrl_learner_stats raw{};
   raw.struct_size = sizeof raw;
-  const aidrl_status s = api_->update(inst_, &raw);
+  const aidrl_status s = api_->update(inst_.get(), &raw);
   if (failed(s)) fail("update", s);
   LearnerStats out;
   for (uint32_t i = 0; i < raw.count; ++i) {
@@ -304,18 +329,18 @@ LearnerStats Learner::update() {
 
 std::vector<uint8_t> Learner::save() const {
   uint64_t size = 0;
-  aidrl_status s = api_->state_size(inst_, &size);
+  aidrl_status s = api_->state_size(inst_.get(), &size);
   if (failed(s)) fail("state_size", s);
   std::vector<uint8_t> blob(size);
   uint64_t written = 0;
-  s = api_->save_state(inst_, blob.data(), size, &written);
+  s = api_->save_state(inst_.get(), blob.data(), size, &written);
   if (failed(s)) fail("save_state", s);
   blob.resize(written);
   return blob;
 }
 
 void Learner::load(const std::vector<uint8_t> &blob) {
-  const aidrl_status s = api_->load_state(inst_, blob.data(), blob.size());
+  const aidrl_status s = api_->load_state(inst_.get(), blob.data(), blob.size());
   if (failed(s)) fail("load_state", s);
   pending_ = false;
 }

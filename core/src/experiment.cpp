@@ -1,6 +1,7 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/experiment.hpp>
 #include <aidrl/core/io.hpp>
+#include <aidrl/core/run_lock.hpp>
 #include <aidrl/core/session.hpp>
 #include <aidrl/core/trainer.hpp>
 
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -282,8 +284,10 @@ void check_same_settings(const ExperimentSpec &spec, const ExperimentUnit &u) {
   }
 }
 
-void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const ExperimentOptions &o,
-              std::atomic<uint64_t> &steps) {
+// Trains one unit; the caller holds the unit's RunLock. Returns run.json's
+// status: "finished" or "interrupted".
+std::string train_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const ExperimentOptions &o,
+                       std::atomic<uint64_t> &steps, const std::string &info_path) {
   Manifest m = Manifest::load(u.method->manifest);
   for (const auto &[key, value] : u.method->overrides) {
     const auto dot = key.rfind('.');
@@ -296,8 +300,6 @@ void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const Experim
   so.logger = o.logger;
   so.stop = o.stop;
   Session session(std::move(m), so);
-  make_dirs(u.dir);
-  const std::string info_path = (fs::path(u.dir) / "run.json").string();
   write_file_atomic(info_path, run_info(spec, u, "running").dump(2) + "\n");
   const std::string previous = find_latest_checkpoint(u.dir);
   Trainer trainer(session, u.dir);
@@ -306,17 +308,41 @@ void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const Experim
   steps += trainer.progress().steps;
   UnitObserver observer(steps, trainer.progress().steps);
   const TrainOutcome outcome = trainer.run(&observer);
-  write_file_atomic(info_path, run_info(spec, u, outcome.completed ? "finished" : "interrupted").dump(2) + "\n");
+  return outcome.completed ? "finished" : "interrupted";
+}
+
+// Trains one unit and records how it ended in run.json: "finished",
+// "interrupted", or "failed" with the error, so a failed run never keeps
+// saying "running". Rethrows the error.
+void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const ExperimentOptions &o,
+              std::atomic<uint64_t> &steps) {
+  const std::string info_path = (fs::path(u.dir) / "run.json").string();
+  std::string status;
+  try {
+    status = train_unit(spec, u, o, steps, info_path);
+  } catch (const std::exception &e) {
+    nlohmann::json info = run_info(spec, u, "failed");
+    info["error"] = e.what();
+    try {
+      write_file_atomic(info_path, info.dump(2) + "\n");
+    } catch (const std::exception &also) {
+      // A full disk fails this write too; the training error stays the one reported.
+      Logger &log = o.logger != nullptr ? *o.logger : default_logger();
+      log.log(AIDRL_LOG_WARNING, "experiment", info_path + " could not record the failure: " + also.what());
+    }
+    throw;
+  }
+  write_file_atomic(info_path, run_info(spec, u, status).dump(2) + "\n");
 }
 
 void run_baseline(const ExperimentBaseline &b, const std::string &out_dir, const ExperimentOptions &o) {
   const fs::path dir = fs::path(out_dir) / "baselines" / b.id;
+  const RunLock lock(dir.string(), kRunLockFile, {});
   SessionOptions so;
   so.logger = o.logger;
   so.stop = o.stop;
   Session session(Manifest::load(b.manifest), so);
   const EvalResult r = session.evaluate();
-  make_dirs(dir.string());
   write_file_atomic((dir / "manifest.toml").string(), session.resolved_manifest());
   nlohmann::json j{{"name", b.id},
                    {"label", b.label},
@@ -330,13 +356,34 @@ void run_baseline(const ExperimentBaseline &b, const std::string &out_dir, const
   write_file_atomic((dir / "baseline.json").string(), j.dump(2) + "\n");
 }
 
+// The out folder's lock: one per shard, so the shards of a job array share
+// the folder while two processes of one shard (or two unsharded runs) do
+// not. Shards that overlap (another N) meet at the units' own locks.
+std::string out_lock_file(const ExperimentOptions &o) {
+  if (o.shard_count <= 1) return kRunLockFile;
+  return ".aidrl.shard-" + std::to_string(o.shard_index) + "-of-" + std::to_string(o.shard_count) + ".lock";
+}
+
+// Counts a unit as running for the progress display while in scope.
+class RunningUnit {
+ public:
+  explicit RunningUnit(std::atomic<std::size_t> &running) : running_(running) { ++running_; }
+  ~RunningUnit() { --running_; }
+  RunningUnit(const RunningUnit &) = delete;
+  RunningUnit &operator=(const RunningUnit &) = delete;
+
+ private:
+  std::atomic<std::size_t> &running_;
+};
+
 }  // namespace
 
 ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOptions &o) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   ExperimentOutcome outcome;
-  make_dirs(o.out_dir);
+  // Before anything is written: a second process on this folder stops here.
+  const RunLock out_lock(o.out_dir, out_lock_file(o), {});  // covers no subfolder: units and baselines lock their own
   if (o.shard_index == 0)
     for (const ExperimentBaseline &b : spec.baselines) {
       try {
@@ -356,30 +403,33 @@ ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOpt
       const std::size_t k = next++;
       if (k >= units.size() || stop_requested()) return;
       const ExperimentUnit &u = units[k];
-      std::error_code ec;
-      try {
-        check_same_settings(spec, u);
-      } catch (const std::exception &e) {
+      auto fail = [&](const std::string &message) {
         ++failed;
         std::lock_guard<std::mutex> lock(failures_mutex);
-        outcome.failures.push_back(e.what());
+        outcome.failures.push_back(message);
+      };
+      // Decided under the unit's lock: whether it is finished, and its settings.
+      std::optional<RunLock> unit_lock;
+      try {
+        unit_lock.emplace(u.dir);
+        check_same_settings(spec, u);
+      } catch (const std::exception &e) {
+        fail(e.what());  // names the folder
         continue;
       }
+      std::error_code ec;
       if (fs::is_regular_file(fs::path(u.dir) / "final.ckpt", ec)) {
         ++skipped;
         steps += spec.total_steps;
         continue;
       }
-      ++running;
+      const RunningUnit counted(running);
       try {
         run_unit(spec, u, o, steps);
         if (!stop_requested()) ++finished;
       } catch (const std::exception &e) {
-        ++failed;
-        std::lock_guard<std::mutex> lock(failures_mutex);
-        outcome.failures.push_back(u.dir + ": " + e.what());
+        fail(u.dir + ": " + e.what());
       }
-      --running;
     }
   };
   unsigned jobs = o.jobs ? o.jobs : std::max(1u, std::thread::hardware_concurrency());

@@ -1,12 +1,13 @@
 #include <aidrl/core/errors.hpp>
+#include <aidrl/core/io.hpp>
 #include <aidrl/core/manifest.hpp>
+#include <aidrl/core/quote.hpp>
 
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -15,22 +16,41 @@ namespace aidrl {
 
 const std::vector<std::string> &manifest_sections() {
   static const std::vector<std::string> names = {"plant",    "prior",      "learner", "task",
-                                                 "training", "evaluation", "safety",  "tuning"};
+                                                 "training", "evaluation", "safety",  "tuning",
+                                                 "plugins"};  // [plugins] path: read by plugin_library.cpp
   return names;
 }
 
-Manifest::Manifest() : root_(std::make_unique<toml::table>()) {}
+Manifest::Manifest() : root_(std::make_unique<toml::table>()), shadowed_(std::make_unique<toml::table>()) {}
 Manifest::Manifest(Manifest &&) noexcept = default;
 Manifest &Manifest::operator=(Manifest &&) noexcept = default;
 Manifest::Manifest(const Manifest &other)
-    : path_(other.path_), base_dir_(other.base_dir_), root_(std::make_unique<toml::table>(*other.root_)) {}
+    : path_(other.path_),
+      base_dir_(other.base_dir_),
+      root_(std::make_unique<toml::table>(*other.root_)),
+      shadowed_(std::make_unique<toml::table>(*other.shadowed_)) {}
 Manifest::~Manifest() = default;
 
 static std::string where(const std::string &path, const toml::node &node) {
   const auto line = node.source().begin.line;
   const auto &origin = node.source().path;
-  if (line == 0 || (origin && *origin == "command line")) return path + " (command-line override)";
-  return path + ":" + std::to_string(line);
+  const std::string file = printable(path, kQuotePathMaxBytes);
+  if (line == 0 || (origin && *origin == "command line")) return file + " (command-line override)";
+  return file + ":" + std::to_string(line);
+}
+
+// "file:line:column" of the byte at offset in text.
+static std::string where_in_text(const std::string &path, const std::string &text, std::size_t offset) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return printable(path, kQuotePathMaxBytes) + ":" + std::to_string(line) + ":" + std::to_string(column);
 }
 
 Manifest Manifest::parse(const std::string &text, const std::string &display_path,
@@ -38,38 +58,41 @@ Manifest Manifest::parse(const std::string &text, const std::string &display_pat
   Manifest m;
   m.path_ = display_path;
   m.base_dir_ = base_dir;
+  // TOML forbids NUL anywhere; said plainly here, as a wrong file (a binary,
+  // a checkpoint) given as the manifest is the usual cause.
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos)
+    throw ManifestError(where_in_text(display_path, text, nul) +
+                        ": NUL byte: a manifest is TOML text, and this file holds binary data");
   try {
     *m.root_ = toml::parse(text, display_path);
   } catch (const toml::parse_error &e) {
     const auto &src = e.source();
-    throw ManifestError(display_path + ":" + std::to_string(src.begin.line) + ":" +
+    throw ManifestError(printable(display_path, kQuotePathMaxBytes) + ":" + std::to_string(src.begin.line) + ":" +
                         std::to_string(src.begin.column) + ": TOML syntax error: " +
-                        std::string(e.description()));
+                        printable(e.description(), 4 * kQuoteMaxBytes));
   }
   for (auto &&[key, node] : *m.root_) {
     const std::string name(key.str());
     const auto &known = manifest_sections();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string hint = closest_match(name, known);
-      throw ManifestError(where(display_path, node) + ": unknown section [" + name + "]" +
+      throw ManifestError(where(display_path, node) + ": unknown section [" + printable(name) + "]" +
                           (hint.empty() ? "" : "; did you mean [" + hint + "]?") +
-                          " Known sections: plant, prior, learner, task, training, evaluation, safety, tuning.");
+                          " Known sections: plant, prior, learner, task, training, evaluation, safety, tuning, plugins.");
     }
     if (!node.is_table())
-      throw ManifestError(where(display_path, node) + ": '" + name + "' must be a table ([" + name + "]), not a value");
+      throw ManifestError(where(display_path, node) + ": " + quoted(name) + " must be a table ([" + printable(name) +
+                          "]), not a value");
   }
   return m;
 }
 
 Manifest Manifest::load(const std::string &path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw IoError("cannot read manifest '" + path + "': " +
-                  (fs::exists(path) ? "permission denied or not a file" : "no such file"));
-  std::ostringstream text;
-  text << in.rdbuf();
+  const FileContents file = read_regular_file(path, kMaxTextFileBytes);
+  if (!file.ok) throw IoError("cannot read manifest " + quoted(path, kQuotePathMaxBytes) + ": " + file.problem);
   std::string dir = fs::absolute(fs::path(path)).parent_path().string();
-  return parse(text.str(), path, dir);
+  return parse(file.data, path, dir);
 }
 
 // A section may be a dotted path to a subtable ("prior.tuning_plant").
@@ -81,7 +104,9 @@ bool Manifest::has_section(const std::string &name) const { return section_table
 
 std::string Manifest::plugin_of(const std::string &section) const {
   const toml::table *t = section_table(*root_, section);
-  if (t == nullptr) throw ManifestError(path_ + ": missing section [" + section + "] (it must name a plugin)");
+  if (t == nullptr)
+    throw ManifestError(printable(path_, kQuotePathMaxBytes) + ": missing section [" + section +
+                        "] (it must name a plugin)");
   const toml::node *p = t->get("plugin");
   if (p == nullptr)
     throw ManifestError(where(path_, *t) + ": section [" + section +
@@ -97,9 +122,11 @@ struct Converter {
   const std::string &path;
   const std::string &section;
   const Schema &schema;
+  /// Appended to every message (says when a value was overridden).
+  std::string note = {};
 
   [[noreturn]] void fail(const toml::node &node, const std::string &key, const std::string &what) const {
-    throw ManifestError(where(path, node) + ": [" + section + "] " + key + ": " + what);
+    throw ManifestError(where(path, node) + ": [" + section + "] " + printable(key) + ": " + what + note);
   }
 
   double number(const toml::node &node, const std::string &key, const aidrl_param_info &p, bool integral) const {
@@ -156,7 +183,7 @@ struct Converter {
           for (std::string o; std::getline(in, o, '|');) options.push_back(o);
           if (std::find(options.begin(), options.end(), v.text) == options.end()) {
             std::string hint = closest_match(v.text, options);
-            fail(node, key, "'" + v.text + "' is not one of " + p.choices +
+            fail(node, key, quoted(v.text) + " is not one of " + p.choices +
                                 (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
           }
         }
@@ -178,27 +205,48 @@ struct Converter {
 
 }  // namespace
 
+// The schema entry of section.key; an unknown key is a ManifestError with
+// the closest known one.
+static const aidrl_param_info &schema_entry(const Schema &schema, const std::string &location,
+                                            const std::string &section, const std::string &key,
+                                            const std::string &note) {
+  const aidrl_param_info *p = schema.find(key);
+  if (p != nullptr) return *p;
+  std::vector<std::string> names;
+  for (const aidrl_param_info *q : schema.params) names.push_back(q->name);
+  std::string hint = closest_match(key, names);
+  std::string known;
+  for (const std::string &n : names) known += (known.empty() ? "" : ", ") + n;
+  throw ManifestError(location + ": [" + section + "] unknown key " + quoted(key) + " for " + schema.owner +
+                      (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
+                      (known.empty() ? " (it takes no parameters)" : " Known keys: " + known + ".") + note);
+}
+
 ParamSet Manifest::resolve(const std::string &section, const Schema &schema,
                            const std::vector<std::string> &reserved) const {
   ParamSet set = ParamSet::defaults(schema);
   const toml::table *t = section_table(*root_, section);
   if (t == nullptr) return set;
+  auto is_reserved = [&](const std::string &key) {
+    return std::find(reserved.begin(), reserved.end(), key) != reserved.end();
+  };
+  // The file's own values that an override replaced are checked first, just
+  // as strictly: `--steps 10` must not make total_steps = "abc" valid.
+  if (const toml::table *replaced = section_table(*shadowed_, section)) {
+    Converter conv{path_, section, schema,
+                   " (an override such as --steps or --set replaces this value, but the manifest's own value "
+                   "must be valid too)"};
+    for (auto &&[k, node] : *replaced) {
+      const std::string key(k.str());
+      if (is_reserved(key)) continue;
+      conv.convert(node, key, schema_entry(schema, where(path_, node), section, key, conv.note));
+    }
+  }
   Converter conv{path_, section, schema};
   for (auto &&[k, node] : *t) {
     const std::string key(k.str());
-    if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
-    const aidrl_param_info *p = schema.find(key);
-    if (p == nullptr) {
-      std::vector<std::string> names;
-      for (const aidrl_param_info *q : schema.params) names.push_back(q->name);
-      std::string hint = closest_match(key, names);
-      std::string known;
-      for (const std::string &n : names) known += (known.empty() ? "" : ", ") + n;
-      throw ManifestError(where(path_, node) + ": [" + section + "] unknown key '" + key + "' for " + schema.owner +
-                          (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
-                          (known.empty() ? " (it takes no parameters)" : " Known keys: " + known + "."));
-    }
-    set.set(key, conv.convert(node, key, *p));
+    if (is_reserved(key)) continue;
+    set.set(key, conv.convert(node, key, schema_entry(schema, where(path_, node), section, key, conv.note)));
   }
   return set;
 }
@@ -208,16 +256,29 @@ void Manifest::set_override(const std::string &section, const std::string &key, 
   try {
     parsed = toml::parse(std::string_view("v = " + value_text), std::string_view("command line"));
   } catch (const toml::parse_error &e) {
-    throw ManifestError("override " + section + "." + key + " = " + value_text +
-                        ": not a TOML value (strings need quotes): " + std::string(e.description()));
+    throw ManifestError("override " + printable(section + "." + key) + " = " + printable(value_text) +
+                        ": not a TOML value (strings need quotes): " + printable(e.description(), 4 * kQuoteMaxBytes));
   }
   const auto &known = manifest_sections();
   if (std::find(known.begin(), known.end(), section) == known.end())
-    throw ManifestError("override " + section + "." + key + ": unknown section [" + section + "]");
+    throw ManifestError("override " + printable(section + "." + key) + ": unknown section [" + printable(section) +
+                        "]");
   toml::table *t = (*root_)[section].as_table();
   if (t == nullptr) {
     root_->insert_or_assign(section, toml::table{});
     t = (*root_)[section].as_table();
+  }
+  // Keep the file's value aside, moved so that it keeps its line: resolve()
+  // still validates it. A value an earlier override set has no line and is
+  // simply replaced.
+  toml::node *from_file = t->get(key);
+  if (from_file != nullptr && from_file->source().begin.line != 0) {
+    toml::table *kept = (*shadowed_)[section].as_table();
+    if (kept == nullptr) {
+      shadowed_->insert_or_assign(section, toml::table{});
+      kept = (*shadowed_)[section].as_table();
+    }
+    from_file->visit([&](auto &&n) { kept->insert_or_assign(key, std::move(n)); });
   }
   // Copy the node: it then carries no source line, and messages say "command line".
   toml::node *v = parsed.get("v");
@@ -236,9 +297,10 @@ std::vector<ManifestRange> Manifest::ranges(const std::string &section, const st
   for (auto &&[k, v] : *sub) {
     const std::string name(k.str());
     const toml::array *arr = v.as_array();
+    const toml::node &entry = v;  // C++17 lambdas cannot capture a structured binding (clang rejects it)
     auto bad = [&](const std::string &why) {
-      throw ManifestError(where(path_, v) + ": [" + section + "] " + key + "." + name + ": " + why +
-                          "; give [low, high], e.g. " + name + " = [0.0015, 0.0024]");
+      throw ManifestError(where(path_, entry) + ": [" + section + "] " + key + "." + printable(name) + ": " + why +
+                          "; give [low, high], e.g. " + printable(name) + " = [0.0015, 0.0024]");
     };
     if (arr == nullptr || arr->size() != 2) bad("expected a list of two numbers");
     double lim[2];
@@ -254,6 +316,30 @@ std::vector<ManifestRange> Manifest::ranges(const std::string &section, const st
     }
     if (lim[0] > lim[1]) bad("low must not exceed high");
     out.push_back({name, lim[0], lim[1], static_cast<int>(v.source().begin.line)});
+  }
+  return out;
+}
+
+std::vector<std::string> Manifest::keys(const std::string &section) const {
+  std::vector<std::string> out;
+  if (const toml::table *t = section_table(*root_, section))
+    for (auto &&[k, node] : *t) out.emplace_back(k.str());
+  return out;
+}
+
+std::vector<std::string> Manifest::strings(const std::string &section, const std::string &key) const {
+  std::vector<std::string> out;
+  const toml::table *t = section_table(*root_, section);
+  const toml::node *node = t ? t->get(key) : nullptr;
+  if (node == nullptr) return out;
+  const toml::array *arr = node->as_array();
+  if (arr == nullptr)
+    throw ManifestError(where(path_, *node) + ": [" + section + "] " + key + " must be a list of strings, e.g. " + key +
+                        " = [\"plugins\"]");
+  for (const toml::node &item : *arr) {
+    if (!item.is_string())
+      throw ManifestError(where(path_, item) + ": [" + section + "] " + key + ": every entry must be a string");
+    out.push_back(item.as_string()->get());
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/params.hpp>
+#include <aidrl/core/quote.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -62,7 +63,7 @@ ParamSet ParamSet::defaults(const Schema &schema) {
 
 const ParamValue &ParamSet::at(const std::string &name) const {
   auto it = values_.find(name);
-  if (it == values_.end()) throw std::out_of_range("parameter '" + name + "' has no value");
+  if (it == values_.end()) throw std::out_of_range("parameter " + quoted(name) + " has no value");
   return it->second;
 }
 

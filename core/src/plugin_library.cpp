@@ -1,12 +1,23 @@
 #include <aidrl/core/errors.hpp>
+#include <aidrl/core/manifest.hpp>
 #include <aidrl/core/plugin_library.hpp>
+#include <aidrl/core/quote.hpp>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <grp.h>
+#include <pwd.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <set>
 
@@ -34,6 +45,41 @@ const char *kind_name(int32_t kind) {
 }
 
 std::string plugin_file_name(const std::string &name) { return "aidrl_" + name + ".so"; }
+
+const char *origin_name(PluginOrigin origin) {
+  switch (origin) {
+    case PluginOrigin::command_line: return "--plugin-path";
+    case PluginOrigin::manifest: return "manifest [plugins] path";
+    case PluginOrigin::environment: return "AIDRL_PLUGIN_PATH";
+    case PluginOrigin::build_tree: return "build tree";
+    default: return "install prefix";
+  }
+}
+
+const char *origin_key(PluginOrigin origin) {
+  switch (origin) {
+    case PluginOrigin::command_line: return "command_line";
+    case PluginOrigin::manifest: return "manifest";
+    case PluginOrigin::environment: return "environment";
+    case PluginOrigin::build_tree: return "build_tree";
+    default: return "install_prefix";
+  }
+}
+
+bool is_plugin_name(const std::string &name) {
+  if (name.empty() || name.size() > kMaxPluginName) return false;
+  if (!((name[0] >= 'a' && name[0] <= 'z') || name[0] == '_')) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+}
+
+void check_plugin_name(const std::string &name, const std::string &context) {
+  if (is_plugin_name(name)) return;
+  throw PluginError((context.empty() ? "" : context + ": ") + "plugin name " + aidrl::quoted(name) +
+                    " is not an identifier: a plugin name is lower case letters, digits and '_', not starting "
+                    "with a digit, at most " + std::to_string(kMaxPluginName) +
+                    " characters (its file is aidrl_<name>.so in a folder of the plugin search path)");
+}
 
 namespace {
 
@@ -68,15 +114,197 @@ void check_param(const std::string &where, const aidrl_param_info *p, uint32_t i
     throw PluginError(at + " (" + p->name + "): doc and unit must not be NULL (use \"\" for no unit)");
 }
 
+// ------------------------------------------------------------ trust
+//
+// dlopen() runs a library's constructors before aidrl can look at its
+// descriptor, so loading a file is running it. A plugin is therefore loaded
+// only when nobody but this process's user and root could have put it there
+// or changed it: the file, its folder and every folder above it must be
+// owned by the effective user or root and not writable by others (or by a
+// group other than the owner's private group). A folder above may be
+// writable when it has the sticky bit (/tmp): then only an entry's owner can
+// rename or remove it.
+//
+// Time of check and time of use: the walk opens each folder with
+// openat(parent, name, O_NOFOLLOW | O_DIRECTORY) from '/' down the canonical
+// path and checks it with fstat(), so every check is of the folder actually
+// walked into; the file is opened the same way (O_NOFOLLOW: a symbolic link
+// is refused) and fstat()ed. dlopen() then opens the same canonical path
+// again. Between the two, only someone who can write one of the folders just
+// checked could swap the file or a folder for another, and the check has
+// established that nobody but this user and root can. Loading through
+// /proc/self/fd/N instead would need /proc and has a worse flaw: glibc
+// matches an already loaded library by the path string first, so a reused
+// descriptor number would hand back a different, earlier plugin.
+
+struct Fd {
+  int fd = -1;
+  explicit Fd(int f) : fd(f) {}
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+  Fd(const Fd &) = delete;
+  Fd &operator=(const Fd &) = delete;
+  Fd(Fd &&o) noexcept : fd(o.fd) { o.fd = -1; }
+  Fd &operator=(Fd &&o) noexcept {
+    std::swap(fd, o.fd);
+    return *this;
+  }
+};
+
+// A path as messages show it: control bytes escaped, long paths kept whole.
+std::string shown(const std::string &path) { return printable(path, PATH_MAX); }
+
+std::string user_name(uid_t uid) {
+  std::vector<char> buf(16384);
+  passwd pw{};
+  passwd *found = nullptr;
+  if (getpwuid_r(uid, &pw, buf.data(), buf.size(), &found) == 0 && found != nullptr) return pw.pw_name;
+  return "uid " + std::to_string(uid);
+}
+
+std::string group_name(gid_t gid) {
+  std::vector<char> buf(65536);
+  group gr{};
+  group *found = nullptr;
+  if (getgrgid_r(gid, &gr, buf.data(), buf.size(), &found) == 0 && found != nullptr) return gr.gr_name;
+  return "gid " + std::to_string(gid);
+}
+
+// A user private group (the usual Linux scheme: umask 002, each user's own
+// group) lets nobody else write: it is the owner's primary group, has the
+// owner's name and no member but the owner.
+bool is_private_group(uid_t owner, gid_t gid) {
+  std::vector<char> pbuf(16384), gbuf(65536);
+  passwd pw{};
+  passwd *user = nullptr;
+  group gr{};
+  group *grp = nullptr;
+  if (getpwuid_r(owner, &pw, pbuf.data(), pbuf.size(), &user) != 0 || user == nullptr) return false;
+  if (getgrgid_r(gid, &gr, gbuf.data(), gbuf.size(), &grp) != 0 || grp == nullptr) return false;
+  if (user->pw_gid != gid || std::strcmp(grp->gr_name, user->pw_name) != 0) return false;
+  for (char **m = grp->gr_mem; m != nullptr && *m != nullptr; ++m)
+    if (std::strcmp(*m, user->pw_name) != 0) return false;
+  return true;
+}
+
+std::string mode_text(mode_t mode) {
+  char text[8];
+  std::snprintf(text, sizeof text, "%04o", static_cast<unsigned>(mode & 07777));
+  return text;
+}
+
+// What a checked object is, for the message: "the file", "the folder /x",
+// "the folder /x above it".
+enum class Level { file, folder, above };
+
+std::string subject(Level level, const std::string &path) {
+  switch (level) {
+    case Level::file: return "the file";
+    case Level::folder: return "the folder " + shown(path);
+    default: return "the folder " + shown(path) + " above it";
+  }
+}
+
+// Throws unless st (of path, at level) is owned by the effective user or
+// root and writable by nobody else. plugin is the file being loaded.
+void check_owner_and_mode(const struct stat &st, Level level, const std::string &path, const std::string &plugin) {
+  const std::string refuse = "refusing to load " + shown(plugin) + ": " + subject(level, path);
+  const uid_t me = geteuid();
+  if (st.st_uid != me && st.st_uid != 0)
+    throw PluginError(refuse + " is owned by " + user_name(st.st_uid) + ", not by you (" + user_name(me) +
+                      ") or root, so its owner can change what aidrl runs; move the plugin to a folder you own, "
+                      "or have it owned by you or root (chown " + user_name(me) + " " + shown(path) + ")");
+  // Above the plugin's folder, a sticky folder (/tmp) is safe to write to:
+  // others cannot rename or remove the entries they do not own.
+  const bool sticky_above = level == Level::above && (st.st_mode & S_ISVTX) != 0;
+  if ((st.st_mode & S_IWOTH) != 0 && !sticky_above)
+    throw PluginError(refuse + " is writable by others (mode " + mode_text(st.st_mode) + "); chmod o-w " +
+                      shown(path));
+  if ((st.st_mode & S_IWGRP) != 0 && !sticky_above && !is_private_group(st.st_uid, st.st_gid))
+    throw PluginError(refuse + " is writable by its group " + group_name(st.st_gid) + " (mode " +
+                      mode_text(st.st_mode) + "); chmod g-w " + shown(path));
+}
+
+[[noreturn]] void fail_open(const std::string &plugin, const std::string &what, int err) {
+  std::string why;
+  if (err == ENOENT)
+    why = "does not exist";
+  else if (err == ELOOP)
+    why = "is a symbolic link (or was replaced by one while it was checked); aidrl loads a plugin only from "
+          "where it really is: copy the file there, or name the folder the link points to";
+  else if (err == ENOTDIR)
+    why = "is not a folder";
+  else
+    why = std::string("cannot be opened (") + std::strerror(err) + ")";
+  throw PluginError("cannot load plugin '" + shown(plugin) + "': " + what + " " + why);
+}
+
+// O_PATH: a folder is walked through and fstat()ed, never read, so one that
+// lets us search but not list (mode 0711) is walked as well.
+#ifdef O_PATH
+constexpr int kWalkFlags = O_PATH | O_DIRECTORY | O_CLOEXEC;
+#else
+constexpr int kWalkFlags = O_RDONLY | O_DIRECTORY | O_CLOEXEC;
+#endif
+
+// Opens the canonical folder dir from '/' down, checking each folder on the
+// way (see above); returns a descriptor of dir.
+Fd open_trusted_folder(const fs::path &dir, const std::string &plugin) {
+  Fd current(::open("/", kWalkFlags));
+  if (current.fd < 0) fail_open(plugin, "the root folder", errno);
+  fs::path walked = "/";
+  std::vector<fs::path> parts(std::next(dir.begin()), dir.end());  // dir is absolute: skip the root
+  auto check = [&](const Fd &fd, Level level) {
+    struct stat st {};
+    if (::fstat(fd.fd, &st) != 0) fail_open(plugin, "the folder " + shown(walked.string()), errno);
+    check_owner_and_mode(st, level, walked.string(), plugin);
+  };
+  check(current, parts.empty() ? Level::folder : Level::above);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    walked /= parts[i];
+    Fd next(::openat(current.fd, parts[i].c_str(), kWalkFlags | O_NOFOLLOW));
+    if (next.fd < 0) fail_open(plugin, "the folder " + shown(walked.string()), errno);
+    check(next, i + 1 == parts.size() ? Level::folder : Level::above);
+    current = std::move(next);
+  }
+  return current;
+}
+
+// The checked path dlopen() is to load (canonical folder + file name).
+std::string trusted_plugin_file(const std::string &path) {
+  const fs::path given(path);
+  const std::string file = given.filename().string();
+  if (file.empty() || file == "." || file == "..")
+    throw PluginError("cannot load plugin '" + shown(path) + "': it names a folder, not a file");
+  const fs::path parent = given.has_parent_path() ? given.parent_path() : fs::path(".");
+  std::error_code ec;
+  const fs::path dir = fs::canonical(parent, ec);
+  if (ec) fail_open(path, "its folder " + shown(parent.string()), ec.value());
+  const Fd folder = open_trusted_folder(dir, path);
+  // O_NONBLOCK: a FIFO planted under the plugin's name must not hang the open.
+  const Fd fd(::openat(folder.fd, file.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC));
+  if (fd.fd < 0) fail_open(path, "the file", errno);
+  struct stat st {};
+  if (::fstat(fd.fd, &st) != 0) fail_open(path, "the file", errno);
+  if (!S_ISREG(st.st_mode))
+    throw PluginError("cannot load plugin '" + shown(path) + "': it is not a regular file");
+  const std::string checked = (dir / file).string();
+  check_owner_and_mode(st, Level::file, checked, path);
+  return checked;
+}
+
 }  // namespace
 
+void check_trusted_plugin(const std::string &path) { trusted_plugin_file(path); }
+
 std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string &path) {
+  const std::string checked = trusted_plugin_file(path);
   dlerror();
-  void *handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void *handle = dlopen(checked.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char *why = dlerror();
-    throw PluginError("cannot load plugin '" + path + "': " + (why ? why : "dlopen failed") +
-                      (fs::exists(path) ? "" : " (the file does not exist)"));
+    throw PluginError("cannot load plugin '" + path + "': " + (why ? why : "dlopen failed"));
   }
   std::shared_ptr<PluginLibrary> lib(new PluginLibrary());
   lib->path_ = path;
@@ -158,19 +386,18 @@ static std::string core_library_dir() {
   return ec ? std::string() : lib.parent_path().string();
 }
 
-PluginSearchPath PluginSearchPath::standard(const std::string &manifest_dir) {
+PluginSearchPath PluginSearchPath::standard(const std::vector<std::string> &command_line,
+                                            const std::vector<std::string> &manifest) {
   PluginSearchPath p;
-  if (!manifest_dir.empty()) {
-    p.append(manifest_dir);
-    p.append((fs::path(manifest_dir) / "plugins").string());
-  }
+  for (const std::string &d : command_line) p.append(d, PluginOrigin::command_line);
+  for (const std::string &d : manifest) p.append(d, PluginOrigin::manifest);
   if (const char *env = std::getenv("AIDRL_PLUGIN_PATH")) {
-    std::string s(env), item;
+    const std::string s(env);
     for (std::size_t start = 0; start <= s.size();) {
       std::size_t end = s.find(':', start);
       if (end == std::string::npos) end = s.size();
-      item = s.substr(start, end - start);
-      if (!item.empty()) p.append(item);
+      const std::string item = s.substr(start, end - start);
+      if (!item.empty()) p.append(item, PluginOrigin::environment);
       start = end + 1;
     }
   }
@@ -178,58 +405,87 @@ PluginSearchPath PluginSearchPath::standard(const std::string &manifest_dir) {
   std::error_code ec;
   const bool in_build_tree = !lib_dir.empty() && *AIDRL_BUILD_CORE_DIR &&
                              fs::equivalent(lib_dir, AIDRL_BUILD_CORE_DIR, ec);
-  if (in_build_tree && *AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR);
-  if (!in_build_tree && !lib_dir.empty()) p.append((fs::path(lib_dir) / "aidrl" / "plugins").string());
-  if (*AIDRL_INSTALL_PLUGIN_DIR) p.append(AIDRL_INSTALL_PLUGIN_DIR);
+  if (in_build_tree && *AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR, PluginOrigin::build_tree);
+  if (!in_build_tree && !lib_dir.empty())
+    p.append((fs::path(lib_dir) / "aidrl" / "plugins").string(), PluginOrigin::install_prefix);
+  if (*AIDRL_INSTALL_PLUGIN_DIR) p.append(AIDRL_INSTALL_PLUGIN_DIR, PluginOrigin::install_prefix);
   return p;
 }
 
-void PluginSearchPath::append(const std::string &dir) {
-  if (std::find(dirs_.begin(), dirs_.end(), dir) == dirs_.end()) dirs_.push_back(dir);
+std::vector<std::string> PluginSearchPath::dirs() const {
+  std::vector<std::string> out;
+  for (const PluginFolder &f : folders_) out.push_back(f.dir);
+  return out;
 }
 
-std::string PluginSearchPath::find(const std::string &name) const {
+void PluginSearchPath::append(const std::string &dir, PluginOrigin origin) {
+  const bool known = std::any_of(folders_.begin(), folders_.end(), [&](const PluginFolder &f) { return f.dir == dir; });
+  if (!known) folders_.push_back({dir, origin});
+}
+
+FoundPlugin PluginSearchPath::find(const std::string &name) const {
+  check_plugin_name(name, "");
   const std::string file = plugin_file_name(name);
-  for (const std::string &dir : dirs_) {
-    fs::path candidate = fs::path(dir) / file;
+  for (const PluginFolder &folder : folders_) {
+    const fs::path candidate = fs::path(folder.dir) / file;
+    // symlink_status: a link or a non-file under the name is found here and
+    // refused with its reason by PluginLibrary::open, not skipped silently.
     std::error_code ec;
-    if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    if (fs::exists(fs::symlink_status(candidate, ec))) return {candidate.string(), folder};
   }
-  std::string msg = "plugin '" + name + "' not found: no " + file + " in the search path:";
-  for (const std::string &dir : dirs_) msg += "\n  " + dir;
+  std::string msg = "plugin " + aidrl::quoted(name) + " not found: no " + printable(file) + " in the search path:";
+  for (const PluginFolder &folder : folders_) msg += "\n  " + shown(folder.dir) + "  (" + origin_name(folder.origin) + ")";
   std::vector<std::string> known;
-  for (const std::string &f : list()) {
-    std::string stem = fs::path(f).stem().string();
-    known.push_back(stem.substr(6));
-  }
-  std::string hint = closest_match(name, known);
+  for (const FoundPlugin &f : list()) known.push_back(fs::path(f.path).stem().string().substr(6));
+  const std::string hint = closest_match(name, known);
   if (!hint.empty()) msg += "\nDid you mean '" + hint + "'?";
-  msg += "\nRun 'aidrl plugins' to list the plugins found, or add a folder with AIDRL_PLUGIN_PATH.";
+  msg += "\nRun 'aidrl plugins' to list the plugins found. The manifest's folder is not searched: add a folder "
+         "with --plugin-path, AIDRL_PLUGIN_PATH or the manifest's [plugins] path = [\"folder\"].";
   throw PluginError(msg);
 }
 
-std::vector<std::string> PluginSearchPath::list() const {
-  std::vector<std::string> out;
+std::vector<FoundPlugin> PluginSearchPath::list() const {
+  std::vector<FoundPlugin> out;
   std::set<std::string> seen;
-  for (const std::string &dir : dirs_) {
+  for (const PluginFolder &folder : folders_) {
     std::error_code ec;
     std::vector<fs::path> files;
-    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    for (fs::directory_iterator it(folder.dir, ec), end; !ec && it != end; it.increment(ec)) {
       const std::string f = it->path().filename().string();
-      if (f.rfind("aidrl_", 0) == 0 && it->path().extension() == ".so") files.push_back(it->path());
+      const bool plugin_file = f.size() > 9 && f.rfind("aidrl_", 0) == 0 && it->path().extension() == ".so" &&
+                               is_plugin_name(f.substr(6, f.size() - 9));
+      if (plugin_file) files.push_back(it->path());
     }
     std::sort(files.begin(), files.end());
     for (const fs::path &f : files)
-      if (seen.insert(f.filename().string()).second) out.push_back(f.string());
+      if (seen.insert(f.filename().string()).second) out.push_back({f.string(), folder});
   }
   return out;
 }
 
+std::vector<std::string> manifest_plugin_dirs(const Manifest &manifest) {
+  std::vector<std::string> dirs;
+  if (!manifest.has_section("plugins")) return dirs;
+  for (const std::string &key : manifest.keys("plugins"))
+    if (key != "path")
+      throw ManifestError(manifest.location("plugins", key) + ": [plugins] unknown key " + aidrl::quoted(key) +
+                          (closest_match(key, {"path"}).empty() ? "" : "; did you mean 'path'?") +
+                          " [plugins] takes one key: path = [\"folder\", ...], folders relative to the manifest");
+  for (const std::string &dir : manifest.strings("plugins", "path")) {
+    if (dir.empty())
+      throw ManifestError(manifest.location("plugins", "path") +
+                          ": [plugins] path: an entry is empty; name a folder (\".\" for the manifest's own)");
+    dirs.push_back(manifest.resolve_path(dir));
+  }
+  return dirs;
+}
+
 std::shared_ptr<PluginLibrary> load_plugin(const PluginSearchPath &path, const std::string &name,
                                            int32_t expected_kind, const std::string &context) {
+  check_plugin_name(name, context);
   std::shared_ptr<PluginLibrary> lib;
   try {
-    lib = PluginLibrary::open(path.find(name));
+    lib = PluginLibrary::open(path.find(name).path);
   } catch (const PluginError &e) {
     throw PluginError(context + ": " + e.what());
   }

@@ -4,6 +4,8 @@
 
 #include "schema_builder.hpp"
 
+#include <cstdio>
+
 namespace aidrl {
 
 const Schema &training_schema() {
@@ -32,19 +34,45 @@ const Schema &tuning_schema() {
   return schema;
 }
 
+// `path = [...]` of the resolved [plugins] section: the folders, absolute,
+// as TOML basic strings.
+static std::string plugin_path_toml(const std::vector<std::string> &dirs) {
+  std::string out = "path = [";
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    out += i == 0 ? "\"" : ", \"";
+    for (const unsigned char c : dirs[i]) {
+      if (c == '"' || c == '\\') {
+        out += '\\';
+        out += static_cast<char>(c);
+      } else if (c < 0x20 || c == 0x7f) {
+        char esc[8];
+        std::snprintf(esc, sizeof esc, "\\u%04x", c);
+        out += esc;
+      } else {
+        out += static_cast<char>(c);
+      }
+    }
+    out += '"';
+  }
+  return out + "]\n";
+}
+
 uint64_t learner_seed(uint64_t training_seed) { return splitmix64(training_seed ^ 0x6C6561726E6572ull); }
 
 Session::Session(Manifest manifest, SessionOptions options)
     : manifest_(std::move(manifest)),
       logger_(options.logger ? options.logger : &default_logger()),
       stop_(options.stop) {
-  PluginSearchPath search;
-  for (const std::string &d : options.plugin_dirs) search.append(d);
-  const PluginSearchPath standard = PluginSearchPath::standard(manifest_.base_dir());
-  for (const std::string &d : standard.dirs()) search.append(d);
+  // The manifest's folder is searched only when its [plugins] path names it:
+  // a manifest in a folder others can write must not run their code.
+  const std::vector<std::string> manifest_dirs =
+      options.use_manifest_plugin_path ? manifest_plugin_dirs(manifest_) : std::vector<std::string>{};
+  const PluginSearchPath search = PluginSearchPath::standard(options.plugin_dirs, manifest_dirs);
+  if (!manifest_dirs.empty()) resolved_.push_back({"plugins", "", nullptr, ParamSet{}, plugin_path_toml(manifest_dirs)});
 
   auto load_section = [&](const std::string &section, int32_t kind) {
     const std::string name = manifest_.plugin_of(section);
+    check_plugin_name(name, manifest_.location(section, "plugin") + ": [" + section + "] plugin");
     auto lib = load_plugin(search, name, kind, manifest_.path() + ": [" + section + "]");
     // [prior] may hold a [prior.tuning_plant] subtable, [task] an ensemble;
     // the core reads those itself.
@@ -91,7 +119,7 @@ Session::Session(Manifest manifest, SessionOptions options)
   resolved_.push_back({"tuning", "", &tuning_schema(), tuning_, {}});
 
   plant_ = std::make_unique<Plant>(plant_part.first, plant_part.second, logger_, stop_);
-  task_ = Task::from_params(task_values, plant_->info());
+  task_ = Task::from_params(task_values, plant_->info(), manifest_.path());
   for (const ManifestRange &range : ensemble) {
     if (!plant_->can_vary(range.name)) {
       std::string varying;
@@ -135,6 +163,12 @@ const ParamSet *Session::prior_params() const {
   return nullptr;
 }
 
+const ParamSet *Session::learner_params() const {
+  for (const ResolvedSection &s : resolved_)
+    if (s.name == "learner") return &s.values;
+  return nullptr;
+}
+
 std::string Session::resolved_manifest_with_prior(const std::map<std::string, double> &values) const {
   std::vector<ResolvedSection> sections = resolved_;
   for (ResolvedSection &s : sections) {
@@ -162,7 +196,7 @@ Session::~Session() {
 const std::vector<EvalEpisode> &Session::eval_episodes() {
   if (!eval_episodes_) {
     const std::string path = manifest_.resolve_path(evaluation_.text("episodes"));
-    eval_episodes_ = load_eval_episodes(path, plant_->info().n_output, plant_->info().n_state);
+    eval_episodes_ = load_eval_episodes(path, plant_->info());
   }
   return *eval_episodes_;
 }
@@ -170,7 +204,12 @@ const std::vector<EvalEpisode> &Session::eval_episodes() {
 EvalResult Session::evaluate() {
   const auto &episodes = eval_episodes();
   restore_nominal_plant();
-  return aidrl::evaluate(*loop_, episodes, task_.episode_steps, static_cast<uint64_t>(evaluation_.integer("seed")));
+  // A real-time plant's evaluation ends within a sample of a stop request (an
+  // evaluation on a rig lasts hours); a simulator's runs to its end, which
+  // is quick, so a trainer stopped during one still logs a whole figure.
+  const StopFlag *stop = plant_->info().realtime ? stop_ : nullptr;
+  return aidrl::evaluate(*loop_, episodes, task_.episode_steps, static_cast<uint64_t>(evaluation_.integer("seed")),
+                         stop);
 }
 
 std::string Session::resolved_manifest() const {

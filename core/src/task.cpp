@@ -1,4 +1,6 @@
 #include <aidrl/core/errors.hpp>
+#include <aidrl/core/io.hpp>
+#include <aidrl/core/quote.hpp>
 #include <aidrl/core/task.hpp>
 
 #include "schema_builder.hpp"
@@ -43,7 +45,94 @@ const Schema &task_schema() {
   return schema;
 }
 
-Task Task::from_params(const ParamSet &p, const PlantInfo &plant) {
+ValueLimits admissible_limits(double nominal_min, double nominal_max) {
+  const double width = nominal_max - nominal_min;
+  if (!(width > 0.0) || !std::isfinite(width)) return {nominal_min, nominal_max};
+  return {nominal_min - width, nominal_max + width};
+}
+
+namespace {
+
+/// " cm", or "" for a quantity without a unit.
+std::string unit_suffix(const std::string &unit) { return unit.empty() ? std::string() : " " + printable(unit); }
+
+/// Why value is not admissible for a quantity with this nominal range (what:
+/// "set point", "initial value"; of: "output x2", "state x1"), or "".
+std::string range_problem(const std::string &what, const std::string &of, const std::string &unit,
+                          double nominal_min, double nominal_max, double value) {
+  const std::string u = unit_suffix(unit);
+  if (!std::isfinite(value)) return what + " " + csv_number(value) + " of " + of + " is not a finite number";
+  const ValueLimits limits = admissible_limits(nominal_min, nominal_max);
+  if (value >= limits.lo && value <= limits.hi) return {};
+  return what + " " + csv_number(value) + u + " of " + of + " is outside [" + csv_number(limits.lo) + ", " +
+         csv_number(limits.hi) + "]" + u + ", the plant's nominal range [" + csv_number(nominal_min) + ", " +
+         csv_number(nominal_max) + "]" + u + " widened by its width on each side";
+}
+
+/// names[i], or "" for a PlantInfo built without names (as in tests).
+std::string entry(const std::vector<std::string> &names, uint32_t i) { return i < names.size() ? names[i] : ""; }
+
+/// "output x2", or "output 1" when the plant gave no name.
+std::string quantity(const char *kind, const std::vector<std::string> &names, uint32_t i) {
+  const std::string name = entry(names, i);
+  return std::string(kind) + " " + (name.empty() ? std::to_string(i + 1) : printable(name));
+}
+
+/// "file:line" of a [task] value, as the manifest's own messages say it.
+std::string where_given(const std::string &manifest_path, const ParamValue &value) {
+  const std::string file =
+      manifest_path.empty() ? std::string("manifest") : printable(manifest_path, kQuotePathMaxBytes);
+  return value.line > 0 ? file + ":" + std::to_string(value.line) : file + " (command-line override)";
+}
+
+}  // namespace
+
+std::string setpoint_problem(const PlantInfo &plant, uint32_t output, double value) {
+  return range_problem("set point", quantity("output", plant.output_names, output), entry(plant.output_units, output),
+                       plant.output_min.at(output), plant.output_max.at(output), value);
+}
+
+std::string initial_state_problem(const PlantInfo &plant, uint32_t state, double value) {
+  return range_problem("initial value", quantity("state", plant.state_names, state), entry(plant.state_units, state),
+                       plant.state_min.at(state), plant.state_max.at(state), value);
+}
+
+void require_admissible_setpoints(const PlantInfo &plant, const std::vector<double> &values,
+                                  const std::string &source) {
+  for (double v : values)
+    for (uint32_t j = 0; j < plant.n_output; ++j)
+      if (std::string problem = setpoint_problem(plant, j, v); !problem.empty())
+        throw ManifestError(source + ": " + problem);
+}
+
+void require_admissible_initial_state(const PlantInfo &plant, const std::vector<double> &x0,
+                                      const std::string &source) {
+  for (uint32_t i = 0; i < plant.n_state && i < x0.size(); ++i)
+    if (std::string problem = initial_state_problem(plant, i, x0[i]); !problem.empty())
+      throw ManifestError(source + ": " + problem);
+}
+
+// Checks [task] key (a set-point or initial-state limit, one value for every
+// output or state) against what the plant admits.
+static void check_task_limit(const ParamSet &p, const std::string &key, const PlantInfo &plant, bool of_outputs,
+                             const std::string &manifest_path) {
+  if (!p.has(key)) return;
+  const ParamValue &value = p.at(key);
+  const uint32_t n = of_outputs ? plant.n_output : plant.n_state;
+  for (uint32_t i = 0; i < n; ++i) {
+    const std::string problem =
+        of_outputs ? setpoint_problem(plant, i, value.number) : initial_state_problem(plant, i, value.number);
+    if (!problem.empty())
+      throw ManifestError(where_given(manifest_path, value) + ": [task] " + key + ": " + problem +
+                          "; give a value inside it, or leave " + key + " out to use the nominal range");
+  }
+}
+
+Task Task::from_params(const ParamSet &p, const PlantInfo &plant, const std::string &manifest_path) {
+  check_task_limit(p, "setpoint_min", plant, true, manifest_path);
+  check_task_limit(p, "setpoint_max", plant, true, manifest_path);
+  check_task_limit(p, "initial_state_min", plant, false, manifest_path);
+  check_task_limit(p, "initial_state_max", plant, false, manifest_path);
   Task t;
   t.episode_steps = static_cast<int>(p.integer("episode_steps"));
   t.setpoint_min = plant.output_min;

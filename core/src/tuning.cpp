@@ -1,5 +1,6 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/random.hpp>
+#include <aidrl/core/stop_request.hpp>
 #include <aidrl/core/tuning.hpp>
 
 #include <cmath>
@@ -8,20 +9,27 @@ namespace aidrl {
 
 namespace {
 
-// The C callbacks of aidrl_tuning_plant over a core Plant: exceptions stop here.
+// The C callbacks of aidrl_tuning_plant over a core Plant: exceptions stop
+// here. A stop request refuses the next sample, so a tuner that does not
+// poll the host's stop flag still ends within one sample.
 struct LentPlant {
   Plant *plant;
+  const StopFlag *stop;
   std::string error;
 };
 
 aidrl_status lent_reset(void *ctx, uint64_t seed, const double *x0, double *x, double *y) {
   auto *lp = static_cast<LentPlant *>(ctx);
   try {
+    throw_if_stop_requested(lp->stop, "while tuning: no further episode started");
     lp->plant->reset(seed, x0, x, y);
     return AIDRL_OK;
   } catch (const PluginCallError &e) {
     lp->error = e.what();
     return e.status();
+  } catch (const StopRequested &e) {
+    lp->error = e.what();
+    return AIDRL_E_DISCARD;
   } catch (const std::exception &e) {
     lp->error = e.what();
     return AIDRL_E_INTERNAL;
@@ -31,11 +39,15 @@ aidrl_status lent_reset(void *ctx, uint64_t seed, const double *x0, double *x, d
 aidrl_status lent_step(void *ctx, const double *u, double *x, double *y, double *u_applied) {
   auto *lp = static_cast<LentPlant *>(ctx);
   try {
+    throw_if_stop_requested(lp->stop, "while tuning: no further sample taken");
     lp->plant->step(u, x, y, u_applied);
     return AIDRL_OK;
   } catch (const PluginCallError &e) {
     lp->error = e.what();
     return e.status();
+  } catch (const StopRequested &e) {
+    lp->error = e.what();
+    return AIDRL_E_DISCARD;
   } catch (const std::exception &e) {
     lp->error = e.what();
     return AIDRL_E_INTERNAL;
@@ -57,7 +69,7 @@ std::map<std::string, double> prior_values(Session &s) {
 
 double mean_abs_error(Plant &plant, Session &s, const std::vector<EvalEpisode> &episodes, int steps) {
   ClosedLoop loop(plant, s.prior(), nullptr, s.task());
-  const EvalResult r = evaluate(loop, episodes, steps, 0);
+  const EvalResult r = evaluate(loop, episodes, steps, 0, s.stop_flag());
   return r.abs_error_spread.mean;
 }
 
@@ -104,7 +116,7 @@ TuneReport tune_prior(Session &s) {
   report.cost_before = mean_abs_error(*plant, s, episodes, steps);
   if (s.plant().info().simulator) report.eval_before = s.evaluate();
 
-  LentPlant lent{plant, {}};
+  LentPlant lent{plant, s.stop_flag(), {}};
   aidrl_tuning_plant tp{};
   tp.struct_size = sizeof tp;
   tp.ctx = &lent;
@@ -119,9 +131,13 @@ TuneReport tune_prior(Session &s) {
   try {
     s.prior()->tune(tp);
   } catch (const PluginCallError &e) {
+    throw_if_stop_requested(s.stop_flag(), "while tuning the prior; nothing written");
     if (!lent.error.empty()) throw PluginCallError(e.status(), std::string(e.what()) + " (plant: " + lent.error + ")");
     throw;
   }
+  // A tuner that polls the stop flag returns its best point so far: not
+  // the tuned gains the manifest would claim.
+  throw_if_stop_requested(s.stop_flag(), "while tuning the prior; nothing written");
 
   report.after = prior_values(s);
   report.cost_after = mean_abs_error(*plant, s, episodes, steps);

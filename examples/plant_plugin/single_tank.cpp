@@ -31,21 +31,21 @@ constexpr double kG = 981.0;  // cm/s^2
 // plugin creates anything. Every default is a sensible tank.
 constexpr aidrl_param_info kOutlet = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "outlet", 0.0019, nullptr, 1e-6, 1.0, "",
-    "Outlet area over tank cross-section; larger drains faster.", nullptr, 0};
+    "Outlet area over tank cross-section; larger drains faster.", nullptr, 0, 0};
 constexpr aidrl_param_info kPumpGain = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "pump_gain", 0.12, nullptr, 1e-6, 10.0, "cm/(V*s)",
     "Level rise per second per volt of pump input (pump flow over tank area). May vary per training episode "
     "(model ensembles).",
-    nullptr, AIDRL_PARAM_FLAG_VARIES};
+    nullptr, AIDRL_PARAM_FLAG_VARIES, 0};
 constexpr aidrl_param_info kUMax = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "u_max", 10.0, nullptr, 0.1, 1000.0, "V",
-    "Highest pump voltage; the plant saturates the input to [0, u_max].", nullptr, 0};
+    "Highest pump voltage; the plant saturates the input to [0, u_max].", nullptr, 0, 0};
 constexpr aidrl_param_info kSampleTime = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "sample_time", 2.0, nullptr, 1e-3, 3600.0, "s",
-    "Sample period: the input is held for this long.", nullptr, 0};
+    "Sample period: the input is held for this long.", nullptr, 0, 0};
 constexpr aidrl_param_info kLevelMax = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "level_max", 10.0, nullptr, 0.1, 1000.0, "cm",
-    "Upper end of the nominal level range (set points, initial levels, observation scaling).", nullptr, 0};
+    "Upper end of the nominal level range (set points, initial levels, observation scaling).", nullptr, 0, 0};
 const aidrl_param_info *const kSchema[] = {&kOutlet, &kPumpGain, &kUMax, &kSampleTime, &kLevelMax};
 
 constexpr int kSubsteps = 10;

@@ -34,7 +34,7 @@ constexpr aidrl_param_info real_param(const char *name, double default_value, do
                                       double max_value, const char *unit, const char *doc,
                                       uint32_t flags = 0) {
   return {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, name, default_value, nullptr, min_value,
-          max_value, unit, doc, nullptr, flags};
+          max_value, unit, doc, nullptr, flags, 0};
 }
 
 constexpr aidrl_param_info kSchema[] = {
@@ -62,7 +62,7 @@ constexpr aidrl_param_info kSchema[] = {
     {sizeof(aidrl_param_info), AIDRL_PARAM_INT, "substeps", static_cast<double>(kDefaults.substeps),
      nullptr, 1.0, 1e6, "",
      "Number of equal RK4 substeps per sample period; more is more accurate and slower.", nullptr,
-     0},
+     0, 0},
     real_param("process_noise_std", kDefaults.process_noise_std, 0.0, kInf, "cm",
                "Standard deviation of Gaussian noise added to each level once per sample "
                "(0 = deterministic). Drawn from the reset seed."),

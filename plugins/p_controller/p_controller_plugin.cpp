@@ -29,16 +29,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 constexpr aidrl_param_info kKp = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "kp", 2.0, nullptr, -kInf, kInf, "V/cm",
-    "Proportional gain from level error (r - y) to pump voltage.", nullptr, 0};
+    "Proportional gain from level error (r - y) to pump voltage.", nullptr, 0, 0};
 constexpr aidrl_param_info kU0 = {
     sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "u0", 5.0, nullptr, -kInf, kInf, "V",
     "Input offset: the prior's output at zero error (the paper's feed-forward voltage).", nullptr,
-    0};
+    0, 0};
 constexpr aidrl_param_info kClamp = {
     sizeof(aidrl_param_info), AIDRL_PARAM_BOOL, "clamp", 0.0, nullptr, 0.0, 1.0, "",
     "When true, limit u to the plant's input bounds; by default the plant saturates instead, "
     "which leaves room for a residual learner.",
-    nullptr, 0};
+    nullptr, 0, 0};
 const aidrl_param_info *const kSchema[] = {&kKp, &kU0, &kClamp};
 
 std::string number(double v) {

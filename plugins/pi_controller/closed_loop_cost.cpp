@@ -39,11 +39,11 @@ void require_finite(const char *what, const double *values, std::size_t n) {
 
 void check_tuning_plant(const aidrl_tuning_plant *plant, const aidrl_plant_info &prior_plant) {
   if (plant == nullptr) reject("the tuning plant is NULL");
-  // Version 1 of the struct ends with seed; a shorter one is from a host
-  // this plugin cannot read.
-  if (plant->struct_size < sizeof(aidrl_tuning_plant))
-    reject("the tuning plant's struct_size " + std::to_string(plant->struct_size) + " is below " +
-           std::to_string(sizeof(aidrl_tuning_plant)));
+  // Everything read here is in ABI 1.0 (which ends with seed): accept any
+  // host struct that holds 1.0, also when this plugin's sizeof is larger.
+  if (plant->struct_size < AIDRL_TUNING_PLANT_SIZE_V1_0)
+    reject("the tuning plant's struct_size " + std::to_string(plant->struct_size) + " is below the " +
+           std::to_string(AIDRL_TUNING_PLANT_SIZE_V1_0) + " bytes of ABI 1.0");
   if (plant->info == nullptr || plant->reset == nullptr || plant->step == nullptr)
     reject("the tuning plant lacks info, reset or step");
   require_size("n_state", plant->info->n_state, prior_plant.n_state);

@@ -29,18 +29,18 @@ constexpr uint32_t kSize = sizeof(aidrl_param_info);
 
 constexpr aidrl_param_info real(const char *name, double def, double lo, double hi,
                                 const char *unit, const char *doc, uint32_t flags = 0) {
-  return {kSize, AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, flags};
+  return {kSize, AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, flags, 0};
 }
 constexpr aidrl_param_info integer(const char *name, double def, double lo, double hi,
                                    const char *doc) {
-  return {kSize, AIDRL_PARAM_INT, name, def, nullptr, lo, hi, "", doc, nullptr, 0};
+  return {kSize, AIDRL_PARAM_INT, name, def, nullptr, lo, hi, "", doc, nullptr, 0, 0};
 }
 constexpr aidrl_param_info boolean(const char *name, bool def, const char *doc) {
-  return {kSize, AIDRL_PARAM_BOOL, name, def ? 1.0 : 0.0, nullptr, 0.0, 1.0, "", doc, nullptr, 0};
+  return {kSize, AIDRL_PARAM_BOOL, name, def ? 1.0 : 0.0, nullptr, 0.0, 1.0, "", doc, nullptr, 0, 0};
 }
 constexpr aidrl_param_info text(const char *name, const char *def, const char *choices,
                                 const char *doc) {
-  return {kSize, AIDRL_PARAM_STRING, name, 0.0, def, -kInf, kInf, "", doc, choices, 0};
+  return {kSize, AIDRL_PARAM_STRING, name, 0.0, def, -kInf, kInf, "", doc, choices, 0, 0};
 }
 
 // ---- the law

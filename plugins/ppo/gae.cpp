@@ -1,5 +1,7 @@
 #include "gae.hpp"
 
+#include <limits>
+
 namespace aidrl::ppo {
 
 void compute_gae(long n, const double* rewards, const double* values, const double* next_values,
@@ -20,6 +22,37 @@ void compute_gae(long n, const double* rewards, const double* values, const doub
     advantages[t] = last;
     returns[t] = last + values[t];
   }
+}
+
+namespace {
+
+// Mean and population variance, two passes, summed in index order.
+struct Moments {
+  double mean = 0.0, variance = 0.0;
+};
+
+template <class At>
+Moments moments(long n, At at) {
+  double sum = 0.0;
+  for (long i = 0; i < n; ++i) sum += at(i);
+  Moments m;
+  m.mean = sum / static_cast<double>(n);
+  double squares = 0.0;
+  for (long i = 0; i < n; ++i) {
+    const double d = at(i) - m.mean;
+    squares += d * d;
+  }
+  m.variance = squares / static_cast<double>(n);
+  return m;
+}
+
+}  // namespace
+
+double explained_variance(long n, const double* values, const double* returns) {
+  const double var_returns = moments(n, [returns](long i) { return returns[i]; }).variance;
+  if (!(var_returns != 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double var_error = moments(n, [values, returns](long i) { return returns[i] - values[i]; }).variance;
+  return 1.0 - var_error / var_returns;
 }
 
 }  // namespace aidrl::ppo

@@ -44,6 +44,15 @@ void compute_gae(long n, const double* rewards, const double* values, const doub
                  const uint8_t* terminated, const uint8_t* truncated, const GaeConfig& config,
                  double* advantages, double* returns);
 
+/**
+ * 1 - Var(returns - values) / Var(returns) over n transitions (SB3's
+ * explained_variance: how much of the returns the critic explains), NaN if
+ * Var(returns) = 0. Summed in index order, so the figure depends on the
+ * numbers only: a vectorised reduction groups its sums by where the arrays
+ * lie in memory, which differs between a run and its resumed copy.
+ */
+double explained_variance(long n, const double* values, const double* returns);
+
 }  // namespace aidrl::ppo
 
 #endif  // AIDRL_PPO_GAE_HPP

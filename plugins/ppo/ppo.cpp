@@ -41,17 +41,6 @@ std::vector<nn::AdamGroup> adam_groups(const ActorCritic<float>& net) {
   return {nn::AdamGroup{p.first, p.second, 0}, nn::AdamGroup{v.first, v.second, 0}};
 }
 
-/** 1 - Var(returns - values) / Var(returns), NaN if Var(returns) = 0
- *  (SB3's explained_variance). */
-double explained_variance(const std::vector<double>& values, const std::vector<double>& returns) {
-  const auto n = static_cast<Index>(values.size());
-  const Eigen::Map<const Eigen::ArrayXd> v(values.data(), n), r(returns.data(), n);
-  const double var_r = (r - r.mean()).square().mean();
-  if (var_r == 0.0) return std::numeric_limits<double>::quiet_NaN();
-  const auto e = r - v;
-  return 1.0 - (e - e.mean()).square().mean() / var_r;
-}
-
 }  // namespace
 
 PpoLearner::PpoLearner(const PpoConfig& config, const LearnerSetup& setup)
@@ -230,7 +219,7 @@ UpdateStats PpoLearner::update() {
     }
   }
   ++update_count_;
-  const double ev = explained_variance(values_, returns_);
+  const double ev = explained_variance(static_cast<long>(n), values_.data(), returns_.data());
   buffer_.clear();
 
   UpdateStats s;

@@ -34,7 +34,8 @@ constexpr aidrl_param_info real_param(const char* name, double def, double lo, d
           unit,
           doc,
           nullptr,
-          0u};
+          0u,
+          0};
 }
 constexpr aidrl_param_info int_param(const char* name, double def, double lo, double hi,
                                      const char* unit, const char* doc) {
@@ -48,7 +49,8 @@ constexpr aidrl_param_info int_param(const char* name, double def, double lo, do
           unit,
           doc,
           nullptr,
-          0u};
+          0u,
+          0};
 }
 constexpr aidrl_param_info bool_param(const char* name, bool def, const char* doc) {
   return {sizeof(aidrl_param_info),
@@ -61,7 +63,8 @@ constexpr aidrl_param_info bool_param(const char* name, bool def, const char* do
           "",
           doc,
           nullptr,
-          0u};
+          0u,
+          0};
 }
 constexpr aidrl_param_info string_param(const char* name, const char* def, const char* choices,
                                         const char* doc) {
@@ -75,7 +78,8 @@ constexpr aidrl_param_info string_param(const char* name, const char* def, const
           "",
           doc,
           choices,
-          0u};
+          0u,
+          0};
 }
 
 const aidrl_param_info kLearningRate = real_param(
@@ -96,7 +100,8 @@ const aidrl_param_info kHidden = {
     "Width of each hidden layer, the same for the actor and the critic (separate networks). "
     "The paper uses three layers of 128.",
     nullptr,
-    0u};
+    0u,
+    0};
 const aidrl_param_info kActivation =
     string_param("activation", "tanh", "tanh|relu",
                  "Nonlinearity of the hidden layers; the output layers are linear.");
@@ -218,9 +223,10 @@ aidrl_status ppo_create(const aidrl_host* host, const aidrl_learner_config* conf
   return aidrl::plugin::guarded_create(out, err, err_cap, [&]() -> aidrl_learner* {
     try {
       if (config == nullptr) throw Error(AIDRL_E_INVALID_ARG, "create: config is NULL");
-      if (config->struct_size < sizeof(aidrl_learner_config))
-        throw Error(AIDRL_E_INVALID_ARG, "create: aidrl_learner_config is too small (struct_size " +
-                                             std::to_string(config->struct_size) + ")");
+      // Every member read below is a 1.0 member, so the 1.0 size suffices;
+      // a member added later would be read with aidrl::plugin::member_or().
+      aidrl::plugin::require_v1_0_size("ppo: create: aidrl_learner_config", config->struct_size,
+                                       AIDRL_LEARNER_CONFIG_SIZE_V1_0);
       const aidrl::plugin::Params params(host);
       const PpoConfig c = read_config(params);
       aidrl::ppo::LearnerSetup s;
@@ -270,12 +276,9 @@ aidrl_status ppo_observe(aidrl_learner* l, double reward, const double* next_obs
 aidrl_status ppo_update(aidrl_learner* l, aidrl_learner_stats* stats) {
   return aidrl::plugin::guarded(l->last_error, [&] {
     l->stats = l->impl.update();
-    if (stats != nullptr) {
-      stats->struct_size = sizeof(aidrl_learner_stats);
-      stats->count = static_cast<uint32_t>(UpdateStats::kCount);
-      stats->names = UpdateStats::kNames.data();
-      stats->values = l->stats.values.data();
-    }
+    // The host owns stats and its struct_size: fill what it has room for.
+    aidrl::plugin::fill_learner_stats(stats, static_cast<uint32_t>(UpdateStats::kCount),
+                                      UpdateStats::kNames.data(), l->stats.values.data());
     return AIDRL_OK;
   });
 }

@@ -5,8 +5,8 @@
 #   aidrl_rig_protocol       framing, CRC-8, dialect templates, line reassembly
 #                            (no I/O; shared by driver, emulator and tests)
 #   aidrl_serial_rig_driver  transport (termios, poll, reopen), request/reply
-#                            engine, the plant (pacing, calibration, safe stop),
-#                            the parameter schema
+#                            engine, the plant (pacing, calibration, physical
+#                            ranges, safe stop), the parameter schema
 #   aidrl_serial_rig         the plugin: ABI glue only
 #   aidrl_rig_emulator_core  the emulated process, firmware, faults, pty loop
 
@@ -18,7 +18,7 @@ set_target_properties(aidrl_rig_protocol PROPERTIES ${_rig_hidden})
 target_compile_options(aidrl_rig_protocol PRIVATE ${AIDRL_WARNINGS})
 
 add_library(aidrl_serial_rig_driver STATIC
-  serial_port.cpp host_hooks.cpp rig_client.cpp rig_plant.cpp rig_config.cpp)
+  serial_port.cpp host_hooks.cpp rig_client.cpp rig_plant.cpp rig_config.cpp physical_range.cpp)
 target_link_libraries(aidrl_serial_rig_driver PUBLIC aidrl_rig_protocol aidrl_abi)
 set_target_properties(aidrl_serial_rig_driver PROPERTIES ${_rig_hidden})
 target_compile_options(aidrl_serial_rig_driver PRIVATE ${AIDRL_WARNINGS})

@@ -157,6 +157,9 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
   int timeouts = 0;
   int corrupt = 0;
   Attempt last;
+  // Every attempt sends the same idempotent request, so an intact reply to
+  // an earlier attempt of this operation answers it as well as the latest.
+  std::vector<Unanswered> unanswered;
   while (used < attempts) {
     if (!port_.is_open()) {
       const std::string why = last.detail.empty() ? "the port is closed" : last.detail;
@@ -165,7 +168,7 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
     }
     if (used > 0) ++counters_.retries;
     ++used;
-    last = attempt(cmd, values);
+    last = attempt(cmd, values, unanswered);
     switch (last.outcome) {
       case Outcome::ok:
         ++counters_.exchanges;
@@ -173,6 +176,7 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
       case Outcome::disconnected:
         ++counters_.disconnects;
         port_.close();
+        unanswered.clear();  // their replies went with the old line
         hooks_.log(AIDRL_LOG_WARNING, "lost '" + path() + "' during " + word + ": " + last.detail);
         if (policy == Reconnect::never) throw LinkLost("serial_rig: lost '" + path() + "' during " + word + ": " + last.detail);
         // Reopening is bounded by reopen_timeout; an exchange that fails
@@ -207,13 +211,17 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
   throw Error(last.outcome == Outcome::timeout ? AIDRL_E_TIMEOUT : AIDRL_E_IO, message);
 }
 
-RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestValues &values) {
-  // A reply that arrives after its request timed out would otherwise be
-  // read as the answer to this one.
-  counters_.stale_bytes += port_.discard_input();
+RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestValues &values,
+                                      std::vector<Unanswered> &unanswered) {
+  // Unread input is stale: a reply that arrived after its request timed out
+  // would otherwise be read as the answer to this one (plain framing cannot
+  // tell). Not so after a line that could not be read: the intact reply
+  // may be right behind it, already received, and it answers this request.
+  if (unanswered.empty()) counters_.stale_bytes += port_.discard_input();
   const Framing framing = dialect_.framing;
   Attempt out;
-  for (const Exchange &ex : cmd.exchanges) {
+  for (std::size_t index = 0; index < cmd.exchanges.size(); ++index) {
+    const Exchange &ex = cmd.exchanges[index];
     const std::string body = fill_request(ex.request, values);
     const std::uint16_t seq = next_seq();
     const std::string line = frame_request(framing, seq, body);
@@ -228,9 +236,20 @@ RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestVal
       return out;
     }
     if (!ex.expects_reply) continue;
+    // Set after a line that could not be read: what to report if nothing
+    // readable is already here behind it.
+    std::string unreadable;
     for (;;) {
       std::string text;
-      const IoResult r = port_.read_line(text, deadline);
+      // After an unreadable line only input that has already arrived is
+      // read: noise and the reply behind it often come in one read, and if
+      // the line was our reply, damaged, the resend should not wait.
+      const IoResult r = port_.read_line(text, unreadable.empty() ? deadline : hooks_.now_ns());
+      if (r.status == IoStatus::timeout && !unreadable.empty()) {
+        out.outcome = Outcome::corrupt;
+        out.detail = unreadable;
+        return out;
+      }
       if (r.status == IoStatus::timeout) {
         ++counters_.timeouts;
         out.outcome = Outcome::timeout;
@@ -245,15 +264,29 @@ RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestVal
       const ReplyLine reply = parse_reply(framing, text);
       if (reply.kind == ReplyKind::malformed) {
         // Its seq cannot be trusted, so it may well have been our reply:
-        // resend now rather than wait out the timeout.
+        // resend now rather than wait out the timeout. If it was noise in
+        // front of our intact reply instead, that reply is taken from what
+        // has already arrived, or else by the next attempt (sequenced
+        // framing: its seq says which request it answers).
         ++counters_.corrupt_replies;
-        out.outcome = Outcome::corrupt;
-        out.detail = "discarded reply '" + printable(text) + "': " + reply.problem;
-        return out;
+        const std::string detail = "discarded reply '" + printable(text) + "': " + printable(reply.problem);
+        if (framing == Framing::plain) {
+          out.outcome = Outcome::corrupt;
+          out.detail = detail;
+          return out;
+        }
+        if (unreadable.empty()) unanswered.push_back({index, seq});
+        unreadable = detail;
+        continue;
       }
+      const auto answers_earlier_attempt = [&] {
+        for (const Unanswered &u : unanswered)
+          if (u.exchange == index && u.seq == reply.seq) return true;
+        return false;
+      };
       // ERR with seq 0: the rig could not read our seq (a damaged request).
       const bool ours = framing == Framing::plain || reply.seq == seq ||
-                        (reply.kind == ReplyKind::error && reply.seq == 0);
+                        (reply.kind == ReplyKind::error && reply.seq == 0) || answers_earlier_attempt();
       if (!ours) {
         ++counters_.out_of_sequence;
         hooks_.log(AIDRL_LOG_DEBUG, "discarded reply '" + printable(text) + "' with seq " +
@@ -275,7 +308,7 @@ RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestVal
       if (!match_reply(ex.reply, reply.tokens, out.fields, &why)) {
         ++counters_.corrupt_replies;
         out.outcome = Outcome::corrupt;
-        out.detail = "unexpected reply '" + printable(text) + "' to '" + body + "': " + why;
+        out.detail = "unexpected reply '" + printable(text) + "' to '" + body + "': " + printable(why);
         return out;
       }
       break;

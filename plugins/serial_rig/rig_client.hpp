@@ -14,8 +14,10 @@
 
 #include <aidrl/plugin_support.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace aidrl::serial_rig {
 
@@ -116,7 +118,15 @@ class RigClient {
     ReplyFields fields;
   };
 
-  Attempt attempt(const CommandFormat &cmd, const RequestValues &values);
+  /** A request of the current operation whose reply may still arrive:
+   *  its attempt ended on a line that could not be read, which may have
+   *  been noise in front of the intact reply. */
+  struct Unanswered {
+    std::size_t exchange;  ///< index of the exchange in the command
+    std::uint16_t seq;     ///< the request's sequence number
+  };
+
+  Attempt attempt(const CommandFormat &cmd, const RequestValues &values, std::vector<Unanswered> &unanswered);
   ReplyFields run(Op op, const RequestValues &values, Reconnect policy);
   void settle();
   void handshake();

@@ -23,17 +23,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 constexpr aidrl_param_info real(const char *name, double def, double lo, double hi, const char *unit,
                                 const char *doc) {
-  return {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, 0};
+  return {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, 0, 0};
 }
 constexpr aidrl_param_info integer(const char *name, double def, double lo, double hi, const char *unit,
                                    const char *doc) {
-  return {sizeof(aidrl_param_info), AIDRL_PARAM_INT, name, def, nullptr, lo, hi, unit, doc, nullptr, 0};
+  return {sizeof(aidrl_param_info), AIDRL_PARAM_INT, name, def, nullptr, lo, hi, unit, doc, nullptr, 0, 0};
 }
 constexpr aidrl_param_info boolean(const char *name, bool def, const char *doc) {
-  return {sizeof(aidrl_param_info), AIDRL_PARAM_BOOL, name, def ? 1.0 : 0.0, nullptr, 0.0, 1.0, "", doc, nullptr, 0};
+  return {sizeof(aidrl_param_info), AIDRL_PARAM_BOOL, name, def ? 1.0 : 0.0, nullptr, 0.0, 1.0, "", doc, nullptr, 0, 0};
 }
 constexpr aidrl_param_info text(const char *name, const char *def, const char *doc, const char *choices = nullptr) {
-  return {sizeof(aidrl_param_info), AIDRL_PARAM_STRING, name, 0.0, def, 0.0, 0.0, "", doc, choices, 0};
+  return {sizeof(aidrl_param_info), AIDRL_PARAM_STRING, name, 0.0, def, 0.0, 0.0, "", doc, choices, 0, 0};
 }
 
 // clang-format off
@@ -97,6 +97,22 @@ constexpr aidrl_param_info kSchema[] = {
          "Pump voltage that leaves the rig safe, applied on every exit path; 0 is sent as STOP."),
     real("level_max_nominal", 10.0, 1e-6, kInf, "cm",
          "Upper end of the nominal level range [0, level_max_nominal] used to normalise observations."),
+    // Physical ranges: a measured level outside them is a fault, not a sample.
+    real("x1_level_min", 0.0, -kInf, kInf, "cm",
+         "Lowest level the upper tank can have (empty). A measured level below x1_level_min - level_tolerance "
+         "fails the step (AIDRL_E_IO) and stops the pump: a faulty sensor, calibration or line."),
+    real("x1_level_max", 10.0, -kInf, kInf, "cm",
+         "Highest level the upper tank can have (its rim, where it overflows). A measured level above "
+         "x1_level_max + level_tolerance fails the step and stops the pump."),
+    real("x2_level_min", 0.0, -kInf, kInf, "cm",
+         "Lowest level the lower tank can have (empty). A measured level below x2_level_min - level_tolerance "
+         "fails the step (AIDRL_E_IO) and stops the pump."),
+    real("x2_level_max", 10.0, -kInf, kInf, "cm",
+         "Highest level the lower tank can have (its rim). A measured level above x2_level_max + "
+         "level_tolerance fails the step and stops the pump."),
+    real("level_tolerance", 1.0, 0.0, kInf, "cm",
+         "Margin beyond the physical level ranges still accepted as a measurement: sensor noise and "
+         "calibration error of a tank that is empty or at its rim."),
     // Draining at reset.
     boolean("drain_on_reset", false,
             "At every reset, keep the pump off until both levels are below drain_level, so that episodes start "
@@ -154,6 +170,26 @@ std::string choice(const aidrl::plugin::Params &params, const char *name) {
   if (options.find("|" + v + "|") == std::string::npos)
     reject("parameter '" + std::string(name) + "' = \"" + v + "\" is not one of " + p.choices);
   return v;
+}
+
+/** The physical level range of each tank, checked for order and against
+ *  the nominal range (which must lie inside it: set points are drawn there). */
+void read_level_ranges(const aidrl::plugin::Params &params, PlantSettings &plant) {
+  const double tolerance = number(params, "level_tolerance");
+  for (std::size_t i = 0; i < plant.level_range.size(); ++i) {
+    const std::string x = "x" + std::to_string(i + 1);
+    const std::string min_key = x + "_level_min";
+    const std::string max_key = x + "_level_max";
+    PhysicalRange &r = plant.level_range[i];
+    r.min = number(params, min_key.c_str());
+    r.max = number(params, max_key.c_str());
+    r.tolerance = tolerance;
+    if (!(r.min < r.max))
+      reject(min_key + " (" + num(r.min) + " cm) must be below " + max_key + " (" + num(r.max) + " cm)");
+    if (plant.level_max_nominal > r.max)
+      reject("level_max_nominal (" + num(plant.level_max_nominal) + " cm) exceeds " + max_key + " (" +
+             num(r.max) + " cm): the nominal range must lie within the tank's physical range");
+  }
 }
 
 }  // namespace
@@ -226,6 +262,7 @@ RigConfig read_config(const aidrl_host *host) {
     reject("safe_input (" + num(plant.safe_input) + " V) must lie in [u_min, u_max] = [" + num(plant.u_min) + ", " +
            num(plant.u_max) + "] V");
   plant.level_max_nominal = number(params, "level_max_nominal");
+  read_level_ranges(params, plant);
   plant.drain_on_reset = number(params, "drain_on_reset") != 0.0;
   plant.drain_level_cm = number(params, "drain_level");
   plant.drain_timeout_s = number(params, "drain_timeout");

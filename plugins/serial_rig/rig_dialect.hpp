@@ -129,7 +129,9 @@ struct ReplyFields {
 };
 
 /** Matches reply tokens against a template, adding what it captures to
- *  out. On mismatch returns false and says why in *why (may be NULL). */
+ *  out (only on a complete match). On mismatch returns false and says why
+ *  in *why (may be NULL; the text quotes the tokens raw). Total on
+ *  arbitrary tokens: throws nothing but std::bad_alloc. */
 bool match_reply(const std::vector<PatternToken> &pattern, const std::vector<std::string> &tokens,
                  ReplyFields &out, std::string *why);
 

@@ -5,13 +5,18 @@
 #include "rig_plant.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace aidrl::serial_rig {
 namespace {
 
 using aidrl::plugin::Error;
+
+/** Rounding of an applied voltage in a SET reply, with a margin (V). */
+constexpr double kAppliedInputTolerance = 1e-3;
 
 std::string number(double v, int decimals = 3) { return format_fixed(v, decimals); }
 
@@ -107,13 +112,49 @@ void RigPlant::safe_stop() {
 
 Measurement RigPlant::measure(bool in_reset) {
   const ReplyFields f = client_.transact(Op::read_sensors);
-  Measurement m;
   // make_dialect() guarantees that the GET template captures v1 and v2.
-  m.x1 = settings_.calibration[0].level(f.v1.value_or(0.0));
-  m.x2 = settings_.calibration[1].level(f.v2.value_or(0.0));
+  const std::array<double, 2> readings{f.v1.value_or(0.0), f.v2.value_or(0.0)};
+  std::array<double, 2> levels{};
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    levels[i] = settings_.calibration[i].level(readings[i]);
+    require_plausible_level(i, readings[i], levels[i]);
+  }
+  Measurement m;
+  m.x1 = levels[0];
+  m.x2 = levels[1];
   m.status = f.status.value_or(0);
   note_status(m.status, f.status.has_value(), in_reset);
   return m;
+}
+
+void RigPlant::require_plausible_level(std::size_t channel, double reading, double level) const {
+  const PhysicalRange &range = settings_.level_range[channel];
+  if (range.admits(level)) return;
+  // The CRC only says the line delivered what the rig sent; whether the
+  // rig's value can be true is a separate question, asked here.
+  const std::string x = "x" + std::to_string(channel + 1);
+  throw Error(AIDRL_E_IO, "serial_rig: implausible reading from '" + client_.path() + "': sensor " +
+                              std::to_string(channel + 1) + " reads " + short_number(reading) + ", that is " + x +
+                              " = " + short_number(level) + " cm, outside the physical range [" +
+                              short_number(range.lowest()) + ", " + short_number(range.highest()) + "] cm (" + x +
+                              "_level_min = " + short_number(range.min) + ", " + x + "_level_max = " +
+                              short_number(range.max) + ", level_tolerance = " + short_number(range.tolerance) +
+                              " cm); the sample was not used. Check the sensor and its calibration (" + x +
+                              "_gain, " + x + "_offset)");
+}
+
+double RigPlant::plausible_applied_input(const ReplyFields &reply, double commanded) const {
+  if (!reply.u) return commanded;  // the dialect's SET reply does not say
+  // The rig clamps to its own range, which may be narrower than ours but
+  // never wider: what it applied lies in [u_min, u_max] up to the rounding
+  // of the reply ({u} has 4 decimals, {u_mv} whole mV).
+  const PhysicalRange range{settings_.u_min, settings_.u_max, kAppliedInputTolerance};
+  if (range.admits(*reply.u)) return *reply.u;
+  throw Error(AIDRL_E_IO, "serial_rig: implausible reply from '" + client_.path() + "' to SET " +
+                              format_fixed(commanded, 4) + " V: the rig reports applying " + short_number(*reply.u) +
+                              " V, outside [u_min, u_max] = [" + short_number(settings_.u_min) + ", " +
+                              short_number(settings_.u_max) + "] V; check that the rig's pump range and "
+                              "firmware match u_min and u_max");
 }
 
 void RigPlant::note_status(std::uint32_t status, bool has_status, bool in_reset) {
@@ -235,7 +276,7 @@ StepResult RigPlant::step(double u) {
     v.u = u_sat;
     const ReplyFields f = client_.transact(Op::set_pump, v);
     StepResult r;
-    r.u_applied = f.u.value_or(u_sat);
+    r.u_applied = plausible_applied_input(f, u_sat);
     if (!settings_.lockstep) {
       instant = *last_sample_ns_ + period_ns_;
       hooks_.sleep_until(instant, false);

@@ -11,6 +11,7 @@
 
 #include "calibration.hpp"
 #include "host_hooks.hpp"
+#include "physical_range.hpp"
 #include "rig_client.hpp"
 #include "rig_dialect.hpp"
 #include "serial_port.hpp"
@@ -40,6 +41,9 @@ struct PlantSettings {
   double safe_input = 0.0;
   /** Upper end of the nominal level range (cm), for normalisation. */
   double level_max_nominal = 10.0;
+  /** Physical range of each measured level (cm), [0] -> x1, [1] -> x2: a
+   *  level outside it (or not finite) fails the step, it is never passed on. */
+  std::array<PhysicalRange, 2> level_range{};
   /** Drain the tanks (pump at the safe input) at every reset. */
   bool drain_on_reset = false;
   /** Draining ends when both levels are below this (cm). */
@@ -103,7 +107,10 @@ class RigPlant {
 
   /** Applies u (saturated to [u_min, u_max]) for one sample period and
    *  measures at its end. Blocks until the next sample instant unless in
-   *  lock-step. */
+   *  lock-step. A level outside its physical range (level_range) or an
+   *  applied voltage the rig reports outside [u_min, u_max] fails the step
+   *  with AIDRL_E_IO after the safe input was set; reset() checks its
+   *  measurement the same way. */
   StepResult step(double u);
 
   /** Sets the safe input now and confirms it with the rig. Repeatable. */
@@ -125,6 +132,8 @@ class RigPlant {
   std::string watchdog_note() const;
   void apply_safe_input(Reconnect policy);
   Measurement measure(bool in_reset);
+  void require_plausible_level(std::size_t channel, double reading, double level) const;
+  double plausible_applied_input(const ReplyFields &reply, double commanded) const;
   void note_status(std::uint32_t status, bool has_status, bool in_reset);
   Measurement drain();
 

@@ -107,7 +107,14 @@ struct ReplyLine {
   std::string problem;
 };
 
-/** Parses one reply line (without its '\n'; a trailing '\r' is ignored). */
+/** Parses one reply line (without its '\n'; a trailing '\r' is ignored).
+ *  Total on arbitrary bytes: any content (NUL, '\n', bytes above 0x7F, any
+ *  length) gives an ok, error or malformed ReplyLine, never undefined
+ *  behaviour; the only exception it can throw is std::bad_alloc. The texts
+ *  it returns (tokens, error_text, problem) may hold those bytes: pass them
+ *  through printable() before they reach a log. The fuzz target drives it
+ *  together with LineAssembler and match_reply() (rig_dialect.hpp), which
+ *  keep the same promise. */
 ReplyLine parse_reply(Framing framing, std::string_view line);
 
 /** A request line taken apart on the rig's side. */
@@ -124,7 +131,8 @@ struct RequestLine {
   std::string problem;
 };
 
-/** Parses one request line as a rig does (without '\n'; '\r' ignored). */
+/** Parses one request line as a rig does (without '\n'; '\r' ignored).
+ *  Total on arbitrary bytes like parse_reply(). */
 RequestLine parse_request(Framing framing, std::string_view line);
 
 /** A success reply `OK [<seq>] [<body>]` with framing and '\n'. */

@@ -1,6 +1,8 @@
 # ABI compatibility: a plugin built against the frozen ABI 1.0 header
 # (frozen/aidrl/plugin_v1_0.h, never edited) must load and run in the current
 # host, and the current plugin.h must keep every 1.0 member and constant.
+# Below: plugins built against a future 1.1 header in today's host, and
+# today's plugins in a host built against the frozen 1.0 header.
 # Registered as "abi_compat/...".
 
 # The frozen plugin sees the frozen header only: it is built by hand like
@@ -35,3 +37,67 @@ target_compile_definitions(test_abi_compat PRIVATE
   AIDRL_TEST_FROZEN_PLUGIN_DIR="${AIDRL_FROZEN_PLUGIN_DIR}")
 add_dependencies(test_abi_compat aidrl_frozen_lag aidrl_p_controller)
 catch_discover_tests(test_abi_compat TEST_PREFIX "abi_compat/" PROPERTIES TIMEOUT 60)
+
+# ---------------------------------------------------------------------------
+# Both directions of the minor-version promise, with the real plugins.
+
+# (a) Plugins built against a future 1.1 header (plugin.h with a member
+# appended to aidrl_host, aidrl_learner_config and aidrl_tuning_plant, and
+# minor 1) in today's host: the shipped ppo and pi_controller sources
+# rebuilt against it, and a probe plant that reads the appended member only
+# under AIDRL_STRUCT_HAS(). Kept in their own folder, out of the install.
+include("${CMAKE_CURRENT_SOURCE_DIR}/future/future_header.cmake")
+set(AIDRL_FUTURE_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/future_include")
+aidrl_make_future_header("${PROJECT_SOURCE_DIR}/abi/include/aidrl/plugin.h"
+                         "${AIDRL_FUTURE_INCLUDE_DIR}/aidrl/plugin.h")
+set(AIDRL_FUTURE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/abi_future_plugins")
+
+function(aidrl_add_future_plugin target output_name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_library(${target} MODULE ${ARG_SOURCES})
+  # BEFORE: <aidrl/plugin.h> is the future header, also where
+  # plugin_support.hpp (from abi/include) includes it.
+  target_include_directories(${target} BEFORE PRIVATE "${AIDRL_FUTURE_INCLUDE_DIR}")
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/abi/include")
+  target_link_libraries(${target} PRIVATE ${ARG_LINK})
+  target_compile_options(${target} PRIVATE ${AIDRL_WARNINGS})
+  set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
+    C_STANDARD 99 C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY "${AIDRL_FUTURE_PLUGIN_DIR}")
+  target_link_options(${target} PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/aidrl_plugin.map"
+                                        "LINKER:--no-undefined")
+endfunction()
+
+aidrl_add_future_plugin(aidrl_future_probe aidrl_future_probe SOURCES future/future_probe_plant.c)
+target_compile_options(aidrl_future_probe PRIVATE -Werror)
+if(TARGET aidrl_ppo_core)
+  aidrl_add_future_plugin(aidrl_future_ppo aidrl_ppo
+    SOURCES "${PROJECT_SOURCE_DIR}/plugins/ppo/ppo_plugin.cpp" LINK aidrl_ppo_core)
+  target_compile_options(aidrl_future_ppo PRIVATE ${AIDRL_PPO_WARNINGS})
+endif()
+if(TARGET aidrl_pi_controller)
+  # Imported targets are scoped to the folder that found them: find NLopt
+  # again here, at the NLopt_DIR plugins/pi_controller left in the cache.
+  if(NOT TARGET NLopt::nlopt_cxx)
+    find_package(NLopt REQUIRED CONFIG PATHS "${NLopt_DIR}" NO_DEFAULT_PATH)
+  endif()
+  set(_pi "${PROJECT_SOURCE_DIR}/plugins/pi_controller")
+  aidrl_add_future_plugin(aidrl_future_pi_controller aidrl_pi_controller
+    SOURCES "${_pi}/pi_controller_plugin.cpp" "${_pi}/pi_law.cpp" "${_pi}/config.cpp" "${_pi}/schema.cpp"
+            "${_pi}/nlopt_algorithms.cpp" "${_pi}/closed_loop_cost.cpp" "${_pi}/tuner.cpp"
+    LINK NLopt::nlopt_cxx)
+endif()
+target_compile_definitions(test_abi_compat PRIVATE AIDRL_TEST_FUTURE_PLUGIN_DIR="${AIDRL_FUTURE_PLUGIN_DIR}")
+add_dependencies(test_abi_compat aidrl_future_probe aidrl_future_ppo aidrl_future_pi_controller
+                 aidrl_double_tank aidrl_ppo aidrl_pi_controller)
+
+# (b) Today's plugins in a host built from the frozen 1.0 header only.
+add_executable(aidrl_frozen_host frozen_host.c)
+target_include_directories(aidrl_frozen_host PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/frozen")
+target_link_libraries(aidrl_frozen_host PRIVATE ${CMAKE_DL_LIBS} m)
+target_compile_options(aidrl_frozen_host PRIVATE ${AIDRL_WARNINGS} -Werror)
+set_target_properties(aidrl_frozen_host PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+add_test(NAME abi_compat/frozen_1_0_host_drives_todays_plugins
+  COMMAND aidrl_frozen_host $<TARGET_FILE:aidrl_double_tank> $<TARGET_FILE:aidrl_p_controller>
+          $<TARGET_FILE:aidrl_pi_controller> $<TARGET_FILE:aidrl_ppo>)
+set_tests_properties(abi_compat/frozen_1_0_host_drives_todays_plugins PROPERTIES TIMEOUT 120)

@@ -60,6 +60,32 @@
   CONSTANT(AIDRL_PARAM_INT_LIST) CONSTANT(AIDRL_PARAM_FLAG_VARIES) CONSTANT(AIDRL_PARAM_FLAG_OPTIONAL)     \
   CONSTANT(AIDRL_PLANT_FLAG_SIMULATOR) CONSTANT(AIDRL_PLANT_FLAG_REALTIME)
 
+/* The last member of every struct of the current plugin.h, with the
+ * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant: expanded against the current
+ * header only (the frozen one has neither reserved members nor the
+ * constants). When a minor appends a member, it becomes the last one here. */
+#define AIDRL_CURRENT_STRUCT_ENDS(END)                                                                    \
+  END(aidrl_param_info, reserved0, AIDRL_PARAM_INFO_SIZE_V1_0)                                             \
+  END(aidrl_host, stop_requested, AIDRL_HOST_SIZE_V1_0)                                                    \
+  END(aidrl_plant_info, input_units, AIDRL_PLANT_INFO_SIZE_V1_0)                                           \
+  END(aidrl_plant_api, set_param, AIDRL_PLANT_API_SIZE_V1_0)                                               \
+  END(aidrl_tuning_plant, seed, AIDRL_TUNING_PLANT_SIZE_V1_0)                                              \
+  END(aidrl_prior_api, get_param, AIDRL_PRIOR_API_SIZE_V1_0)                                               \
+  END(aidrl_learner_config, reserved0, AIDRL_LEARNER_CONFIG_SIZE_V1_0)                                     \
+  END(aidrl_learner_stats, values, AIDRL_LEARNER_STATS_SIZE_V1_0)                                          \
+  END(aidrl_learner_api, load_state, AIDRL_LEARNER_API_SIZE_V1_0)                                          \
+  END(aidrl_plugin_descriptor, api, AIDRL_PLUGIN_DESCRIPTOR_SIZE_V1_0)
+
+/* One row per struct of the current header: its last member, where that
+ * member ends, sizeof, and the 1.0 size the header declares. */
+typedef struct aidrl_struct_end_row {
+  const char *type;
+  const char *last_member;
+  size_t last_member_end;
+  size_t type_size;
+  size_t size_v1_0;
+} aidrl_struct_end_row;
+
 /* One row per member: where it is and how big it and its struct are. */
 typedef struct aidrl_layout_row {
   const char *type;
@@ -83,6 +109,8 @@ const aidrl_layout_row *aidrl_frozen_layout(size_t *n);
 const aidrl_layout_row *aidrl_current_layout(size_t *n);
 const aidrl_constant_row *aidrl_frozen_constants(size_t *n);
 const aidrl_constant_row *aidrl_current_constants(size_t *n);
+/* In current_layout.c: one row per struct of the current header. */
+const aidrl_struct_end_row *aidrl_current_struct_ends(size_t *n);
 /* The entry symbol's name each header declares. */
 const char *aidrl_frozen_entry_symbol(void);
 const char *aidrl_current_entry_symbol(void);

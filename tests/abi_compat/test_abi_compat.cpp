@@ -1,24 +1,32 @@
 // ABI compatibility: the current host against what was compiled for ABI 1.0.
 // The frozen header's layout must survive in the current plugin.h member by
-// member, and a plugin built against the frozen header must load and run in
-// today's host (PluginLibrary, Session) exactly as it computes.
+// member, with no tail padding in any struct; a plugin built against the
+// frozen header must load and run in today's host (PluginLibrary, Session)
+// exactly as it computes; and plugins built against a future 1.1 header
+// must run in today's host, which hands them 1.0-sized structs. The other
+// direction, today's plugins in a 1.0 host, is frozen_host.c (a ctest).
 #include "layout_fields.h"
 
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/plugin_library.hpp>
 #include <aidrl/core/session.hpp>
+#include <aidrl/core/tuning.hpp>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <mutex>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace {
 
 std::string frozen_plugin() { return std::string(AIDRL_TEST_FROZEN_PLUGIN_DIR) + "/aidrl_frozen_lag.so"; }
+const std::string kFutureDir = AIDRL_TEST_FUTURE_PLUGIN_DIR;
 
 class KeepLogger : public aidrl::Logger {
  public:
@@ -65,7 +73,57 @@ TEST_CASE("the current plugin.h keeps every v1.0 constant and the entry symbol",
     CHECK(current[i].value == frozen[i].value);
   }
   CHECK(std::string(aidrl_current_entry_symbol()) == aidrl_frozen_entry_symbol());
-  CHECK(AIDRL_ABI_MINOR >= 0);
+}
+
+TEST_CASE("every struct of the current plugin.h ends without tail padding", "[abi_compat]") {
+  // Tail padding would let a 4-byte member appended in a minor leave sizeof
+  // (and so struct_size) unchanged: a reader could not tell old from new.
+  size_t n = 0, nf = 0;
+  const aidrl_struct_end_row *ends = aidrl_current_struct_ends(&n);
+  const aidrl_layout_row *frozen = aidrl_frozen_layout(&nf);
+  std::set<std::string> frozen_types, listed;
+  for (size_t i = 0; i < nf; ++i) frozen_types.insert(frozen[i].type);
+  for (size_t i = 0; i < n; ++i) {
+    INFO(ends[i].type << " ends with " << ends[i].last_member);
+    listed.insert(ends[i].type);
+    CHECK(ends[i].type_size == ends[i].last_member_end);
+  }
+  CHECK(listed == frozen_types);  // every boundary struct is checked
+}
+
+TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0 structs", "[abi_compat]") {
+  size_t n = 0, nf = 0;
+  const aidrl_struct_end_row *ends = aidrl_current_struct_ends(&n);
+  const aidrl_layout_row *frozen = aidrl_frozen_layout(&nf);
+  for (size_t i = 0; i < n; ++i) {
+    size_t frozen_end = 0, frozen_size = 0;
+    for (size_t j = 0; j < nf; ++j)
+      if (std::strcmp(frozen[j].type, ends[i].type) == 0) {
+        frozen_end = std::max(frozen_end, frozen[j].offset + frozen[j].member_size);
+        frozen_size = frozen[j].type_size;
+      }
+    INFO(ends[i].type);
+    // A 1.0 writer's struct_size (its sizeof) covers every 1.0 member, and
+    // the constant asks for no byte more: a 1.0 struct is always accepted.
+    CHECK(ends[i].size_v1_0 == frozen_end);
+    CHECK(ends[i].size_v1_0 <= frozen_size);
+    CHECK(ends[i].size_v1_0 <= ends[i].type_size);
+  }
+  // Spelled out for the two structs that had tail padding in 1.0.
+  CHECK(AIDRL_PARAM_INFO_SIZE_V1_0 == offsetof(aidrl_param_info, flags) + sizeof(uint32_t));
+  CHECK(AIDRL_LEARNER_CONFIG_SIZE_V1_0 == offsetof(aidrl_learner_config, steps_per_update) + sizeof(uint32_t));
+}
+
+TEST_CASE("AIDRL_STRUCT_HAS covers exactly the members inside struct_size", "[abi_compat]") {
+  aidrl_learner_config config{};
+  config.struct_size = static_cast<uint32_t>(offsetof(aidrl_learner_config, seed));
+  CHECK(AIDRL_STRUCT_HAS(&config, aidrl_learner_config, residual));
+  CHECK_FALSE(AIDRL_STRUCT_HAS(&config, aidrl_learner_config, seed));
+  config.struct_size += 7;  // one byte short of seed's end
+  CHECK_FALSE(AIDRL_STRUCT_HAS(&config, aidrl_learner_config, seed));
+  config.struct_size += 1;
+  CHECK(AIDRL_STRUCT_HAS(&config, aidrl_learner_config, seed));
+  CHECK_FALSE(AIDRL_STRUCT_HAS(&config, aidrl_learner_config, reserved0));
 }
 
 TEST_CASE("a plugin built against the frozen v1.0 header loads in the current host", "[abi_compat]") {
@@ -118,4 +176,111 @@ TEST_CASE("a session runs the frozen plugin's plant exactly as it computes", "[a
   // Optional functions are NULL in this plugin: the host says so, no crash.
   CHECK_FALSE(session.plant().can_vary("tau"));
   CHECK_THROWS_AS(session.plant().set_param("tau", 3.0), aidrl::Error);
+}
+
+// ---------------------------------------------------------------------------
+// A plugin built against a future 1.1 header (tests/abi_compat/future: the
+// current plugin.h with uint64_t future_member appended to aidrl_host,
+// aidrl_learner_config and aidrl_tuning_plant, and minor 1) in today's host,
+// whose structs have the 1.0 size. Before the fix, ppo and pi_controller
+// compared struct_size with their own (now larger) sizeof and refused.
+
+namespace {
+
+bool in_future_dir(const aidrl::PluginLibrary &lib) { return lib.path().rfind(kFutureDir + "/", 0) == 0; }
+
+aidrl::SessionOptions future_first(aidrl::Logger *logger) {
+  aidrl::SessionOptions options;
+  options.logger = logger;
+  options.plugin_dirs = {kFutureDir};
+  return options;
+}
+
+const char *const kTankWithP =
+    "[plant]\nplugin = \"double_tank\"\n\n"
+    "[prior]\nplugin = \"p_controller\"\nkp = 2.0\nu0 = 5.0\n\n"
+    "[task]\nepisode_steps = 200\n\n"
+    "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/examples/data/double_tank_eval_episodes.csv\"\n";
+
+}  // namespace
+
+TEST_CASE("a plant built against a future 1.1 header runs in today's host and finds no future_member",
+          "[abi_compat][future]") {
+  const std::string text =
+      "[plant]\nplugin = \"future_probe\"\nsample_time = 0.5\n\n"
+      "[prior]\nplugin = \"p_controller\"\nkp = 0.8\nu0 = 1.0\n\n"
+      "[task]\nepisode_steps = 60\n\n"
+      "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/tests/abi_compat/eval_episodes.csv\"\n";
+  KeepLogger logger;
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  CHECK(session.plant().library().descriptor().abi_minor == 1);
+  CHECK(session.plant().library().abi_minor() == 0);  // the lower: today's host is 1.0
+
+  const aidrl::EvalResult r = session.evaluate();
+  REQUIRE(r.returns.size() == 5);
+  const double setpoints[5] = {2.0, 5.0, 8.0, 1.0, 6.5}, initial[5] = {0.0, 9.0, 3.0, 6.0, 6.5};
+  for (int e = 0; e < 5; ++e) {
+    double x = initial[e], ret = 0.0;
+    for (int t = 0; t < 60; ++t) {
+      const double u = std::fmin(std::fmax(0.8 * (setpoints[e] - x) + 1.0, 0.0), 10.0);
+      x = 0.5 * x + 0.5 * u;
+      ret -= std::fabs(setpoints[e] - x);
+    }
+    INFO("episode " << e);
+    CHECK(r.returns[static_cast<size_t>(e)] == Approx(ret).epsilon(1e-12));
+  }
+  // The probe read aidrl_host::future_member only under AIDRL_STRUCT_HAS:
+  // today's host declares its 1.0 size, so the member is absent.
+  const std::string expected = "future_probe: host struct_size " + std::to_string(AIDRL_HOST_SIZE_V1_0) +
+                               ", abi_minor 0: future_member absent (0)";
+  bool seen = false;
+  for (const std::string &l : logger.lines()) seen |= l.find(expected) != std::string::npos;
+  CHECK(seen);
+}
+
+TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in today's host", "[abi_compat][future]") {
+  KeepLogger logger;
+  const std::string text = std::string(kTankWithP) + "\n[learner]\nplugin = \"ppo\"\nhidden_sizes = [16, 16]\n\n"
+                                                     "[training]\nepisodes_per_update = 1\n";
+  // Before the fix: PluginCallError "aidrl_learner_config is too small
+  // (struct_size 32)", as the rebuilt plugin's sizeof is 40.
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  REQUIRE(session.learner() != nullptr);
+  CHECK(in_future_dir(session.learner()->library()));
+  CHECK(session.learner()->library().descriptor().abi_minor == 1);
+
+  // A residual learner starts from a zero mean action: the evaluation is
+  // the P prior's own, the reference figure of examples/p_prior.toml.
+  CHECK(session.evaluate().return_spread.mean == Approx(-371.6515).margin(5e-5));
+
+  aidrl::Learner &learner = *session.learner();
+  std::vector<double> obs(learner.n_obs(), 0.1), action(learner.n_action());
+  for (int t = 0; t < 200; ++t) {
+    learner.act(obs.data(), true, action.data());
+    obs[0] = 0.9 * obs[0] + 0.01 * action[0];
+    learner.observe(-std::fabs(obs[0]), obs.data(), false, (t + 1) % 100 == 0);
+  }
+  const aidrl::LearnerStats stats = learner.update();
+  REQUIRE(stats.names.size() == 10);
+  CHECK(stats.names[0] == "policy_loss");
+  CHECK(stats.names[8] == "n_samples");
+  CHECK(stats.values[8] == 200.0);
+}
+
+TEST_CASE("pi_controller rebuilt against a future 1.1 header tunes in today's host", "[abi_compat][future]") {
+  KeepLogger logger;
+  const std::string text =
+      "[plant]\nplugin = \"double_tank\"\n\n"
+      "[prior]\nplugin = \"pi_controller\"\nkp = 2.0\nki = 0.0\nu0 = 5.0\ntune_max_evaluations = 15\n\n"
+      "[task]\nepisode_steps = 100\n\n"
+      "[tuning]\nseed = 1\nepisodes = 2\n\n"
+      "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/examples/data/double_tank_eval_episodes.csv\"\n";
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  REQUIRE(session.prior() != nullptr);
+  CHECK(in_future_dir(session.prior()->library()));
+  // Before the fix: "the tuning plant's struct_size 72 is below 80".
+  const aidrl::TuneReport report = aidrl::tune_prior(session);
+  REQUIRE(report.after.count("kp") == 1);
+  CHECK(std::isfinite(report.after.at("kp")));
+  CHECK(report.cost_after <= report.cost_before);
 }

@@ -89,6 +89,7 @@ add_executable(test_capi
   test_capi_session.cpp
   test_capi_log.cpp
   test_examples.cpp
+  test_capi_trust.cpp
   # The queue is internal to libaidrl (hidden); its bound is tested directly.
   ${PROJECT_SOURCE_DIR}/abi/src/log_queue.cpp)
 target_include_directories(test_capi PRIVATE ${PROJECT_SOURCE_DIR}/abi/src)
@@ -98,12 +99,16 @@ target_compile_definitions(test_capi PRIVATE
   AIDRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AIDRL_TEST_CLI="$<TARGET_FILE:aidrl>"
   AIDRL_TEST_C_EXAMPLE="$<TARGET_FILE:aidrl_c_example>"
+  AIDRL_TEST_PLANTED_PLUGIN="$<TARGET_FILE:aidrl_planted_double_tank>"
   AIDRL_TEST_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
   AIDRL_TEST_VERSION_MINOR=${PROJECT_VERSION_MINOR}
   AIDRL_TEST_VERSION_PATCH=${PROJECT_VERSION_PATCH}
   ${octave_defs})
-add_dependencies(test_capi aidrl aidrl_c_example aidrl_double_tank aidrl_p_controller aidrl_ppo)
+add_dependencies(test_capi aidrl aidrl_c_example aidrl_double_tank aidrl_p_controller aidrl_ppo
+  aidrl_planted_double_tank)
 if(TARGET aidrl_mex)
   add_dependencies(test_capi aidrl_mex)
 endif()
-catch_discover_tests(test_capi TEST_PREFIX "capi/" PROPERTIES TIMEOUT 120)
+# Training tests run for minutes under ASan: the timeout scales with the build.
+math(EXPR capi_timeout "120 * ${AIDRL_TEST_TIMEOUT_SCALE}")
+catch_discover_tests(test_capi TEST_PREFIX "capi/" PROPERTIES TIMEOUT ${capi_timeout})

@@ -26,15 +26,19 @@ add_executable(test_core
   test_cli.cpp
   test_manifest_errors.cpp
   test_plugin_loading.cpp
+  test_plugin_trust.cpp
   test_eval_set_errors.cpp
+  test_input_hardening.cpp
   test_task_mapping.cpp
   test_trainer.cpp
   test_checkpoints.cpp
+  test_realtime_stop.cpp
   test_determinism.cpp
   test_params_io.cpp
   test_safety_and_options.cpp
   test_experiment.cpp
   test_experiment_processes.cpp
+  test_run_locks.cpp
   test_learning.cpp)
 target_link_libraries(test_core PRIVATE aidrl_core Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_options(test_core PRIVATE ${AIDRL_WARNINGS})

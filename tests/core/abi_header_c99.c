@@ -13,9 +13,12 @@
 #define CHECK_SIZE(type, bytes) typedef char size_of_##type[(sizeof(type) == (bytes)) ? 1 : -1];
 #define CHECK_OFFSET(type, member, bytes) \
   typedef char offset_of_##type##_##member[(offsetof(type, member) == (bytes)) ? 1 : -1];
+#define CHECK_LAST(type, member) \
+  typedef char no_tail_padding_in_##type[(sizeof(type) == offsetof(type, member) + sizeof(((type *)0)->member)) ? 1 : -1];
 AIDRL_V1_LAYOUT
 #undef CHECK_SIZE
 #undef CHECK_OFFSET
+#undef CHECK_LAST
 #endif
 
 /* Every struct starts with its uint32_t struct_size. */
@@ -24,7 +27,7 @@ typedef char descriptor_starts_with_size[(offsetof(aidrl_plugin_descriptor, stru
 
 /* A C plugin can declare its schema and descriptor statically. */
 static const aidrl_param_info gain = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "gain", 1.0, NULL, 0.0, 10.0,
-                                      "V/cm", "A gain.", NULL, AIDRL_PARAM_FLAG_VARIES};
+                                      "V/cm", "A gain.", NULL, AIDRL_PARAM_FLAG_VARIES, 0};
 static const aidrl_param_info *const schema[] = {&gain};
 
 static aidrl_status no_reset(aidrl_prior *prior) {

@@ -38,12 +38,14 @@ TEST_CASE("a missing plugin lists every folder searched and suggests the closest
     const std::string m = e.what();
     CHECK_THAT(m, Contains("test.toml: [plant]: plugin 'double_tnk' not found"));
     CHECK_THAT(m, Contains("no aidrl_double_tnk.so in the search path"));
-    CHECK_THAT(m, Contains("\n  " + fixture_dir() + "\n"));
-    CHECK_THAT(m, Contains("\n  " + dir.path() + "\n"));  // the manifest's folder
-    CHECK_THAT(m, Contains("\n  " + (fs::path(dir.path()) / "plugins").string() + "\n"));
-    CHECK_THAT(m, Contains("\n  " + build_plugin_dir()));
+    CHECK_THAT(m, Contains("\n  " + fixture_dir() + "  (--plugin-path)\n"));
+    // The manifest's folder is not searched unless [plugins] path names it.
+    CHECK_THAT(m, !Contains("\n  " + dir.path()));
+    CHECK_THAT(m, Contains("\n  " + build_plugin_dir() + "  (build tree)"));
     CHECK_THAT(m, Contains("Did you mean 'double_tank'?"));
     CHECK_THAT(m, Contains("AIDRL_PLUGIN_PATH"));
+    CHECK_THAT(m, Contains("--plugin-path"));
+    CHECK_THAT(m, Contains("[plugins] path"));
   }
 }
 
@@ -107,7 +109,10 @@ TEST_CASE("a plugin of the wrong kind in a section is refused", "[plugins]") {
 TEST_CASE("PluginLibrary::open of a file that does not exist says so", "[plugins]") {
   REQUIRE_THROWS_AS(PluginLibrary::open("/nonexistent/aidrl_x.so"), PluginError);
   REQUIRE_THROWS_WITH(PluginLibrary::open("/nonexistent/aidrl_x.so"),
-                      Contains("/nonexistent/aidrl_x.so") && Contains("does not exist"));
+                      Contains("cannot load plugin '/nonexistent/aidrl_x.so': its folder /nonexistent does not exist"));
+  TempDir dir;
+  REQUIRE_THROWS_WITH(PluginLibrary::open(dir.file("aidrl_x.so")),
+                      Contains("cannot load plugin '" + dir.file("aidrl_x.so") + "': the file does not exist"));
 }
 
 TEST_CASE("a plugin's failing calls surface as PluginCallError with the plugin's message", "[plugins]") {
@@ -155,23 +160,28 @@ TEST_CASE("AIDRL_PLUGIN_PATH: several folders in order, first match wins, list()
   const std::string env = a.path() + "::" + b.path() + ":";  // empty items are skipped
   EnvGuard guard("AIDRL_PLUGIN_PATH", env.c_str());
 
-  const PluginSearchPath path = PluginSearchPath::standard("/manifest/dir");
-  const auto &dirs = path.dirs();
+  const PluginSearchPath path = PluginSearchPath::standard({"/cli/dir"}, {"/manifest/dir"});
+  const auto dirs = path.dirs();
   REQUIRE(dirs.size() >= 4);
-  CHECK(dirs[0] == "/manifest/dir");
-  CHECK(dirs[1] == "/manifest/dir/plugins");
+  CHECK(dirs[0] == "/cli/dir");
+  CHECK(dirs[1] == "/manifest/dir");
   CHECK(dirs[2] == a.path());
   CHECK(dirs[3] == b.path());
+  CHECK(path.folders()[2].origin == PluginOrigin::environment);
   CHECK(std::find(dirs.begin(), dirs.end(), build_plugin_dir()) > dirs.begin() + 3);
+  // Neither the current folder nor a manifest's folder is there unasked.
+  CHECK(std::count(dirs.begin(), dirs.end(), fs::current_path().string()) == 0);
 
-  CHECK(path.find("shared") == a.path() + "/aidrl_shared.so");
-  CHECK(path.find("only_in_b") == b.path() + "/aidrl_only_in_b.so");
+  CHECK(path.find("shared").path == a.path() + "/aidrl_shared.so");
+  CHECK(path.find("shared").folder.origin == PluginOrigin::environment);
+  CHECK(path.find("only_in_b").path == b.path() + "/aidrl_only_in_b.so");
   {
     EnvGuard reversed("AIDRL_PLUGIN_PATH", (b.path() + ":" + a.path()).c_str());
-    CHECK(PluginSearchPath::standard().find("shared") == b.path() + "/aidrl_shared.so");
+    CHECK(PluginSearchPath::standard().find("shared").path == b.path() + "/aidrl_shared.so");
   }
 
-  const std::vector<std::string> listed = path.list();
+  std::vector<std::string> listed;
+  for (const FoundPlugin &f : path.list()) listed.push_back(f.path);
   CHECK(std::count(listed.begin(), listed.end(), a.path() + "/aidrl_shared.so") == 1);
   CHECK(std::count(listed.begin(), listed.end(), b.path() + "/aidrl_shared.so") == 0);
   CHECK(std::count(listed.begin(), listed.end(), b.path() + "/aidrl_only_in_b.so") == 1);

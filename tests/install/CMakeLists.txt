@@ -2,8 +2,14 @@
 # out-of-tree plant plugin (examples/plant_plugin) and the C example built
 # against the installed package, ResidualPPO trained on the plant with the
 # installed CLI. Needs the whole build (it installs it), so it runs last.
+# In a sanitized build the user's code gets the sanitizer flags too: the C
+# example links the instrumented libaidrl, whose runtime must come first.
+string(JOIN " " sanitizer_compile_flags ${AIDRL_SANITIZER_COMPILE_FLAGS})
+string(JOIN " " sanitizer_link_flags ${AIDRL_SANITIZER_LINK_FLAGS})
 add_test(NAME install/package_builds_and_trains_an_out_of_tree_plant
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/scratch
           -DCXX=${CMAKE_CXX_COMPILER} -DCC=${CMAKE_C_COMPILER}
+          "-DSANITIZER_COMPILE_FLAGS=${sanitizer_compile_flags}" "-DSANITIZER_LINK_FLAGS=${sanitizer_link_flags}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_use.cmake)
-set_tests_properties(install/package_builds_and_trains_an_out_of_tree_plant PROPERTIES TIMEOUT 300)
+math(EXPR install_timeout "300 * ${AIDRL_TEST_TIMEOUT_SCALE}")
+set_tests_properties(install/package_builds_and_trains_an_out_of_tree_plant PROPERTIES TIMEOUT ${install_timeout})

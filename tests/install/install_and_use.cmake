@@ -1,5 +1,6 @@
 # Installs aidrl into a fresh prefix and uses it as a user would:
-#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DCXX=<c++> -DCC=<cc> -P install_and_use.cmake
+#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DCXX=<c++> -DCC=<cc>
+#         [-DSANITIZER_COMPILE_FLAGS="..." -DSANITIZER_LINK_FLAGS="..."] -P install_and_use.cmake
 #
 # 1. cmake --install <build> --prefix <scratch>/prefix, and the files a user
 #    needs are there;
@@ -33,6 +34,15 @@ function(run)
     set(${R_OUTPUT} "${out}" PARENT_SCOPE)
   endif()
 endfunction()
+
+# A sanitized aidrl needs the user's programs built with the same flags
+# (its runtime must be loaded first); empty in a normal build.
+set(user_flags "")
+if(SANITIZER_COMPILE_FLAGS OR SANITIZER_LINK_FLAGS)
+  set(user_flags "-DCMAKE_C_FLAGS=${SANITIZER_COMPILE_FLAGS}" "-DCMAKE_CXX_FLAGS=${SANITIZER_COMPILE_FLAGS}"
+                 "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}" "-DCMAKE_SHARED_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}"
+                 "-DCMAKE_MODULE_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}")
+endif()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -68,7 +78,7 @@ message(STATUS "the installed aidrl finds ${n} plugins outside the build tree")
 # 3. The out-of-tree plant, from the installed examples, against the package.
 set(examples "${prefix}/share/aidrl/examples")
 run(COMMAND ${CMAKE_COMMAND} -S "${examples}/plant_plugin" -B "${WORK_DIR}/tank" "-DCMAKE_PREFIX_PATH=${prefix}"
-            "-DCMAKE_CXX_COMPILER=${CXX}" -DCMAKE_BUILD_TYPE=Release)
+            "-DCMAKE_CXX_COMPILER=${CXX}" -DCMAKE_BUILD_TYPE=Release ${user_flags})
 run(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/tank")
 run(COMMAND "${prefix}/bin/aidrl" describe single_tank --plugin-path "${WORK_DIR}/tank" OUTPUT described)
 if(NOT described MATCHES "pump_gain")
@@ -93,7 +103,7 @@ endif()
 
 # 4. The C example against aidrl::aidrl.
 run(COMMAND ${CMAKE_COMMAND} -S "${examples}/c" -B "${WORK_DIR}/c" "-DCMAKE_PREFIX_PATH=${prefix}"
-            "-DCMAKE_C_COMPILER=${CC}" -DCMAKE_BUILD_TYPE=Release)
+            "-DCMAKE_C_COMPILER=${CC}" -DCMAKE_BUILD_TYPE=Release ${user_flags})
 run(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/c")
 run(COMMAND "${WORK_DIR}/c/aidrl_example" "${examples}/residual_ppo.toml" --steps 1000 OUTPUT c_out)
 if(NOT c_out MATCHES "tracking_mean_abs_error_cm = [0-9.]+")

@@ -2,8 +2,11 @@
 // (bootstrap folded into the reward), a termination (no bootstrap) and an
 // unfinished last episode (bootstrap from its next observation).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 #include "gae.hpp"
 
@@ -68,4 +71,37 @@ TEST_CASE("GAE: a terminated last step never reads its next value", "[gae]") {
   aidrl::ppo::compute_gae(2, rewards, values, next_values, term, trunc, {0.9, 0.9}, adv, ret);
   CHECK(adv[1] == 1.0);
   CHECK(adv[0] == Approx(1 + 0.81));
+}
+
+TEST_CASE("explained variance: by hand, NaN for constant returns, and independent of memory alignment", "[gae]") {
+  const double values[] = {1, 2, 3, 4}, returns[] = {2, 2, 4, 4};
+  // Var(r) = 1; r - v = {1, 0, 1, 0}: Var = 0.25; 1 - 0.25 / 1.
+  CHECK(aidrl::ppo::explained_variance(4, values, returns) == 0.75);
+  const double flat[] = {3, 3, 3, 3};
+  CHECK(std::isnan(aidrl::ppo::explained_variance(4, values, flat)));
+
+  // Rollouts of returns far from zero with a small spread (as the double
+  // tank's are), where the grouping of a sum shows in the last digits. A
+  // resumed run holds the same numbers at other addresses: every placement
+  // must give the same bits.
+  const long n = 1000;
+  std::vector<double> v(n), r(n), v_store(n + 8), r_store(n + 8);
+  double x = 0.1234567;
+  int placements_differing = 0;
+  for (int rollout = 0; rollout < 50; ++rollout) {
+    for (long i = 0; i < n; ++i) {
+      x = std::fmod(x * 997.0 + 0.71, 1.0);
+      r[i] = -300.0 - 20.0 * rollout + 5.0 * x;
+      v[i] = r[i] + 0.5 * std::sin(static_cast<double>(i + rollout));
+    }
+    double first = 0.0;
+    for (int offset = 0; offset < 8; ++offset) {
+      std::copy(v.begin(), v.end(), v_store.begin() + offset);
+      std::copy(r.begin(), r.end(), r_store.begin() + offset);
+      const double ev = aidrl::ppo::explained_variance(n, v_store.data() + offset, r_store.data() + offset);
+      if (offset == 0) first = ev;
+      placements_differing += std::memcmp(&ev, &first, sizeof ev) != 0;
+    }
+  }
+  CHECK(placements_differing == 0);
 }

@@ -203,6 +203,7 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
     REQUIRE(a.observe(l.p, -std::fabs(obs[0] - obs[2]), obs, 3, 0, (t + 1) % 50 == 0) == AIDRL_OK);
   }
   aidrl_learner_stats stats{};
+  stats.struct_size = sizeof stats;  // the host's size, which the plugin never writes
   REQUIRE(a.update(l.p, &stats) == AIDRL_OK);
   CHECK(stats.struct_size == sizeof(aidrl_learner_stats));
   REQUIRE(stats.count == 10);

@@ -21,7 +21,7 @@ target_compile_options(aidrl_rig_test_support PRIVATE ${AIDRL_WARNINGS})
 add_dependencies(aidrl_rig_test_support aidrl-rig-emulator)
 
 # The driver linked directly, so that its counters can be checked.
-add_executable(test_rig_driver test_rig_driver.cpp test_rig_faults.cpp)
+add_executable(test_rig_driver test_rig_driver.cpp test_rig_faults.cpp test_rig_client.cpp)
 target_link_libraries(test_rig_driver PRIVATE aidrl_serial_rig_driver aidrl_rig_test_support aidrl_double_tank_model
                       Catch2::Catch2WithMain)
 target_compile_options(test_rig_driver PRIVATE ${AIDRL_WARNINGS})

@@ -305,3 +305,34 @@ TEST_CASE("serial_rig driver: inconsistent parameters are refused before connect
   host.set("reply_get", "").set("device", "");
   code_and_text("'device' is empty");
 }
+
+TEST_CASE("serial_rig driver: physical level ranges are checked before connecting", "[serial_rig][driver][config]") {
+  rig_test::RigTestHost host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size());
+  auto code_and_text = [&](const char *needle) {
+    const auto e = error_of([&] { aidrl::serial_rig::read_config(host.services()); });
+    CHECK(e.code() == AIDRL_E_INVALID_ARG);
+    CHECK_THAT(e.what(), Catch::Contains(needle));
+  };
+  SECTION("the defaults fit the rig: 0..10 cm per tank, 1 cm tolerance") {
+    const auto c = aidrl::serial_rig::read_config(host.services());
+    for (const auto &r : c.plant.level_range) {
+      CHECK(r.min == 0.0);
+      CHECK(r.max == 10.0);
+      CHECK(r.tolerance == 1.0);
+    }
+  }
+  SECTION("an empty or reversed range") {
+    host.set("x1_level_min", 10.0);
+    code_and_text("x1_level_min (10 cm) must be below x1_level_max (10 cm)");
+  }
+  SECTION("a nominal range beyond the tank") {
+    host.set("level_max_nominal", 12.0).set("x1_level_max", 15.0);
+    code_and_text("level_max_nominal (12 cm) exceeds x2_level_max (10 cm)");
+  }
+  SECTION("a negative or non-finite tolerance") {
+    host.set("level_tolerance", -0.5);
+    code_and_text("'level_tolerance' = -0.5 is outside [0, inf] cm");
+    host.set("level_tolerance", std::nan(""));
+    code_and_text("'level_tolerance' must be finite");
+  }
+}

@@ -4,12 +4,15 @@
 // independent implementation, docs/rig-protocol.md's table), not produced by
 // the code under test.
 #include "line_assembler.hpp"
+#include "physical_range.hpp"
 #include "rig_dialect.hpp"
 #include "rig_protocol.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <clocale>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -259,4 +262,35 @@ TEST_CASE("serial_rig protocol: over-long lines are dropped whole", "[serial_rig
   CHECK(line == "OK 1 *1A");
   CHECK(a.overlong_lines() == 1);
   CHECK_FALSE(a.next(line));
+}
+
+TEST_CASE("serial_rig physical range: finite values within the tolerance only", "[serial_rig][protocol][range]") {
+  const PhysicalRange r{0.0, 10.0, 1.0};
+  CHECK(r.lowest() == -1.0);
+  CHECK(r.highest() == 11.0);
+  CHECK(r.admits(0.0));
+  CHECK(r.admits(10.0));
+  CHECK(r.admits(-1.0));  // the ends of the widened range are inside
+  CHECK(r.admits(11.0));
+  CHECK_FALSE(r.admits(-1.000001));
+  CHECK_FALSE(r.admits(11.000001));
+  CHECK_FALSE(r.admits(1e300));
+  CHECK_FALSE(r.admits(-1e300));
+  CHECK_FALSE(r.admits(std::numeric_limits<double>::quiet_NaN()));
+  CHECK_FALSE(r.admits(std::numeric_limits<double>::infinity()));
+  CHECK_FALSE(r.admits(-std::numeric_limits<double>::infinity()));
+  const PhysicalRange exact{0.0, 10.0, 0.0};
+  CHECK(exact.admits(10.0));
+  CHECK_FALSE(exact.admits(std::nextafter(10.0, 11.0)));
+}
+
+TEST_CASE("serial_rig physical range: absurd values are quoted short", "[serial_rig][protocol][range]") {
+  CHECK(short_number(2.5) == "2.5");
+  CHECK(short_number(-1.25) == "-1.25");
+  CHECK(short_number(11.05) == "11.05");
+  CHECK(short_number(10.0) == "10");
+  CHECK(short_number(2.5e300) == "2.5e+300");
+  CHECK(short_number(-1e300) == "-1e+300");
+  CHECK(short_number(std::numeric_limits<double>::quiet_NaN()) == "nan");
+  CHECK(short_number(-std::numeric_limits<double>::infinity()) == "-inf");
 }

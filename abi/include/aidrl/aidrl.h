@@ -152,8 +152,10 @@ AIDRL_API const char *aidrl_status_text(int32_t code);
  *  @{ */
 
 /** Opens a session from the manifest file at manifest_path (UTF-8):
- *  validates every section, loads the plugins (searched in the manifest's
- *  folder, AIDRL_PLUGIN_PATH, the build tree and the install prefix) and
+ *  validates every section, loads the plugins (searched in the folders of
+ *  the manifest's [plugins] path, AIDRL_PLUGIN_PATH, the build tree and the
+ *  install prefix; never the manifest's own folder unless [plugins] path
+ *  names it; a plugin in a folder others can write is refused) and
  *  creates the plant, prior and learner.
  *  @param manifest_path path of a TOML manifest.
  *  @param out_handle receives the new handle, or 0 on failure.
@@ -162,8 +164,8 @@ AIDRL_API const char *aidrl_status_text(int32_t code);
 AIDRL_API int32_t aidrl_open_file(const char *manifest_path, uint64_t *out_handle);
 
 /** Opens a session from manifest text, as if it were a file in folder
- *  base_dir (relative paths in it, such as the evaluation episodes, and the
- *  plugin search start there).
+ *  base_dir (relative paths in it, such as the evaluation episodes and the
+ *  folders of its [plugins] path, start there).
  *  @param manifest_text the TOML text (UTF-8, NUL-terminated).
  *  @param base_dir folder the text is taken to live in; NULL or "" for the
  *  current directory.

@@ -4,7 +4,8 @@
  * This header is the whole contract between the aidrl host (the core, the
  * CLI, libaidrl) and a plugin: a shared object that implements one plant, one
  * prior controller or one learner. It is plain C99 and includes only
- * <stdint.h>, so a plugin may be written in C, C++ or anything with a C FFI.
+ * <stddef.h> and <stdint.h>, so a plugin may be written in C, C++ or
+ * anything with a C FFI.
  *
  * Shape (after CLAP's single entry and FMI's status guarantees):
  *  - A plugin exports exactly one symbol, aidrl_plugin_entry_v1(). The ABI
@@ -14,9 +15,14 @@
  *    the parameter schema and the function table of that kind. All of it is
  *    readable before any instance exists, so a manifest can be validated
  *    without touching hardware.
- *  - Every boundary struct starts with uint32_t struct_size. Structs only
- *    grow at the end (a minor version bump); a reader never reads past the
- *    struct_size the writer declared. An optional function is a NULL pointer.
+ *  - Every boundary struct starts with uint32_t struct_size, which its
+ *    writer sets to its own sizeof. Structs only grow at the end (a minor
+ *    version bump); a reader accepts any struct_size from the 1.0 size up
+ *    (AIDRL_<STRUCT>_SIZE_V1_0) and reads a later member only under
+ *    AIDRL_STRUCT_HAS(). A reader never writes a struct_size the other side
+ *    owns. Every struct ends without tail padding (a reserved member fills
+ *    it), so an appended member always changes sizeof. An optional function
+ *    is a NULL pointer.
  *  - Instances are opaque, created with the host services (parameter values,
  *    log callback, clock) and destroyed by the host.
  *  - Every call returns an aidrl_status. A failed call leaves a message that
@@ -37,6 +43,7 @@
 #ifndef AIDRL_PLUGIN_H
 #define AIDRL_PLUGIN_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -61,6 +68,57 @@ extern "C" {
 #else
 #define AIDRL_PLUGIN_EXPORT
 #endif
+
+/* ------------------------------------------------------------------------ */
+/** @name Reading a struct the other side filled
+ *  A struct crosses the boundary with the struct_size its writer was
+ *  compiled with, which may be older (smaller) or newer (larger) than the
+ *  reader's sizeof. The reader checks struct_size against the 1.0 size of
+ *  the struct (the AIDRL_<STRUCT>_SIZE_V1_0 constants below), never against
+ *  its own sizeof, and reads a member added after 1.0 only if
+ *  AIDRL_STRUCT_HAS() says the writer's struct covers it; otherwise the
+ *  member is absent (a NULL function, a default value).
+ *  @{ */
+
+/** Bytes from the start of type to the end of member: the smallest
+ *  struct_size that covers member. An integer constant expression. */
+#define AIDRL_STRUCT_END(type, member) (offsetof(type, member) + sizeof(((type *)0)->member))
+
+/** Nonzero when the struct at ptr, whose writer declared ptr->struct_size,
+ *  is large enough to hold member; only then may member be read. For
+ *  example, with a member new_member added in 1.1:
+ *  `AIDRL_STRUCT_HAS(config, aidrl_learner_config, new_member) ?
+ *  config->new_member : its_default`. */
+#define AIDRL_STRUCT_HAS(ptr, type, member) ((size_t)(ptr)->struct_size >= AIDRL_STRUCT_END(type, member))
+
+/** @cond */
+/* A compile-time check that works in C99 (a negative array size), C11 and
+ * C++11 alike; name must be unique in the header. */
+#if defined(__cplusplus) && __cplusplus >= 201103L
+#define AIDRL_STATIC_ASSERT_(condition, name) static_assert(condition, #name)
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L
+#define AIDRL_STATIC_ASSERT_(condition, name) _Static_assert(condition, #name)
+#else
+#define AIDRL_STATIC_ASSERT_(condition, name) typedef char aidrl_static_assert_##name[(condition) ? 1 : -1]
+#endif
+
+/* Every boundary struct ends with its last member, without tail padding:
+ * otherwise a 4-byte member appended in a minor could fit into the padding,
+ * leave sizeof unchanged, and a reader could not tell from struct_size
+ * whether the writer knew the member. A struct that would end in padding
+ * ends with an explicit reserved member instead (written as 0, never read,
+ * never given a meaning: new members go after it). Checked on 64-bit
+ * targets, where the 1.0 layout is frozen; 32-bit targets lay some structs
+ * out differently and rely on struct_size alone. */
+#if defined(UINTPTR_MAX) && UINTPTR_MAX == 0xFFFFFFFFFFFFFFFFu
+#define AIDRL_ASSERT_NO_TAIL_PADDING_(type, last_member) \
+  AIDRL_STATIC_ASSERT_(sizeof(type) == AIDRL_STRUCT_END(type, last_member), type##_has_tail_padding)
+#else
+#define AIDRL_ASSERT_NO_TAIL_PADDING_(type, last_member) \
+  AIDRL_STATIC_ASSERT_(sizeof(type) >= AIDRL_STRUCT_END(type, last_member), type##_is_laid_out)
+#endif
+/** @endcond */
+/** @} */
 
 /* ------------------------------------------------------------------------ */
 /** @name Status codes
@@ -191,7 +249,11 @@ typedef struct aidrl_param_info {
   const char *choices;
   /** Bitwise OR of AIDRL_PARAM_FLAG_* values. */
   uint32_t flags;
+  /** Ends the struct without tail padding; must be 0. */
+  uint32_t reserved0;
 } aidrl_param_info;
+/** The smallest struct_size of an ABI 1.0 aidrl_param_info (up to flags). */
+#define AIDRL_PARAM_INFO_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_param_info, flags)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -230,6 +292,8 @@ typedef struct aidrl_host {
    *  from the C API). Long blocking operations poll it and return early. */
   int32_t (*stop_requested)(void *ctx);
 } aidrl_host;
+/** The smallest struct_size of an ABI 1.0 aidrl_host (up to stop_requested). */
+#define AIDRL_HOST_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_host, stop_requested)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -293,6 +357,8 @@ typedef struct aidrl_plant_info {
   /** Unit of each input (n_input). */
   const char *const *input_units;
 } aidrl_plant_info;
+/** The smallest struct_size of an ABI 1.0 aidrl_plant_info (up to input_units). */
+#define AIDRL_PLANT_INFO_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_plant_info, input_units)
 
 /** Function table of a plant plugin. */
 typedef struct aidrl_plant_api {
@@ -332,6 +398,8 @@ typedef struct aidrl_plant_api {
    *  between episodes (takes effect at the next reset). */
   aidrl_status (*set_param)(aidrl_plant *plant, const char *name, double value);
 } aidrl_plant_api;
+/** The smallest struct_size of an ABI 1.0 aidrl_plant_api (up to set_param). */
+#define AIDRL_PLANT_API_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_plant_api, set_param)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -369,6 +437,8 @@ typedef struct aidrl_tuning_plant {
   /** Seed for any random choice the tuner makes. */
   uint64_t seed;
 } aidrl_tuning_plant;
+/** The smallest struct_size of an ABI 1.0 aidrl_tuning_plant (up to seed). */
+#define AIDRL_TUNING_PLANT_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_tuning_plant, seed)
 /* The cost a tuner minimises is its own choice (documented in its schema);
  * the host reports mean |r - y| per step before and after. tune() returns
  * AIDRL_OK with the best gains found also when it stopped early on a stop
@@ -400,6 +470,8 @@ typedef struct aidrl_prior_api {
    *  gain after tune()), so the host can write it back into a manifest. */
   aidrl_status (*get_param)(aidrl_prior *prior, const char *name, double *value);
 } aidrl_prior_api;
+/** The smallest struct_size of an ABI 1.0 aidrl_prior_api (up to get_param). */
+#define AIDRL_PRIOR_API_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_prior_api, get_param)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -430,10 +502,16 @@ typedef struct aidrl_learner_config {
   /** Number of transitions the host will collect between two update()
    *  calls, so the learner can size its buffers once. */
   uint32_t steps_per_update;
+  /** Ends the struct without tail padding; must be 0. */
+  uint32_t reserved0;
 } aidrl_learner_config;
+/** The smallest struct_size of an ABI 1.0 aidrl_learner_config (up to
+ *  steps_per_update). */
+#define AIDRL_LEARNER_CONFIG_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_learner_config, steps_per_update)
 
 /** Named statistics of one update. The host owns the struct and sets
- *  struct_size; the plugin writes only the members that fit in it. The
+ *  struct_size; the plugin never writes struct_size and writes only the
+ *  members it covers (AIDRL_STRUCT_HAS). The
  *  arrays it points to are owned by the learner, valid until the next call. */
 typedef struct aidrl_learner_stats {
   /** sizeof(aidrl_learner_stats) as the host was compiled. */
@@ -446,6 +524,8 @@ typedef struct aidrl_learner_stats {
   /** Value of each statistic. */
   const double *values;
 } aidrl_learner_stats;
+/** The smallest struct_size of an ABI 1.0 aidrl_learner_stats (up to values). */
+#define AIDRL_LEARNER_STATS_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_learner_stats, values)
 
 /** Function table of a learner plugin. */
 typedef struct aidrl_learner_api {
@@ -489,6 +569,8 @@ typedef struct aidrl_learner_api {
    *  AIDRL_E_FORMAT; the instance is then unchanged. */
   aidrl_status (*load_state)(aidrl_learner *learner, const void *buf, uint64_t len);
 } aidrl_learner_api;
+/** The smallest struct_size of an ABI 1.0 aidrl_learner_api (up to load_state). */
+#define AIDRL_LEARNER_API_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_learner_api, load_state)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -520,6 +602,23 @@ typedef struct aidrl_plugin_descriptor {
    *  aidrl_learner_api according to kind. */
   const void *api;
 } aidrl_plugin_descriptor;
+/** The smallest struct_size of an ABI 1.0 aidrl_plugin_descriptor (up to api). */
+#define AIDRL_PLUGIN_DESCRIPTOR_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_plugin_descriptor, api)
+
+/** @cond */
+/* No struct ends in tail padding (see AIDRL_ASSERT_NO_TAIL_PADDING_): each
+ * names its last member. */
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_param_info, reserved0);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_host, stop_requested);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_info, input_units);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_api, set_param);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_tuning_plant, seed);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_prior_api, get_param);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_config, reserved0);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_stats, values);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_api, load_state);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plugin_descriptor, api);
+/** @endcond */
 
 /** Type of the entry function, for dlsym(). */
 typedef const aidrl_plugin_descriptor *(*aidrl_plugin_entry_fn)(uint32_t host_abi_minor);

@@ -67,6 +67,7 @@ ControllerRuns run_controller(const std::string &label, const std::vector<Policy
     so.logger = o.logger;
     so.stop = o.stop;
     so.plugin_dirs = o.plugin_dirs;
+    so.use_manifest_plugin_path = false;  // trust: a run folder's manifest does not choose the code (issue 10)
     Session s(Manifest::load(src.manifest), so);
     const PlantInfo &info = s.plant().info();
     if (info.realtime || !info.simulator)

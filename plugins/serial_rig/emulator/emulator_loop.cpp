@@ -144,7 +144,11 @@ void EmulatorLoop::queue_reply(const FirmwareReply &r, std::int64_t now) {
   const Framing framing = firmware_.settings().framing;
   std::uint16_t seq = r.seq;
   if (FaultPlan::take(faults_.wrong_seq)) seq = static_cast<std::uint16_t>(seq % kMaxSeq + 1);
-  std::string text = r.ok ? frame_ok(framing, seq, r.body) : frame_error(framing, seq, r.code, r.text);
+  // A forged body is framed like a true one: the line is intact, only what
+  // the rig says is wrong (a faulty sensor or firmware).
+  const bool forged = r.ok && r.command == faults_.forge_command && FaultPlan::take(faults_.forge);
+  const std::string &body = forged ? faults_.forge_body : r.body;
+  std::string text = r.ok ? frame_ok(framing, seq, body) : frame_error(framing, seq, r.code, r.text);
   const std::string previous = last_reply_;
   last_reply_ = text;
   if (FaultPlan::take(faults_.drop)) {

@@ -34,7 +34,8 @@ int main(int argc, char **argv) {
                "Read control commands on stdin (state | fault SPEC | quit) and exit at its end");
   app.add_flag("-v,--verbose", o.verbose, "Log every request and reply on stderr");
   app.add_option("--fault", o.faults, "Fault to inject (repeatable): drop N | delay MS [N] | corrupt N | split N | "
-                                      "wrongseq N | stale N | garbage N | badcrc N | hangup N MS | exit N");
+                                      "wrongseq N | stale N | garbage N | badcrc N | forge CMD N BODY | hangup N MS | "
+                                      "exit N");
   app.add_option("--split-gap-ms", o.split_gap_ms, "Gap between the fragments of a split reply")->capture_default_str();
 
   auto *process = "Process (TASK.md, may differ from the simulator's)";

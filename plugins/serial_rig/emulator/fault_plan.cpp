@@ -59,13 +59,21 @@ std::string FaultPlan::apply(std::string_view spec) {
     delay = t.size() == 3 ? static_cast<int>(b) : 1;
     return "";
   }
+  if (what == "forge") {
+    if (t.size() < 3 || !arg(2, a, 0)) return "usage: forge CMD N [BODY...] (e.g. forge GET 1 1e300 -1e300 0020)";
+    forge_command = t[1];
+    forge = static_cast<int>(a);
+    forge_body.clear();
+    for (std::size_t i = 3; i < t.size(); ++i) forge_body += (i > 3 ? " " : "") + t[i];
+    return "";
+  }
   if (what == "hangup") {
     if (t.size() != 3 || !arg(1, a, 0) || !arg(2, b, -1)) return "usage: hangup N MS (MS = -1: the line never returns)";
     hangup_after = static_cast<int>(a);
     hangup_ms = b;
     return "";
   }
-  return "unknown fault '" + what + "' (drop, delay, corrupt, split, wrongseq, stale, garbage, badcrc, hangup, exit, clear)";
+  return "unknown fault '" + what + "' (drop, delay, corrupt, split, wrongseq, stale, garbage, badcrc, forge, hangup, exit, clear)";
 }
 
 }  // namespace aidrl::serial_rig::emulator

@@ -11,6 +11,9 @@
  *     stale N         the next N replies are preceded by the previous reply
  *     garbage N       the next N replies are preceded by a line of noise
  *     badcrc N        the next N requests count as damaged (ERR 1)
+ *     forge CMD N BODY  the next N OK replies to CMD carry BODY instead of
+ *                     the firmware's values, with a valid checksum (the
+ *                     command still runs): "forge GET 1 1e300 -1e300 0020"
  *     hangup N MS     after N more requests, the next one closes the line;
  *                     a new line appears MS ms later (MS < 0: never)
  *     exit N          after N more requests, the next one powers the rig
@@ -37,6 +40,9 @@ struct FaultPlan {
   int stale = 0;        ///< replies still to precede by the previous one
   int garbage = 0;      ///< replies still to precede by noise
   int bad_crc = 0;      ///< requests still to treat as damaged
+  int forge = 0;        ///< replies to forge_command still to forge
+  std::string forge_command;  ///< command word whose replies are forged ("GET")
+  std::string forge_body;     ///< what the forged replies carry after OK <seq>
   int hangup_after = -1;      ///< requests before a hang-up, -1 none
   std::int64_t hangup_ms = 0; ///< outage length, < 0 for ever
   int exit_after = -1;        ///< requests before power-off, -1 none

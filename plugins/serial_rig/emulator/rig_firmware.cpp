@@ -83,6 +83,7 @@ FirmwareReply RigFirmware::handle(std::string_view line, std::int64_t now_ns, bo
     last_command_ns_ = now_ns;
     watchdog_tripped_ = false;
     r = execute(rq.tokens, now_ns);
+    r.command = rq.tokens[0];
   }
   r.seq = rq.seq;
   return r;

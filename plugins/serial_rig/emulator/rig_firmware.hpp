@@ -48,6 +48,8 @@ struct FirmwareReply {
   int code = 0;
   /** Text of an ERR. */
   std::string text;
+  /** The command word answered ("GET"); empty for a damaged request. */
+  std::string command;
 };
 
 /** The firmware, driving a RigPhysics it borrows. */

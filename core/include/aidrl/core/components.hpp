@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace aidrl {
@@ -48,6 +49,48 @@ class HostServices {
   aidrl_host host_{};
 };
 
+namespace detail {
+
+/// Closes an instance of each kind: a plant is put into its safe state
+/// (safe_stop, when it has one; a failure is logged) and then destroyed;
+/// a prior or a learner is destroyed. Never throws.
+void close_instance(const aidrl_plant_api &api, const HostServices &services, aidrl_plant *instance) noexcept;
+void close_instance(const aidrl_prior_api &api, const HostServices &services, aidrl_prior *instance) noexcept;
+void close_instance(const aidrl_learner_api &api, const HostServices &services, aidrl_learner *instance) noexcept;
+
+/// Owns one plugin instance from the moment create() returns, so that a
+/// constructor that throws afterwards (a bad info(), an allocation) neither
+/// leaks the instance nor leaves a device driven: close_instance() runs
+/// exactly once, on every path. Declared after the HostServices it uses,
+/// so it is destroyed before them.
+template <class Api, class Instance>
+class InstanceOwner {
+ public:
+  InstanceOwner(const Api *api, const HostServices *services) noexcept : api_(api), services_(services) {}
+  ~InstanceOwner() { close(); }
+  InstanceOwner(const InstanceOwner &) = delete;
+  InstanceOwner &operator=(const InstanceOwner &) = delete;
+
+  /// Takes ownership of what create() returned (adopting cannot fail).
+  void adopt(Instance *instance) noexcept {
+    close();
+    instance_ = instance;
+  }
+  /// The instance (nullptr before adopt()).
+  Instance *get() const noexcept { return instance_; }
+  /// Closes the instance now; later calls do nothing.
+  void close() noexcept {
+    if (Instance *p = std::exchange(instance_, nullptr)) close_instance(*api_, *services_, p);
+  }
+
+ private:
+  const Api *api_;
+  const HostServices *services_;
+  Instance *instance_ = nullptr;
+};
+
+}  // namespace detail
+
 /// A copy of aidrl_plant_info in C++ containers.
 struct PlantInfo {
   bool simulator = false;  ///< can be reset to a given state
@@ -65,7 +108,8 @@ class Plant {
  public:
   /// Creates the instance; throws PluginCallError with the plugin's message.
   Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger, const StopFlag *stop);
-  ~Plant();
+  /// Calls the plugin's safe_stop() once, then destroys the instance.
+  ~Plant() = default;
   Plant(const Plant &) = delete;
   Plant &operator=(const Plant &) = delete;
 
@@ -91,7 +135,7 @@ class Plant {
   std::shared_ptr<PluginLibrary> lib_;
   const aidrl_plant_api *api_;
   std::unique_ptr<HostServices> services_;
-  aidrl_plant *inst_ = nullptr;
+  detail::InstanceOwner<aidrl_plant_api, aidrl_plant> inst_;  // after services_: closed before them
   PlantInfo info_;
   bool started_ = false;
 };
@@ -102,7 +146,7 @@ class Prior {
   /// Creates the instance for a plant; throws PluginCallError.
   Prior(std::shared_ptr<PluginLibrary> lib, ParamSet params, const PlantInfo &plant, Logger *logger,
         const StopFlag *stop);
-  ~Prior();
+  ~Prior() = default;
   Prior(const Prior &) = delete;
   Prior &operator=(const Prior &) = delete;
 
@@ -124,7 +168,7 @@ class Prior {
   std::shared_ptr<PluginLibrary> lib_;
   const aidrl_prior_api *api_;
   std::unique_ptr<HostServices> services_;
-  aidrl_prior *inst_ = nullptr;
+  detail::InstanceOwner<aidrl_prior_api, aidrl_prior> inst_;
   uint32_t nx_, ny_, nu_;
 };
 
@@ -140,7 +184,7 @@ class Learner {
   /// Creates the instance; throws PluginCallError.
   Learner(std::shared_ptr<PluginLibrary> lib, ParamSet params, const aidrl_learner_config &config,
           Logger *logger, const StopFlag *stop);
-  ~Learner();
+  ~Learner() = default;
   Learner(const Learner &) = delete;
   Learner &operator=(const Learner &) = delete;
 
@@ -165,7 +209,7 @@ class Learner {
   std::shared_ptr<PluginLibrary> lib_;
   const aidrl_learner_api *api_;
   std::unique_ptr<HostServices> services_;
-  aidrl_learner *inst_ = nullptr;
+  detail::InstanceOwner<aidrl_learner_api, aidrl_learner> inst_;
   uint32_t n_obs_, n_action_;
   bool pending_ = false;  // an exploring act() waits for its observe()
 };

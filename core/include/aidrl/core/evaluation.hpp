@@ -23,8 +23,13 @@ struct EvalEpisode {
 
 /// Reads an evaluation CSV: a header "episode,<n_output set points>,<n_state
 /// initial states>" and one row per episode. Throws DataError naming the
-/// file, line and column of any problem.
+/// file, line and column of any problem. The file must be a regular file
+/// of text (a FIFO, a device, a NUL byte are refused without blocking).
 std::vector<EvalEpisode> load_eval_episodes(const std::string &path, uint32_t n_output, uint32_t n_state);
+/// The same for plant, and every set point and initial state must also be
+/// one the plant admits (admissible_limits() in task.hpp): a value outside
+/// is a DataError naming the file, line and column.
+std::vector<EvalEpisode> load_eval_episodes(const std::string &path, const PlantInfo &plant);
 
 /// Mean and standard deviation (population, n) of a sample.
 struct Spread {
@@ -44,7 +49,10 @@ struct EvalResult {
 };
 
 /// Runs every episode with the deterministic policy. Plant noise seeds are
-/// seed + episode index, so an evaluation is the same every time.
-EvalResult evaluate(ClosedLoop &loop, const std::vector<EvalEpisode> &episodes, int steps, uint64_t seed);
+/// seed + episode index, so an evaluation is the same every time. With a
+/// stop flag, a stop request ends it before the next sample with
+/// StopRequested (stop_request.hpp); nullptr runs every episode to its end.
+EvalResult evaluate(ClosedLoop &loop, const std::vector<EvalEpisode> &episodes, int steps, uint64_t seed,
+                    const StopFlag *stop = nullptr);
 
 }  // namespace aidrl

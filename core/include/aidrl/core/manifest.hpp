@@ -59,11 +59,18 @@ class Manifest {
   /// The entries of table section.key, each a [low, high] list. Empty when
   /// absent; throws ManifestError for anything else.
   std::vector<ManifestRange> ranges(const std::string &section, const std::string &key) const;
+  /// The keys of section, in file order; empty when it is absent.
+  std::vector<std::string> keys(const std::string &section) const;
+  /// The strings of the list section.key; empty when absent. Throws
+  /// ManifestError (file:line) when it is not a list of strings.
+  std::vector<std::string> strings(const std::string &section, const std::string &key) const;
   /// "file:line" of section.key (or the file name), for messages.
   std::string location(const std::string &section, const std::string &key) const;
 
   /// Sets section.key from TOML value text ("3", "[1,2]", "\"x\""), as a
-  /// command-line override; the value is validated when resolved.
+  /// command-line override; the value is validated when resolved. The
+  /// manifest's own value of the key, if any, is validated then too: an
+  /// override never hides an invalid manifest.
   void set_override(const std::string &section, const std::string &key,
                     const std::string &value_text);
 
@@ -75,6 +82,9 @@ class Manifest {
   std::string path_;
   std::string base_dir_;
   std::unique_ptr<toml::table> root_;
+  /// The file's values that set_override() replaced, by section and key,
+  /// with their source lines: validated by resolve() like the others.
+  std::unique_ptr<toml::table> shadowed_;
 };
 
 /// The section names a manifest may hold.

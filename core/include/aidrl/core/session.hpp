@@ -29,8 +29,12 @@ const Schema &tuning_schema();
 struct SessionOptions {
   Logger *logger = nullptr;        ///< nullptr: default_logger()
   const StopFlag *stop = nullptr;  ///< polled by long operations
-  /// Extra plugin folders searched before the standard path.
+  /// Extra plugin folders searched before the standard path (--plugin-path).
   std::vector<std::string> plugin_dirs;
+  /// Whether the manifest's [plugins] path is searched (after plugin_dirs).
+  /// `aidrl report` sets false: a run folder's manifest.toml is not trusted
+  /// to choose the code the report runs.
+  bool use_manifest_plugin_path = true;
 };
 
 /// A manifest, built.
@@ -68,6 +72,8 @@ class Session {
   void restore_nominal_plant();
   /// The resolved values of the prior's section (for writing tuned gains).
   const ParamSet *prior_params() const;
+  /// The resolved values of the learner's section (for checkpoint records).
+  const ParamSet *learner_params() const;
   /// The training seed.
   uint64_t seed() const { return static_cast<uint64_t>(training_.integer("seed")); }
   /// The logger.
@@ -77,7 +83,9 @@ class Session {
 
   /// The evaluation episodes (read on first use). Throws DataError.
   const std::vector<EvalEpisode> &eval_episodes();
-  /// Runs the fixed evaluation set with the deterministic policy.
+  /// Runs the fixed evaluation set with the deterministic policy. On a
+  /// real-time plant a stop request ends it before the next sample with
+  /// StopRequested; a simulator's evaluation runs to its end.
   EvalResult evaluate();
 
   /// The manifest with every default made explicit, as TOML text.

@@ -15,6 +15,33 @@ namespace aidrl {
 /// The schema of the [task] section.
 const Schema &task_schema();
 
+/// The values the core accepts as a plant's set points and initial states,
+/// from [task] and from the evaluation CSV alike: finite, and inside the
+/// plant's nominal range widened by the width of that range on each side
+/// (the double tank's nominal [0, 10] cm gives [-10, 20] cm). The ABI
+/// declares no physical limits of a plant, so its nominal range is the
+/// scale: the widening leaves room to track beyond the nominal range, and
+/// still stops a wrong unit or a typo (a set point of -50 cm or 1e300, a
+/// level of 1e6 cm) before it reaches the plant and its figures.
+struct ValueLimits {
+  double lo = 0.0, hi = 0.0;
+};
+/// The admissible limits for a nominal range [nominal_min, nominal_max].
+ValueLimits admissible_limits(double nominal_min, double nominal_max);
+/// Why value cannot be a set point of output `output` of plant, e.g. "set
+/// point -50 cm of output x2 is outside [-10, 20] cm, ...", or "" if it can.
+std::string setpoint_problem(const PlantInfo &plant, uint32_t output, double value);
+/// Why value cannot be the initial value of state `state`, or "" if it can.
+std::string initial_state_problem(const PlantInfo &plant, uint32_t state, double value);
+/// Throws ManifestError "<source>: <problem>" unless every value is a set
+/// point the plant admits for each of its outputs (source: "--setpoints").
+void require_admissible_setpoints(const PlantInfo &plant, const std::vector<double> &values,
+                                  const std::string &source);
+/// Throws ManifestError "<source>: <problem>" unless x0 (n_state values) is
+/// an initial state the plant admits.
+void require_admissible_initial_state(const PlantInfo &plant, const std::vector<double> &x0,
+                                      const std::string &source);
+
 /// The reward after each step.
 enum class RewardKind { AbsError, SquaredError };
 
@@ -39,8 +66,10 @@ struct Task {
   double integral_clip = 3.0;    ///< ... clipped to +-integral_clip
   std::vector<EnsembleRange> ensemble;  ///< plant parameters redrawn per episode
 
-  /// Resolves [task] values against the plant's declared ranges.
-  static Task from_params(const ParamSet &params, const PlantInfo &plant);
+  /// Resolves [task] values against the plant's declared ranges. A set-point
+  /// or initial-state limit outside admissible_limits() is a ManifestError
+  /// that names manifest_path, the line and the key.
+  static Task from_params(const ParamSet &params, const PlantInfo &plant, const std::string &manifest_path = "");
 
   /// Number of observation entries: states, set points, then (optionally)
   /// the integrated errors.

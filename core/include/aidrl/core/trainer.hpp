@@ -7,10 +7,13 @@
 
 #include <aidrl/core/evaluation.hpp>
 #include <aidrl/core/random.hpp>
+#include <aidrl/core/run_lock.hpp>
 #include <aidrl/core/session.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace aidrl {
 
@@ -44,6 +47,12 @@ struct TrainOutcome {
   std::string final_checkpoint;  ///< path of the last checkpoint written
 };
 
+/// How strictly resume() holds a checkpoint to the session's manifest.
+enum class ResumeMode {
+  Strict,  ///< another learner setup or other settings are an error
+  Force,   ///< they are logged as warnings and the run continues
+};
+
 /// Runs Algorithm 1 on a session that has a learner.
 class Trainer {
  public:
@@ -56,10 +65,16 @@ class Trainer {
   /// run loses at most one update (experiments use this).
   void set_checkpoint_every_update(bool on) { latest_every_update_ = on; }
   /// Continues from a checkpoint written by this trainer. Throws DataError
-  /// (corrupt, other version, other learner) or IoError (cannot read).
-  void resume(const std::string &checkpoint_path);
+  /// (corrupt, other format version, a learner of another setup, or, unless
+  /// forced, other settings) or IoError (cannot read). Everything is read and
+  /// checked before anything changes: on error the session and the trainer
+  /// are as they were.
+  void resume(const std::string &checkpoint_path, ResumeMode mode = ResumeMode::Strict);
   /// Trains until total_steps or a stop request. `max_updates` bounds the
   /// updates done by this call (0: no bound), so a caller can train in slices.
+  /// A simulated plant stops at the next update boundary; a real-time plant
+  /// at the next sample: the plant is stopped safely, the partial rollout is
+  /// dropped and the learner and generator are those of the last boundary.
   TrainOutcome run(TrainObserver *observer = nullptr, uint64_t max_updates = 0);
   /// Writes a checkpoint (trainer state, logs, learner state) to path.
   void save_checkpoint(const std::string &path) const;
@@ -69,7 +84,20 @@ class Trainer {
   uint64_t steps_per_update() const { return steps_per_update_; }
 
  private:
-  void collect_rollout();
+  // What a rollout changes, kept to go back to when it is abandoned.
+  struct UpdateBoundary {
+    std::vector<uint8_t> learner_state;
+    Random rng;
+  };
+  bool collect_rollout();  // false: a stop cut it short (real-time plants only)
+  UpdateBoundary update_boundary() const;
+  void abandon_rollout(const UpdateBoundary &boundary);
+  bool finish_update(TrainObserver *observer, TrainOutcome &outcome);  // false: its evaluation was stopped
+  void log_update(const LearnerStats &stats);
+  void write_checkpoint(const std::string &path, TrainObserver *observer, TrainOutcome &outcome) const;
+  bool evaluation_owed() const;
+  void advance_eval_schedule();
+  bool evaluate_unless_stopped(TrainObserver *observer);
   void run_evaluation(TrainObserver *observer);
   void write_logs() const;
   std::string checkpoint_path(uint64_t steps) const;
@@ -82,8 +110,8 @@ class Trainer {
   uint64_t eval_every_, checkpoint_every_;
   uint64_t next_eval_ = 0, next_checkpoint_ = 0;
   std::string training_log_, eval_log_;  // CSV text so far (kept in checkpoints)
-  bool started_ = false;
   bool latest_every_update_ = false;
+  std::optional<RunLock> run_lock_;  // held while this trainer may write out_dir_ (run_lock.hpp)
 };
 
 /// The newest checkpoint in a run folder (checkpoints/latest.ckpt, else the

@@ -1,0 +1,42 @@
+/**
+ * @file physical_range.hpp
+ * What the rig can physically report: a level between an empty tank and its
+ * rim, a pump voltage within the pump's range. A reading outside that is a
+ * fault (a broken sensor, a wrong calibration, firmware sending nonsense or
+ * a damaged line that happens to pass its CRC-8), never a sample: a
+ * controller fed `x2 = 1e300 cm` would drive the pump to its limit.
+ */
+#ifndef AIDRL_SERIAL_RIG_PHYSICAL_RANGE_HPP
+#define AIDRL_SERIAL_RIG_PHYSICAL_RANGE_HPP
+
+#include <string>
+
+namespace aidrl::serial_rig {
+
+/** A closed interval [min, max] widened by a tolerance on both sides, for
+ *  the noise and calibration error of a value that may sit at its end (a
+ *  full tank reads a little above its rim half of the time). */
+struct PhysicalRange {
+  /** Lowest physically possible value (an empty tank: 0 cm). */
+  double min = 0.0;
+  /** Highest physically possible value (the tank's rim). */
+  double max = 10.0;
+  /** Margin accepted beyond either end (>= 0). */
+  double tolerance = 1.0;
+
+  /** Lowest accepted value, min - tolerance. */
+  double lowest() const noexcept { return min - tolerance; }
+  /** Highest accepted value, max + tolerance. */
+  double highest() const noexcept { return max + tolerance; }
+  /** True if v is finite and within [lowest(), highest()]. NaN is not. */
+  bool admits(double v) const noexcept;
+};
+
+/** v with up to 6 significant digits and an exponent only where needed
+ *  ("2.5", "-1.25", "2.5e+300", "inf", "nan"), independent of the C locale:
+ *  for messages that quote a value which may be absurd. */
+std::string short_number(double v);
+
+}  // namespace aidrl::serial_rig
+
+#endif  // AIDRL_SERIAL_RIG_PHYSICAL_RANGE_HPP
