@@ -80,7 +80,7 @@ same for one plugin or section.
 Every key is checked: an unknown key, a wrong type or a value out of range is
 an error that names the file, the line and the key, and suggests the closest
 known key. Keys left out take the defaults below, which reproduce the paper
-(shared TASK.md). A value a command-line option overrides (`--steps`,
+(docs/canonical-task.md). A value a command-line option overrides (`--steps`,
 `--set`) is still checked. Set points and initial states, in `[task]` and in
 every row of the evaluation CSV, must be finite and inside the plant's
 nominal range widened by its width on each side (the double tank's nominal

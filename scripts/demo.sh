@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set up, then train ResidualPPO (and plain PPO, for contrast)
-# on the simulated double tank (TASK.md, seed 1, 50,000 steps each), compare
+# on the simulated double tank (docs/canonical-task.md, seed 1, 50,000 steps each), compare
 # them with the P prior on the fixed evaluation set, and plot the learning
 # curves and a tracking run (set points 2, 6, 9, 4, 1 cm) into runs/demo/report/.
 #

@@ -14,7 +14,7 @@ const Schema &training_schema() {
           .integer("seed", 1, 0, 9.2e18, "", "Seed of the run: set points, initial states, plant noise and the learner.")
           .integer("total_steps", 50000, 0, 1e12, "steps", "Environment steps (samples) to train for.")
           .integer("episodes_per_update", 5, 1, 1e6, "episodes",
-                   "M: episodes, each with its own set point, collected per learner update (TASK.md: 5).")
+                   "M: episodes, each with its own set point, collected per learner update (docs/canonical-task.md: 5).")
           .integer("eval_every", 5000, 0, 1e12, "steps",
                    "Evaluate on the fixed set every this many steps, and at step 0 and at the end (0: only then).")
           .integer("checkpoint_every", 0, 0, 1e12, "steps",

@@ -13,7 +13,7 @@ namespace aidrl {
 const Schema &task_schema() {
   static const Schema schema =
       detail::SchemaBuilder("[task]")
-          .integer("episode_steps", 200, 1, 1e9, "steps", "Length T of an episode in samples (TASK.md: 200 = 400 s).")
+          .integer("episode_steps", 200, 1, 1e9, "steps", "Length T of an episode in samples (docs/canonical-task.md: 200 = 400 s).")
           .real("setpoint_min", 0, -HUGE_VAL, HUGE_VAL, "output unit",
                 "Lower end of the set-point range episodes draw from and observations are scaled by; "
                 "default: the plant's nominal output range.",
@@ -29,11 +29,11 @@ const Schema &task_schema() {
                 "Upper end of the initial-state range; default: the plant's nominal state range.",
                 AIDRL_PARAM_FLAG_OPTIONAL)
           .real("action_scale", 5.0, 0.0, HUGE_VAL, "input unit",
-                "Input per unit of learner action: u = u_prior + action_scale * a (TASK.md: 5 V).")
+                "Input per unit of learner action: u = u_prior + action_scale * a (docs/canonical-task.md: 5 V).")
           .real("action_offset", 5.0, -HUGE_VAL, HUGE_VAL, "input unit",
-                "Input at zero action when there is no prior: u = action_offset + action_scale * a (TASK.md: 5 V).")
+                "Input at zero action when there is no prior: u = action_offset + action_scale * a (docs/canonical-task.md: 5 V).")
           .text("reward", "abs_error", "abs_error|squared_error",
-                "Reward after each step: -|r - y| (TASK.md) or -(r - y)^2, summed over outputs.")
+                "Reward after each step: -|r - y| (docs/canonical-task.md) or -(r - y)^2, summed over outputs.")
           .boolean("integral_error", false,
                    "Add the integrated tracking error z = sum(e*Ts) to the observation (the follow-up paper's "
                    "integrator input); it stops integrating while the input is saturated against it (anti-windup).")
@@ -166,7 +166,7 @@ Task Task::from_params(const ParamSet &p, const PlantInfo &plant, const std::str
 }
 
 void Task::observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny, double *obs) const {
-  // Linear map of each nominal range onto [-1, 1], not clipped (TASK.md).
+  // Linear map of each nominal range onto [-1, 1], not clipped (docs/canonical-task.md).
   for (uint32_t i = 0; i < nx; ++i)
     obs[i] = 2.0 * (x[i] - obs_state_min[i]) / (obs_state_max[i] - obs_state_min[i]) - 1.0;
   for (uint32_t j = 0; j < ny; ++j)

@@ -18,7 +18,7 @@
 #include <string.h>
 
 /* --------------------------------------------------------------------- */
-/* The plant, as TASK.md writes it: two stacked tanks, pump into the upper. */
+/* The plant, as docs/canonical-task.md writes it: two stacked tanks, pump into the upper. */
 
 #define TANK_C 0.0019 /* outlet area over tank area, both tanks */
 #define TANK_G 981.0  /* cm/s^2 */

@@ -2,7 +2,7 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
 %AIDRL_DEMO Train ResidualPPO, evaluate it, and run a tracking loop you own.
 %   RESULT = AIDRL_DEMO() trains examples/residual_ppo.toml for 5000 steps
 %   in slices of 1000, evaluates it on the fixed set, then simulates the
-%   double tank here (RK4, TASK.md) over set points 2, 6, 9, 4, 1 cm with
+%   double tank here (RK4, docs/canonical-task.md) over set points 2, 6, 9, 4, 1 cm with
 %   AIDRL_STEP computing the pump voltage every 2 s sample, and plots it.
 %   AIDRL_DEMO(MANIFEST, STEPS, CHECKPOINT, PNG) sets the manifest, the
 %   training steps, a checkpoint file to write ('' for none) and the PNG to
@@ -74,7 +74,7 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
 end
 
 function x = tank_step(x, u, ts)
-% One sample of the double tank (TASK.md): u saturated to [0, 10] V, ten
+% One sample of the double tank (docs/canonical-task.md): u saturated to [0, 10] V, ten
 % RK4 substeps, levels clamped at 0 after each.
   c = 0.0019; g = 981; k = 0.12;
   u = min(max(u, 0), 10);

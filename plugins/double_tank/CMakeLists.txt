@@ -1,4 +1,4 @@
-# The double-tank plant (shared TASK.md). The model is a static library of
+# The double-tank plant (docs/canonical-task.md). The model is a static library of
 # its own so that the unit tests exercise exactly the code the plugin runs.
 add_library(aidrl_double_tank_model STATIC double_tank_model.cpp)
 target_include_directories(aidrl_double_tank_model PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 /**
  * @file double_tank_model.hpp
- * The double-tank process of shared TASK.md as a plain C++ model, free of
+ * The double-tank process of docs/canonical-task.md as a plain C++ model, free of
  * the plugin ABI so that tests can drive it directly.
  *
  *     dx1/dt = -c1*sqrt(2*g*x1) + k*u
@@ -20,7 +20,7 @@
 
 namespace aidrl::double_tank {
 
-/** Physical and numerical parameters. The defaults reproduce TASK.md; the
+/** Physical and numerical parameters. The defaults reproduce docs/canonical-task.md; the
  *  member names match the manifest keys. */
 struct Parameters {
   /** Outlet hole area over tank cross-section, upper tank (1). */

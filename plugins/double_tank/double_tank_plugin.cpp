@@ -27,7 +27,7 @@ using aidrl::plugin::Error;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/** The defaults of the schema are those of the model (TASK.md). */
+/** The defaults of the schema are those of the model (docs/canonical-task.md). */
 constexpr Parameters kDefaults{};
 
 constexpr aidrl_param_info real_param(const char *name, double default_value, double min_value,
@@ -283,7 +283,7 @@ const aidrl_plugin_descriptor kDescriptor = {
     AIDRL_KIND_PLANT,
     "double_tank",
     "0.1.0",
-    "Two stacked tanks with a pump (TASK.md): RK4 simulator with input saturation, optional "
+    "Two stacked tanks with a pump (docs/canonical-task.md): RK4 simulator with input saturation, optional "
     "process noise and overflow",
     static_cast<uint32_t>(kParamCount),
     kSchemaPointers.data(),

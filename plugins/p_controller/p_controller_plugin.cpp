@@ -1,6 +1,6 @@
 /**
  * @file p_controller_plugin.cpp
- * The P prior of shared TASK.md as an aidrl prior plugin:
+ * The P prior of docs/canonical-task.md as an aidrl prior plugin:
  *
  *     u_i = kp * (r_i - y_i) + u0        for each channel i
  *

@@ -3,7 +3,7 @@
  * The parameter table of the pi_controller prior.
  *
  * The default gains come from a tuning run on the canonical double-tank task
- * (shared TASK.md), kept off the evaluation set: direct_l + sbplx, 800
+ * (docs/canonical-task.md), kept off the evaluation set: direct_l + sbplx, 800
  * evaluations, tune_u0 on, conditional anti-windup, from the P prior's gains
  * (kp 2, ki 0, u0 5), over 100 episodes of 200 steps drawn like the training
  * task (r, x1, x2 from U(0, 10) cm, seed 12345; the hidden test case

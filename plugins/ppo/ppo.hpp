@@ -1,7 +1,7 @@
 /**
  * @file ppo.hpp
  * The PPO learner: act, observe, update, and its complete state, with
- * Stable-Baselines3's PPO semantics (see shared TASK.md and the files this
+ * Stable-Baselines3's PPO semantics (see docs/canonical-task.md and the files this
  * one uses: gae.hpp, ppo_loss.hpp, actor_critic.hpp).
  *
  * Numerics are float32 (observations arrive as double and are converted);

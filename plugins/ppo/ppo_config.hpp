@@ -1,7 +1,7 @@
 /**
  * @file ppo_config.hpp
  * Every hyperparameter of the PPO learner, with the paper's values as
- * defaults (shared TASK.md, "PPO hyperparameters"; they are
+ * defaults (docs/canonical-task.md, "PPO hyperparameters"; they are
  * Stable-Baselines3's PPO defaults except where the paper says otherwise).
  */
 #ifndef AIDRL_PPO_CONFIG_HPP

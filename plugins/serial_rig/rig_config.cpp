@@ -1,7 +1,7 @@
 /**
  * @file rig_config.cpp
  * Parameter schema of the serial_rig plant and its checks. Every default
- * fits the rig emulator's defaults and the paper's process (TASK.md).
+ * fits the rig emulator's defaults and the paper's process (docs/canonical-task.md).
  */
 #include "rig_config.hpp"
 

@@ -92,7 +92,7 @@ TEST_CASE("the control step is the prior's law when there is no learner", "[capi
   aidrl_close(h);
 }
 
-TEST_CASE("evaluate gives TASK.md's reference figure for the P prior", "[capi]") {
+TEST_CASE("evaluate gives docs/canonical-task.md's reference figure for the P prior", "[capi]") {
   const uint64_t h = open_file("p_prior.toml");
   uint32_t n = 0;
   CHECK(aidrl_evaluation_episodes(h, nullptr, nullptr, 0, &n) == AIDRL_E_BAD_STATE);

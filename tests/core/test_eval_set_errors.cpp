@@ -33,7 +33,7 @@ TEST_CASE("a well-formed evaluation CSV is read with its episode numbers", "[eva
   CHECK(e[0].initial == std::vector<double>{2.0, 3.0});
   CHECK(e[1].index == 8);
   CHECK(e[1].initial == std::vector<double>{0.5, 6.0});
-  // The shipped set has the 100 episodes of TASK.md.
+  // The shipped set has the 100 episodes of docs/canonical-task.md.
   CHECK(load_eval_episodes(eval_episodes_csv(), 1, 2).size() == 100);
 }
 

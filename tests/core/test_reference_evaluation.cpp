@@ -1,5 +1,5 @@
 // The figure every other result is compared with: the P prior alone on the
-// fixed evaluation set (TASK.md: mean return -371.6515, mean |e| 1.858258 cm
+// fixed evaluation set (docs/canonical-task.md: mean return -371.6515, mean |e| 1.858258 cm
 // per step), through a Session over the shipped example manifest, and the
 // core's closed loop against the step-by-step reference trajectory.
 #include "test_support.hpp"
@@ -14,7 +14,7 @@
 using namespace aidrl;
 using namespace aidrl_test;
 
-TEST_CASE("P prior on examples/p_prior.toml gives the TASK.md reference figure", "[reference]") {
+TEST_CASE("P prior on examples/p_prior.toml gives the docs/canonical-task.md reference figure", "[reference]") {
   CapturingLogger log;
   SessionOptions options;
   options.logger = &log;

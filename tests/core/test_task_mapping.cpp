@@ -1,4 +1,4 @@
-// The task's maps between plant and learner (TASK.md "Policy input and
+// The task's maps between plant and learner (docs/canonical-task.md "Policy input and
 // output"): observation = each nominal range mapped linearly onto [-1, 1],
 // not clipped; reward = -|r - y| (or -(r - y)^2); the control law
 // u = u_prior + scale * a with a prior, u = offset + scale * a without.

@@ -47,7 +47,7 @@ TEST_CASE("3000 steps of 5 episodes x 200 steps: 3 updates, 3000 transitions, 15
   CHECK(stat(s, "explore_acts") == 3000);
   CHECK(stat(s, "observes") == 3000);
   CHECK(stat(s, "truncated") == 15);
-  CHECK(stat(s, "terminated") == 0);  // time limit only (TASK.md)
+  CHECK(stat(s, "terminated") == 0);  // time limit only (docs/canonical-task.md)
   CHECK(stat(s, "batch_size") == 1000);
   // Deterministic acts of the evaluations at 0 and 2000 (5 episodes x 200),
   // before the third update reported.

@@ -1,4 +1,4 @@
-// Readers for the reference data of shared TASK.md (examples/data/*.csv).
+// Readers for the reference data of docs/canonical-task.md (examples/data/*.csv).
 #ifndef AIDRL_TESTS_REFERENCE_DATA_HPP
 #define AIDRL_TESTS_REFERENCE_DATA_HPP
 

@@ -78,7 +78,7 @@ TEST_CASE("double_tank: descriptor and parameter schema", "[double_tank][abi]") 
   CHECK(api.safe_stop == nullptr);  // a simulator has no device to stop
   CHECK(api.set_param != nullptr);
 
-  // Defaults reproduce TASK.md; units are those of the brief.
+  // Defaults reproduce docs/canonical-task.md; units are those of the brief.
   const struct {
     const char *name;
     double default_value;

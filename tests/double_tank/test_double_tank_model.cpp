@@ -24,13 +24,13 @@ Levels run_constant(const DoubleTankModel &model, Levels x, double u, int n) {
 }
 
 /** Steady level of a tank whose outflow c*sqrt(2*g*h) equals the pump
- *  inflow k*u: h = (k*u/c)^2 / (2*g) (TASK.md). */
+ *  inflow k*u: h = (k*u/c)^2 / (2*g) (docs/canonical-task.md). */
 double steady_level(double k, double u, double c, double g) {
   const double q = k * u / c;
   return q * q / (2.0 * g);
 }
 
-/** A closed loop under the P prior of TASK.md, u = 2*(r - y) + 5. */
+/** A closed loop under the P prior of docs/canonical-task.md, u = 2*(r - y) + 5. */
 std::vector<Levels> p_prior_episode(const DoubleTankModel &model, Levels x, double r, int steps) {
   SeededRandom unused(0);
   std::vector<Levels> trajectory{x};
@@ -43,7 +43,7 @@ std::vector<Levels> p_prior_episode(const DoubleTankModel &model, Levels x, doub
 
 }  // namespace
 
-TEST_CASE("default parameters are those of TASK.md", "[double_tank][model]") {
+TEST_CASE("default parameters are those of docs/canonical-task.md", "[double_tank][model]") {
   const Parameters p;
   CHECK(p.c1 == 0.0019);
   CHECK(p.c2 == 0.0019);
@@ -70,7 +70,7 @@ TEST_CASE("constant input reaches the steady state (k*u/c)^2/(2g)", "[double_tan
       CHECK(x.x2 == Approx(expected).epsilon(1e-10));
     }
   }
-  SECTION("u = 2.22 V holds x2 near 10 cm and u = 5 V near 51 cm (TASK.md)") {
+  SECTION("u = 2.22 V holds x2 near 10 cm and u = 5 V near 51 cm (docs/canonical-task.md)") {
     CHECK(steady_level(0.12, 2.22, 0.0019, 981.0) == Approx(10.02).epsilon(0).margin(0.01));
     CHECK(steady_level(0.12, 5.0, 0.0019, 981.0) == Approx(50.83).epsilon(0).margin(0.01));
   }

@@ -1,4 +1,4 @@
-// The model against the reference data of shared TASK.md: episode 0 step by
+// The model against the reference data of docs/canonical-task.md: episode 0 step by
 // step (double_tank_reference_trajectories.csv) and the P prior's mean
 // return over the 100 evaluation episodes (double_tank_eval_episodes.csv).
 #include "double_tank_model.hpp"
@@ -75,7 +75,7 @@ TEST_CASE("the P prior scores the reference figure on the 100 evaluation episode
     }
   }
   const double mean_return = total_return / 100.0;
-  // TASK.md: mean return -371.6515, mean |e| 1.858258 cm per step.
+  // docs/canonical-task.md: mean return -371.6515, mean |e| 1.858258 cm per step.
   CHECK(mean_return == Approx(-371.6515).epsilon(0).margin(5e-5));
   CHECK(-mean_return / 200.0 == Approx(1.858258).epsilon(0).margin(5e-7));
 }

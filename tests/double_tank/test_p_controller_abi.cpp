@@ -97,7 +97,7 @@ TEST_CASE("p_controller: descriptor and parameter schema", "[p_controller][abi]"
   REQUIRE(kp != nullptr);
   REQUIRE(u0 != nullptr);
   REQUIRE(clamp != nullptr);
-  CHECK(kp->default_value == 2.0);  // TASK.md
+  CHECK(kp->default_value == 2.0);  // docs/canonical-task.md
   CHECK(std::string(kp->unit) == "V/cm");
   CHECK(u0->default_value == 5.0);
   CHECK(std::string(u0->unit) == "V");
@@ -123,7 +123,7 @@ TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
       CHECK(prior.compute(c.y, c.r) == 2.0 * (c.r - c.y) + 5.0);
       CHECK(prior.last_status() == AIDRL_OK);
     }
-    // More level error gives more pump voltage: the sign TASK.md settles.
+    // More level error gives more pump voltage: the sign docs/canonical-task.md settles.
     CHECK(prior.compute(1.0, 3.0) > prior.compute(1.0, 2.0));
     // Unclamped: the plant saturates, so a residual can still act.
     CHECK(prior.compute(0.0, 10.0) == 25.0);

@@ -1,4 +1,4 @@
-// The evaluation protocol of shared TASK.md for a prior alone: each episode
+// The evaluation protocol of docs/canonical-task.md for a prior alone: each episode
 // starts from its initial levels, runs `steps` steps with u from the prior's
 // compute() (through the C table) and scores |r - y| after every step.
 #ifndef AIDRL_TESTS_CLOSED_LOOP_EVAL_HPP

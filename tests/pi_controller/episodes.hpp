@@ -1,5 +1,5 @@
 // Episodes of the double-tank task: the fixed evaluation set of shared
-// TASK.md (examples/data/double_tank_eval_episodes.csv) or a seeded draw
+// docs/canonical-task.md (examples/data/double_tank_eval_episodes.csv) or a seeded draw
 // like the training task's.
 #ifndef AIDRL_TESTS_EPISODES_HPP
 #define AIDRL_TESTS_EPISODES_HPP

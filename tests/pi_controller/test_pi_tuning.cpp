@@ -35,7 +35,7 @@ using pi_test::TestHost;
 
 namespace {
 
-constexpr uint32_t kSteps = 200;  // TASK.md: T = 200 steps per episode
+constexpr uint32_t kSteps = 200;  // docs/canonical-task.md: T = 200 steps per episode
 
 const std::vector<Episode> &eval_episodes() {
   static const std::vector<Episode> all = pi_test::read_eval_episodes(AIDRL_EVAL_EPISODES_CSV);
@@ -76,7 +76,7 @@ double logged_mean_abs_error(const TestHost &host) {
 
 }  // namespace
 
-TEST_CASE("pi_controller: the evaluation CSV holds the 100 episodes of TASK.md",
+TEST_CASE("pi_controller: the evaluation CSV holds the 100 episodes of docs/canonical-task.md",
           "[pi_controller][tune]") {
   REQUIRE(eval_episodes().size() == 100);
   CHECK(eval_episodes()[0].setpoint == 3.797369);
@@ -108,7 +108,7 @@ TEST_CASE(
 
   const double before_tuning_set = pi_test::mean_abs_error(prior, tuning_set);
   const double before_full = pi_test::mean_abs_error(prior, eval_episodes());
-  CHECK(before_full == Approx(1.858258).margin(5e-7));  // the P prior's figure of TASK.md
+  CHECK(before_full == Approx(1.858258).margin(5e-7));  // the P prior's figure of docs/canonical-task.md
 
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   INFO(host.log_text());

@@ -38,7 +38,7 @@ int main(int argc, char **argv) {
                                       "exit N");
   app.add_option("--split-gap-ms", o.split_gap_ms, "Gap between the fragments of a split reply")->capture_default_str();
 
-  auto *process = "Process (TASK.md, may differ from the simulator's)";
+  auto *process = "Process (docs/canonical-task.md, may differ from the simulator's)";
   app.add_option("--x1", o.physics.initial.x1, "Initial level of the upper tank (cm)")->group(process)->capture_default_str();
   app.add_option("--x2", o.physics.initial.x2, "Initial level of the lower tank (cm)")->group(process)->capture_default_str();
   app.add_option("--c1", m.c1, "Outlet area over cross-section, upper tank")->group(process)->capture_default_str();

@@ -1,6 +1,6 @@
 /**
  * @file rig_physics.hpp
- * The emulated process: the double tank of TASK.md with overflow (the
+ * The emulated process: the double tank of docs/canonical-task.md with overflow (the
  * double_tank plugin's model, RK4) and noisy level sensors. No protocol and
  * no I/O: the firmware (rig_firmware.hpp) drives it.
  */
@@ -31,7 +31,7 @@ struct SensorSettings {
 /** Everything that defines the emulated process. */
 struct PhysicsSettings {
   /** Tank, pump and integration parameters; overflow_level is the tank
-   *  height (0: no overflow). Defaults: TASK.md with 10 cm tanks. */
+   *  height (0: no overflow). Defaults: docs/canonical-task.md with 10 cm tanks. */
   double_tank::Parameters model = default_model();
   /** Initial levels (cm). */
   double_tank::Levels initial{};
@@ -43,7 +43,7 @@ struct PhysicsSettings {
    *  grid. */
   double tick_s = 0.02;
 
-  /** TASK.md's process with a 10 cm tank height (the sensors' full scale
+  /** docs/canonical-task.md's process with a 10 cm tank height (the sensors' full scale
    *  on the Uppsala rigs) and half of the upper tank's spill reaching the
    *  lower tank. */
   static double_tank::Parameters default_model() {

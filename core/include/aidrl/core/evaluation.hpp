@@ -1,5 +1,5 @@
 /// @file evaluation.hpp
-/// The fixed evaluation set (TASK.md: 100 episodes of set point and initial
+/// The fixed evaluation set (docs/canonical-task.md: 100 episodes of set point and initial
 /// state) and the evaluator that runs it with the deterministic policy.
 #pragma once
 

@@ -1,7 +1,7 @@
 /// @file task.hpp
 /// The set-point task: how episodes start, what the reward is, how the
 /// learner's observation and action map to the plant. The core's [task]
-/// section; every number is a manifest parameter with TASK.md's value.
+/// section; every number is a manifest parameter with docs/canonical-task.md's value.
 #pragma once
 
 #include <aidrl/core/components.hpp>
