@@ -223,6 +223,15 @@ void plant(const fs::path &dir, const std::vector<std::string> &names) {
   }
 }
 
+// Options for an in-process experiment into dir/out, logging to `log`.
+ExperimentOptions experiment_options(const TempDir &dir, aidrl_test::CapturingLogger &log, unsigned jobs = 1) {
+  ExperimentOptions o;
+  o.out_dir = dir.file("out");
+  o.jobs = jobs;
+  o.logger = &log;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("run lock: a second Trainer on a run folder fails at once, naming this process", "[locks]") {
@@ -317,10 +326,7 @@ TEST_CASE("run lock: an experiment removes leftovers in its unit and baseline fo
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
   const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 4000));
-  ExperimentOptions o;
-  o.out_dir = dir.file("out");
-  o.jobs = 1;
-  o.logger = &log;
+  ExperimentOptions o = experiment_options(dir, log);
   REQUIRE(run_experiment(spec, o).failures.empty());
   const fs::path unit = fs::path(o.out_dir) / "B" / "seed_2", baseline = fs::path(o.out_dir) / "baselines" / "P_prior";
   plant(unit, kLeftovers);
@@ -337,10 +343,7 @@ TEST_CASE("run lock: an experiment whose out folder another session writes fails
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
   const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 4000));
-  ExperimentOptions o;
-  o.out_dir = dir.file("out");
-  o.jobs = 1;
-  o.logger = &log;
+  ExperimentOptions o = experiment_options(dir, log);
   LockInOtherThread other(o.out_dir);
   CHECK_THROWS_AS(run_experiment(spec, o), RunLockedError);
   CHECK_THROWS_WITH(run_experiment(spec, o), Contains("is writing " + o.out_dir));
@@ -354,10 +357,7 @@ TEST_CASE("run lock: the shards of an array share the out folder; one shard twic
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
   const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 2000));
-  ExperimentOptions o;
-  o.out_dir = dir.file("out");
-  o.jobs = 1;
-  o.logger = &log;
+  ExperimentOptions o = experiment_options(dir, log);
   o.shard_count = 2;
   LockInOtherThread shard_0(o.out_dir, ".aidrl.shard-0-of-2.lock");
   o.shard_index = 0;
@@ -375,10 +375,7 @@ TEST_CASE("run lock: a unit that fails says so in run.json, with the reason", "[
   aidrl_test::CapturingLogger log;
   // Method A's learner fails its third update; B trains normally.
   const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 8000, "set = { \"learner.fail_on_update\" = 3 }\n"));
-  ExperimentOptions o;
-  o.out_dir = dir.file("out");
-  o.jobs = 2;
-  o.logger = &log;
+  ExperimentOptions o = experiment_options(dir, log, 2);
   const ExperimentOutcome r = run_experiment(spec, o);
   CHECK(r.failures.size() == 3);
   CHECK(r.progress.failed == 3);
