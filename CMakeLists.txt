@@ -30,6 +30,18 @@ set(AIDRL_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/aidrl/plugins")
 set(AIDRL_INSTALL_DATA_DIR "${CMAKE_INSTALL_DATADIR}/aidrl")
 
 set(AIDRL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wmaybe-uninitialized inside its own AVX-512
+# intrinsics (the _mm512_undefined_* self-initialisation, GCC PR 105593,
+# fixed in GCC 13) wherever Eigen's products and packet code are inlined.
+# Only that warning is dropped, only for GCC < 13, only on the targets that inline Eigen.
+set(AIDRL_EIGEN_WARNINGS ${AIDRL_WARNINGS})
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND AIDRL_EIGEN_WARNINGS -Wno-maybe-uninitialized)
+endif()
+
+# Static libraries linked into MODULE plugins: position independent, and
+# their symbols stay hidden there like the plugin's own.
+set(AIDRL_LIB_PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 if(AIDRL_NATIVE)
   add_compile_options(-march=native)
 endif()
@@ -79,11 +91,21 @@ find_package(Threads REQUIRED)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(AidrlPlugin)
 
+# The layers, lowest first; each folder depends only on those above it:
+#   abi/      the plugin contract (plugin.h) and the header-only C++ SDK
+#   libs/     small libraries two parts share (models, protocol, networks)
+#   core/     the host library and the aidrl CLI
+#   capi/     the host C API (aidrl.h, libaidrl) over the core
+#   plugins/  the shipped plugins: abi/, the SDK and libs/ only
+#   tools/    programs other than the CLI (the rig emulator)
 add_subdirectory(abi)
+add_subdirectory(libs)
 if(AIDRL_BUILD_CORE)
   add_subdirectory(core)
+  add_subdirectory(capi)
 endif()
 add_subdirectory(plugins)
+add_subdirectory(tools)
 
 if(AIDRL_BUILD_TESTS)
   enable_testing()

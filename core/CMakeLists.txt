@@ -23,7 +23,7 @@ add_library(aidrl::core ALIAS aidrl_core)
 target_include_directories(aidrl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(aidrl_core PUBLIC aidrl_abi PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(aidrl_core PUBLIC aidrl_sdk PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_options(aidrl_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(aidrl_core PRIVATE
   AIDRL_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"

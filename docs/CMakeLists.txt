@@ -53,7 +53,7 @@ set(DOXYGEN_QUIET YES)
 set(DOXYGEN_HAVE_DOT YES)
 set(DOXYGEN_MARKDOWN_SUPPORT YES)
 set(DOXYGEN_AUTOLINK_SUPPORT YES)
-set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}/abi/include" "${CMAKE_CURRENT_SOURCE_DIR}" "${pages_dir}")
+set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}/abi/include" "${PROJECT_SOURCE_DIR}/capi/include" "${CMAKE_CURRENT_SOURCE_DIR}" "${pages_dir}")
 set(DOXYGEN_FULL_PATH_NAMES YES)
 set(DOXYGEN_EXCLUDE_PATTERNS "*/plugin_support.hpp")
 # The headers use neither: keep the preprocessor from hiding a declaration.
@@ -63,8 +63,8 @@ set(DOXYGEN_PREDEFINED "__cplusplus")
 
 doxygen_add_docs(docs
   "${PROJECT_SOURCE_DIR}/abi/include/aidrl/plugin.h"
-  "${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl.h"
-  "${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl_callbacks.h"
+  "${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl.h"
+  "${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl_callbacks.h"
   ${guides}
   COMMENT "Doxygen: C headers and guides (warnings are errors)")
 if(TARGET aidrl_manifest_reference)

@@ -1,4 +1,5 @@
-# Each plugin depends on abi/ only, never on core/ (see docs/design.md).
+# Each plugin depends on abi/ (plugin.h and the SDK) and on libs/ only:
+# never on core/, capi/ or another plugin.
 foreach(plugin IN ITEMS double_tank p_controller pi_controller ppo serial_rig)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${plugin}/CMakeLists.txt")
     add_subdirectory(${plugin})

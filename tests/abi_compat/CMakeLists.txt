@@ -56,9 +56,9 @@ function(aidrl_add_future_plugin target output_name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_library(${target} MODULE ${ARG_SOURCES})
   # BEFORE: <aidrl/plugin.h> is the future header, also where
-  # plugin_support.hpp (from abi/include) includes it.
+  # the SDK headers (abi/sdk/include) include it.
   target_include_directories(${target} BEFORE PRIVATE "${AIDRL_FUTURE_INCLUDE_DIR}")
-  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/abi/include")
+  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/abi/include" "${PROJECT_SOURCE_DIR}/abi/sdk/include")
   target_link_libraries(${target} PRIVATE ${ARG_LINK})
   target_compile_options(${target} PRIVATE ${AIDRL_WARNINGS})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
@@ -73,7 +73,7 @@ target_compile_options(aidrl_future_probe PRIVATE -Werror)
 if(TARGET aidrl_ppo_core)
   aidrl_add_future_plugin(aidrl_future_ppo aidrl_ppo
     SOURCES "${PROJECT_SOURCE_DIR}/plugins/ppo/ppo_plugin.cpp" LINK aidrl_ppo_core)
-  target_compile_options(aidrl_future_ppo PRIVATE ${AIDRL_PPO_WARNINGS})
+  target_compile_options(aidrl_future_ppo PRIVATE ${AIDRL_EIGEN_WARNINGS})
 endif()
 if(TARGET aidrl_pi_controller)
   # Imported targets are scoped to the folder that found them: find NLopt

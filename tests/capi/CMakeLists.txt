@@ -24,16 +24,16 @@ add_test(NAME capi/header_cxx11 COMMAND test_capi_header_cxx11)
 
 # The loadlibrary rules by text, and a self-test that each rule fires.
 add_test(NAME capi/header_loadlibrary_rules
-  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl.h
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_header_rules.cmake)
 add_test(NAME capi/header_loadlibrary_rules_selftest
-  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl.h -DSELFTEST=ON
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl.h -DSELFTEST=ON
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_header_rules.cmake)
 
 # Exactly the aidrl_* functions are exported from libaidrl.
 add_test(NAME capi/exports_only_the_api
   COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:aidrl_capi>
-          -DHEADERS=${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl.h$<SEMICOLON>${PROJECT_SOURCE_DIR}/abi/include/aidrl/aidrl_callbacks.h
+          -DHEADERS=${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl.h$<SEMICOLON>${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl_callbacks.h
           -DNM=${CMAKE_NM} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
 
 # --- The C example (examples/c), built as users build it: C99, no extensions.
@@ -91,8 +91,8 @@ add_executable(test_capi
   test_examples.cpp
   test_capi_trust.cpp
   # The queue is internal to libaidrl (hidden); its bound is tested directly.
-  ${PROJECT_SOURCE_DIR}/abi/src/log_queue.cpp)
-target_include_directories(test_capi PRIVATE ${PROJECT_SOURCE_DIR}/abi/src)
+  ${PROJECT_SOURCE_DIR}/capi/src/log_queue.cpp)
+target_include_directories(test_capi PRIVATE ${PROJECT_SOURCE_DIR}/capi/src)
 target_link_libraries(test_capi PRIVATE aidrl::aidrl aidrl_core Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_options(test_capi PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_capi PRIVATE

@@ -1,6 +1,6 @@
 # The rules MATLAB's loadlibrary imposes on aidrl.h, checked by text:
 #
-#   cmake -DHEADER=abi/include/aidrl/aidrl.h -P check_header_rules.cmake
+#   cmake -DHEADER=capi/include/aidrl/aidrl.h -P check_header_rules.cmake
 #   cmake -DHEADER=... -DSELFTEST=ON -P check_header_rules.cmake
 #
 # The first form fails, listing every violation, when the header breaks a

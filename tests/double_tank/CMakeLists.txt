@@ -4,12 +4,12 @@ set(AIDRL_EXAMPLE_DATA "${PROJECT_SOURCE_DIR}/examples/data")
 
 add_library(aidrl_plant_test_support STATIC reference_data.cpp plugin_test_host.cpp)
 target_include_directories(aidrl_plant_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(aidrl_plant_test_support PUBLIC aidrl_abi ${CMAKE_DL_LIBS})
+target_link_libraries(aidrl_plant_test_support PUBLIC aidrl_sdk ${CMAKE_DL_LIBS})
 target_compile_options(aidrl_plant_test_support PRIVATE ${AIDRL_WARNINGS})
 
 # The model, linked directly: theory, hand computations, reference data.
 add_executable(test_double_tank_model test_double_tank_model.cpp test_double_tank_reference.cpp)
-target_link_libraries(test_double_tank_model PRIVATE aidrl_double_tank_model
+target_link_libraries(test_double_tank_model PRIVATE aidrl::double_tank_model
                       aidrl_plant_test_support Catch2::Catch2WithMain)
 target_compile_definitions(test_double_tank_model PRIVATE
   AIDRL_REFERENCE_TRAJECTORIES_CSV="${AIDRL_EXAMPLE_DATA}/double_tank_reference_trajectories.csv"

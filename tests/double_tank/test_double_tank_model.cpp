@@ -12,7 +12,7 @@
 using aidrl::double_tank::DoubleTankModel;
 using aidrl::double_tank::Levels;
 using aidrl::double_tank::Parameters;
-using aidrl::double_tank::SeededRandom;
+using aidrl::sdk::SeededRandom;
 
 namespace {
 

@@ -13,7 +13,7 @@
 
 using aidrl::double_tank::DoubleTankModel;
 using aidrl::double_tank::Levels;
-using aidrl::double_tank::SeededRandom;
+using aidrl::sdk::SeededRandom;
 using aidrl_test::ReferenceRow;
 using aidrl_test::read_csv;
 

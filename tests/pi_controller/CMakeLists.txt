@@ -7,7 +7,7 @@ set(AIDRL_EXAMPLE_DATA "${PROJECT_SOURCE_DIR}/examples/data")
 add_library(aidrl_pi_test_support STATIC
   pi_test_host.cpp episodes.cpp tank_tuning_plant.cpp closed_loop_eval.cpp)
 target_include_directories(aidrl_pi_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(aidrl_pi_test_support PUBLIC aidrl_abi aidrl_double_tank_model ${CMAKE_DL_LIBS})
+target_link_libraries(aidrl_pi_test_support PUBLIC aidrl_sdk aidrl::double_tank_model ${CMAKE_DL_LIBS})
 target_compile_options(aidrl_pi_test_support PRIVATE ${AIDRL_WARNINGS})
 
 add_executable(test_pi_controller test_pi_schema.cpp test_pi_law.cpp test_pi_tuning.cpp

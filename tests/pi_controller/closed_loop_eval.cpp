@@ -12,7 +12,7 @@ namespace pi_test {
 ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &episodes,
                            uint32_t steps) {
   const aidrl::double_tank::DoubleTankModel model;
-  aidrl::double_tank::SeededRandom unused_noise(0);  // noise-free: never drawn
+  aidrl::sdk::SeededRandom unused_noise(0);  // noise-free: never drawn
   ClosedLoopFigures f;
   for (const Episode &e : episodes) {
     if (prior.reset() != AIDRL_OK) throw std::runtime_error("reset: " + prior.last_error());

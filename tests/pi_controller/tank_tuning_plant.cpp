@@ -43,7 +43,7 @@ aidrl_status TankTuningPlant::on_reset(void *ctx, uint64_t seed, const double *x
                                        double *y) {
   auto *self = static_cast<TankTuningPlant *>(ctx);
   ++self->resets_;
-  self->noise_ = aidrl::double_tank::SeededRandom(seed);
+  self->noise_ = aidrl::sdk::SeededRandom(seed);
   self->levels_ = self->model_.constrain({x0[0], x0[1]});
   x[0] = self->levels_.x1;
   x[1] = self->levels_.x2;

@@ -41,7 +41,7 @@ class TankTuningPlant {
   static aidrl_status on_step(void *ctx, const double *u, double *x, double *y, double *u_applied);
 
   aidrl::double_tank::DoubleTankModel model_;
-  aidrl::double_tank::SeededRandom noise_;
+  aidrl::sdk::SeededRandom noise_;
   aidrl::double_tank::Levels levels_;
   std::vector<double> setpoints_, initial_states_;
   double u_min_ = 0.0, u_max_ = 10.0, u_safe_ = 0.0;

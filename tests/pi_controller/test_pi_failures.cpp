@@ -113,7 +113,7 @@ class BrokenPlant {
   }
 
   aidrl::double_tank::DoubleTankModel model_;
-  aidrl::double_tank::SeededRandom noise_{1};
+  aidrl::sdk::SeededRandom noise_{1};
   aidrl::double_tank::Levels levels_;
   double bad_value_;
   int64_t bad_after_;
@@ -296,7 +296,7 @@ WindupRun run_windup(const PluginLibrary &lib, const std::string &scheme) {
   aidrl::double_tank::Parameters p;
   p.u_max = kUMax;
   const aidrl::double_tank::DoubleTankModel model(p);
-  aidrl::double_tank::SeededRandom noise(1);
+  aidrl::sdk::SeededRandom noise(1);
   aidrl::double_tank::Levels x{0.0, 0.0};
   REQUIRE(prior.reset() == AIDRL_OK);
   WindupRun run;

@@ -115,8 +115,8 @@ TEST_CASE("gradient clip: scales to max norm as clip_grad_norm_", "[clip]") {
 TEST_CASE("Rng: the standard engine, portable transforms, state round trip", "[rng]") {
   // The C++ standard fixes the 10000th output of a default-seeded mt19937_64.
   aidrl::nn::Rng ref(5489u);
-  for (int i = 0; i < 9999; ++i) ref.next_u64();
-  CHECK(ref.next_u64() == 9981545732273789042ull);
+  for (int i = 0; i < 9999; ++i) ref.bits();
+  CHECK(ref.bits() == 9981545732273789042ull);
 
   aidrl::nn::Rng rng(123);
   double sum = 0, sum_sq = 0, lo = 1, hi = 0;
@@ -145,10 +145,10 @@ TEST_CASE("Rng: the standard engine, portable transforms, state round trip", "[r
 
   const auto state = rng.state();
   std::vector<uint64_t> first;
-  for (int i = 0; i < 5; ++i) first.push_back(rng.next_u64());
+  for (int i = 0; i < 5; ++i) first.push_back(rng.bits());
   aidrl::nn::Rng other(1);
   REQUIRE(other.set_state(state));
-  for (int i = 0; i < 5; ++i) CHECK(other.next_u64() == first[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 5; ++i) CHECK(other.bits() == first[static_cast<std::size_t>(i)]);
   auto bad = state;
   bad.pop_back();
   CHECK_FALSE(other.set_state(bad));

@@ -15,14 +15,14 @@ endif()
 
 add_library(aidrl_rig_test_support STATIC rig_test_host.cpp emulator_process.cpp)
 target_include_directories(aidrl_rig_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(aidrl_rig_test_support PUBLIC aidrl_rig_protocol aidrl_abi)
+target_link_libraries(aidrl_rig_test_support PUBLIC aidrl::rig_protocol aidrl_sdk)
 target_compile_definitions(aidrl_rig_test_support PUBLIC AIDRL_RIG_EMULATOR="$<TARGET_FILE:aidrl-rig-emulator>")
 target_compile_options(aidrl_rig_test_support PRIVATE ${AIDRL_WARNINGS})
 add_dependencies(aidrl_rig_test_support aidrl-rig-emulator)
 
 # The driver linked directly, so that its counters can be checked.
 add_executable(test_rig_driver test_rig_driver.cpp test_rig_faults.cpp test_rig_client.cpp)
-target_link_libraries(test_rig_driver PRIVATE aidrl_serial_rig_driver aidrl_rig_test_support aidrl_double_tank_model
+target_link_libraries(test_rig_driver PRIVATE aidrl_serial_rig_driver aidrl_rig_test_support aidrl::double_tank_model
                       Catch2::Catch2WithMain)
 target_compile_options(test_rig_driver PRIVATE ${AIDRL_WARNINGS})
 catch_discover_tests(test_rig_driver)

@@ -65,7 +65,7 @@ TEST_CASE("serial_rig driver: 20 steps follow the emulator within the sensor noi
   p.overflow_level = 10.0;
   p.overflow_to_lower = 0.5;
   const aidrl::double_tank::DoubleTankModel model(p);
-  aidrl::double_tank::SeededRandom unused(0);
+  aidrl::sdk::SeededRandom unused(0);
   aidrl::double_tank::Levels x{rig_test::kX1, rig_test::kX2};
   for (int k = 0; k < 20; ++k) {
     // Full pump until the upper tank overflows, then out-of-range inputs

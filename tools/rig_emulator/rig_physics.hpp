@@ -8,7 +8,7 @@
 #define AIDRL_SERIAL_RIG_EMULATOR_RIG_PHYSICS_HPP
 
 #include "double_tank_model.hpp"
-#include "seeded_random.hpp"
+#include <aidrl/sdk/seeded_random.hpp>
 
 #include <array>
 #include <cstdint>
@@ -102,8 +102,8 @@ class RigPhysics {
   double_tank::DoubleTankModel tick_model_;
   SensorSettings sensors_;
   double tick_s_;
-  double_tank::SeededRandom process_noise_;
-  double_tank::SeededRandom sensor_noise_;
+  sdk::SeededRandom process_noise_;
+  sdk::SeededRandom sensor_noise_;
   double_tank::Levels x_;
   double t_ = 0.0;
   std::uint64_t ticks_ = 0;

@@ -13,12 +13,14 @@
 #ifndef AIDRL_DOUBLE_TANK_MODEL_HPP
 #define AIDRL_DOUBLE_TANK_MODEL_HPP
 
-#include "seeded_random.hpp"
+#include <aidrl/sdk/seeded_random.hpp>
 
 #include <cstdint>
 #include <string>
 
 namespace aidrl::double_tank {
+
+using sdk::SeededRandom;  // the model draws its noise and start states from the SDK generator
 
 /** Physical and numerical parameters. The defaults reproduce docs/canonical-task.md; the
  *  member names match the manifest keys. */

@@ -13,6 +13,9 @@ add_library(aidrl_capi SHARED
   registry.cpp
   status_check.cpp)
 add_library(aidrl::aidrl ALIAS aidrl_capi)
+target_include_directories(aidrl_capi PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(aidrl_capi PUBLIC aidrl_abi PRIVATE aidrl_core Threads::Threads)
 target_compile_options(aidrl_capi PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(aidrl_capi PRIVATE

@@ -1,0 +1,11 @@
+# libs/: small static libraries that two or more parts of the project share,
+# each linked by name (never found through a sibling plugin):
+#   double_tank_model  the double-tank ODE (plant plugin, rig emulator, tests)
+#   rig_protocol       the rig's serial framing (rig driver, emulator, tests)
+#   nn                 dense networks, GEMM kernels, Adam (learner plugins)
+# They are linked into MODULE plugins, so they take AIDRL_LIB_PROPERTIES
+# (top-level CMakeLists.txt).
+
+add_subdirectory(double_tank_model)
+add_subdirectory(rig_protocol)
+add_subdirectory(nn)
