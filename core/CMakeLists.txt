@@ -4,21 +4,23 @@ add_library(aidrl_core SHARED
   src/components.cpp
   src/closed_loop.cpp
   src/evaluation.cpp
-  src/experiment.cpp
+  src/experiment.cpp src/experiment_grid.cpp src/experiment_spec.cpp src/run_folder.cpp src/worker_pool.cpp
   src/io.cpp
   src/logging.cpp
   src/manifest.cpp
   src/metrics.cpp
   src/params.cpp
+  src/plugin_host.cpp
+  src/check/check_report.cpp src/check/check_support.cpp src/check/checker.cpp src/check/elf_symbols.cpp src/check/instances.cpp src/check/isolation.cpp src/check/learner_checks.cpp src/check/learner_state_checks.cpp src/check/plant_checks.cpp src/check/prior_checks.cpp src/check/schema_check.cpp src/check/static_checks.cpp
   src/plugin_library.cpp
   src/quote.cpp
   src/report.cpp src/report/aggregate.cpp src/report/controller_runs.cpp src/report/gnuplot_plots.cpp src/report/markdown_page.cpp src/report/run_folders.cpp src/report/summary_files.cpp
   src/run_lock.cpp
   src/safety.cpp
-  src/session.cpp
+  src/session.cpp src/training_schema.cpp src/tuning_schema.cpp
   src/task.cpp
   src/tuning.cpp
-  src/trainer.cpp)
+  src/trainer.cpp src/training_log.cpp src/checkpoint_file.cpp src/checkpoint_setup.cpp)
 add_library(aidrl::core ALIAS aidrl_core)
 target_include_directories(aidrl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,6 +1,7 @@
 # The `aidrl` command-line program.
 add_executable(aidrl
   main.cpp
+  commands_check.cpp
   commands_info.cpp
   commands_experiment.cpp
   commands_report.cpp

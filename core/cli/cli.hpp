@@ -52,5 +52,7 @@ void add_tune_command(CLI::App &app);
 void add_experiment_command(CLI::App &app);
 /// Registers `report`.
 void add_report_command(CLI::App &app);
+/// Registers `check`.
+void add_check_command(CLI::App &app);
 
 }  // namespace aidrl::cli

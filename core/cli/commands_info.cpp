@@ -94,6 +94,71 @@ void describe_schema(const std::string &title, const std::string &subtitle, cons
   }
 }
 
+// One plugin found on the path: its descriptor (a line, or an entry of
+// list), or why it does not load.
+void list_plugin(const FoundPlugin &found, bool json, nlohmann::json &list) {
+  const nlohmann::json where = {{"path", found.path},
+                                {"folder", found.folder.dir},
+                                {"origin", origin_key(found.folder.origin)}};
+  try {
+    auto lib = PluginLibrary::open(found.path);
+    const auto &d = lib->descriptor();
+    if (json) {
+      nlohmann::json entry = where;
+      entry.update({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
+                    {"description", d.description},
+                    {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
+      list.push_back(entry);
+    } else {
+      std::printf("%-16s %-8s %-8s %s\n%35s%s\n%35s(%s)\n", d.name, kind_name(d.kind), d.version, d.description,
+                  "", found.path.c_str(), "", found_in(found).c_str());
+    }
+  } catch (const Error &e) {
+    if (json) {
+      nlohmann::json entry = where;
+      entry["error"] = e.what();
+      list.push_back(entry);
+    } else {
+      std::printf("%-16s %-8s %-8s %s\n%35s(%s)\n", "?", "broken", "", e.what(), "", found_in(found).c_str());
+    }
+  }
+}
+
+// `aidrl plugins`: every plugin on the search path, then the path itself.
+void list_plugins(const InfoOptions &o) {
+  const PluginSearchPath path = search_path(o);
+  nlohmann::json list = nlohmann::json::array();
+  if (!o.json) std::printf("%-16s %-8s %-8s %s\n", "NAME", "KIND", "VERSION", "DESCRIPTION / PATH");
+  for (const FoundPlugin &found : path.list()) list_plugin(found, o.json, list);
+  nlohmann::json folders = nlohmann::json::array();
+  for (const PluginFolder &f : path.folders())
+    folders.push_back({{"folder", f.dir}, {"origin", origin_key(f.origin)}});
+  if (o.json) {
+    print_json({{"plugins", list}, {"search_path", path.dirs()}, {"search_folders", folders}});
+  } else {
+    std::printf("\nSearch path (first match wins; the current folder is searched only if named):\n");
+    for (const PluginFolder &f : path.folders()) std::printf("  %-50s %s\n", f.dir.c_str(), origin_name(f.origin));
+    std::printf("Add folders with --plugin-path, AIDRL_PLUGIN_PATH or a manifest's [plugins] path.\n");
+  }
+}
+
+// `aidrl describe NAME`: a core section's schema, or a plugin's.
+void describe_named(const InfoOptions &o) {
+  if (o.name == "task") return describe_schema("[task]", "The set-point task (core).", task_schema(), o);
+  if (o.name == "training")
+    return describe_schema("[training]", "Algorithm 1: the training loop (core).", training_schema(), o);
+  if (o.name == "evaluation")
+    return describe_schema("[evaluation]", "The fixed evaluation set (core).", evaluation_schema(), o);
+  if (o.name == "safety")
+    return describe_schema("[safety]", "The safety supervisor between controller and plant (core).", safety_schema(), o);
+  if (o.name == "tuning")
+    return describe_schema("[tuning]", "Tuning a prior on a simulation plant (core).", tuning_schema(), o);
+  auto lib = load_plugin(search_path(o), o.name, 0, "describe");
+  const auto &d = lib->descriptor();
+  describe_schema(std::string(d.name) + " (" + kind_name(d.kind) + " plugin, version " + d.version + ")",
+                  std::string(d.description) + "\n  " + lib->path(), lib->schema(), o);
+}
+
 }  // namespace
 
 void add_info_commands(CLI::App &app) {
@@ -102,48 +167,7 @@ void add_info_commands(CLI::App &app) {
   CLI::App *plugins = app.add_subcommand("plugins", "List the plugins found on the search path");
   plugins->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
   plugins->add_flag("--json", o->json, "Print one JSON object instead of text");
-  plugins->callback([o] {
-    const PluginSearchPath path = search_path(*o);
-    nlohmann::json list = nlohmann::json::array();
-    if (!o->json) std::printf("%-16s %-8s %-8s %s\n", "NAME", "KIND", "VERSION", "DESCRIPTION / PATH");
-    for (const FoundPlugin &found : path.list()) {
-      const nlohmann::json where = {{"path", found.path},
-                                    {"folder", found.folder.dir},
-                                    {"origin", origin_key(found.folder.origin)}};
-      try {
-        auto lib = PluginLibrary::open(found.path);
-        const auto &d = lib->descriptor();
-        if (o->json) {
-          nlohmann::json entry = where;
-          entry.update({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
-                        {"description", d.description},
-                        {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
-          list.push_back(entry);
-        } else {
-          std::printf("%-16s %-8s %-8s %s\n%35s%s\n%35s(%s)\n", d.name, kind_name(d.kind), d.version, d.description,
-                      "", found.path.c_str(), "", found_in(found).c_str());
-        }
-      } catch (const Error &e) {
-        if (o->json) {
-          nlohmann::json entry = where;
-          entry["error"] = e.what();
-          list.push_back(entry);
-        } else {
-          std::printf("%-16s %-8s %-8s %s\n%35s(%s)\n", "?", "broken", "", e.what(), "", found_in(found).c_str());
-        }
-      }
-    }
-    nlohmann::json folders = nlohmann::json::array();
-    for (const PluginFolder &f : path.folders())
-      folders.push_back({{"folder", f.dir}, {"origin", origin_key(f.origin)}});
-    if (o->json) {
-      print_json({{"plugins", list}, {"search_path", path.dirs()}, {"search_folders", folders}});
-    } else {
-      std::printf("\nSearch path (first match wins; the current folder is searched only if named):\n");
-      for (const PluginFolder &f : path.folders()) std::printf("  %-50s %s\n", f.dir.c_str(), origin_name(f.origin));
-      std::printf("Add folders with --plugin-path, AIDRL_PLUGIN_PATH or a manifest's [plugins] path.\n");
-    }
-  });
+  plugins->callback([o] { list_plugins(*o); });
 
   CLI::App *describe = app.add_subcommand(
       "describe", "Show the parameters of a plugin, or of a core section (task, training, evaluation, safety, tuning)");
@@ -151,21 +175,7 @@ void add_info_commands(CLI::App &app) {
   describe->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
   describe->add_flag("--json", o->json, "Print one JSON object instead of text");
   describe->add_flag("--markdown", o->markdown, "Print a Markdown table (for the manifest reference)");
-  describe->callback([o] {
-    if (o->name == "task") return describe_schema("[task]", "The set-point task (core).", task_schema(), *o);
-    if (o->name == "training")
-      return describe_schema("[training]", "Algorithm 1: the training loop (core).", training_schema(), *o);
-    if (o->name == "evaluation")
-      return describe_schema("[evaluation]", "The fixed evaluation set (core).", evaluation_schema(), *o);
-    if (o->name == "safety")
-      return describe_schema("[safety]", "The safety supervisor between controller and plant (core).", safety_schema(), *o);
-    if (o->name == "tuning")
-      return describe_schema("[tuning]", "Tuning a prior on a simulation plant (core).", tuning_schema(), *o);
-    auto lib = load_plugin(search_path(*o), o->name, 0, "describe");
-    const auto &d = lib->descriptor();
-    describe_schema(std::string(d.name) + " (" + kind_name(d.kind) + " plugin, version " + d.version + ")",
-                    std::string(d.description) + "\n  " + lib->path(), lib->schema(), *o);
-  });
+  describe->callback([o] { describe_named(*o); });
 }
 
 }  // namespace aidrl::cli

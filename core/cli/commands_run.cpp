@@ -122,6 +122,81 @@ struct SimulateOptions : ManifestOptions {
   uint64_t seed = 0;
 };
 
+// --initial as a state vector (all zero without it), checked against the plant.
+std::vector<double> initial_state(const SimulateOptions &o, const PlantInfo &info) {
+  std::vector<double> x0(info.n_state, 0.0);
+  if (o.initial.empty()) return x0;
+  x0 = parse_list(o.initial, "--initial");
+  if (x0.size() != info.n_state)
+    throw ManifestError("--initial: " + std::to_string(x0.size()) + " values, the plant has " +
+                        std::to_string(info.n_state) + " states (" + std::to_string(info.n_state) + " needed)");
+  require_admissible_initial_state(info, x0, "--initial");
+  return x0;
+}
+
+// The trajectory CSV's header: set points, states, inputs (applied and the
+// prior's), the integral errors when the task has them, the reward.
+std::string trajectory_header(const PlantInfo &info, bool with_z) {
+  std::string csv = "time_s,step,";
+  for (uint32_t j = 0; j < info.n_output; ++j) csv += "setpoint_" + info.output_names[j] + ",";
+  for (uint32_t i = 0; i < info.n_state; ++i) csv += info.state_names[i] + "_" + info.state_units[i] + ",";
+  for (uint32_t k = 0; k < info.n_input; ++k)
+    csv += info.input_names[k] + "_applied," + info.input_names[k] + "_prior,";
+  if (with_z)
+    for (uint32_t j = 0; j < info.n_output; ++j) csv += "z_" + info.output_names[j] + ",z_observed_" + info.output_names[j] + ",";
+  return csv + "reward\n";
+}
+
+// One row of the trajectory CSV; step 0 (the start) has no input or reward.
+std::string trajectory_row(ClosedLoop &loop, const PlantInfo &info, bool with_z, int step, double reward) {
+  std::string csv = csv_number(step * info.sample_time_s) + "," + std::to_string(step) + ",";
+  for (double r : loop.r()) csv += csv_number(r) + ",";
+  for (double x : loop.x()) csv += csv_number(x) + ",";
+  for (uint32_t k = 0; k < info.n_input; ++k)
+    csv += (step == 0 ? std::string() : csv_number(loop.u_applied()[k])) + "," +
+           (step == 0 ? std::string() : csv_number(loop.u_prior()[k])) + ",";
+  if (with_z)
+    for (uint32_t j = 0; j < info.n_output; ++j)
+      csv += csv_number(loop.z()[j]) + "," + csv_number(loop.observation()[info.n_state + info.n_output + j]) + ",";
+  return csv + (step == 0 ? std::string() : csv_number(reward)) + "\n";
+}
+
+// What a tracking run adds up.
+struct TrackingTotals {
+  int steps = 0;
+  double reward = 0.0, abs_error = 0.0;
+};
+
+// The tracking run: each set point held for steps_each samples, every
+// sample a row of csv.
+TrackingTotals track(Session &session, const SimulateOptions &o, const std::vector<double> &setpoints,
+                     const std::vector<double> &x0, std::string &csv) {
+  ClosedLoop &loop = session.loop();
+  const PlantInfo &info = session.plant().info();
+  const bool with_z = session.task().integral_error;
+  TrackingTotals totals;
+  const int total_steps = static_cast<int>(setpoints.size()) * o.steps_each;
+  for (std::size_t s = 0; s < setpoints.size(); ++s) {
+    std::vector<double> r(info.n_output, setpoints[s]);
+    if (s == 0) {
+      loop.start(o.seed, info.simulator ? x0.data() : nullptr, r.data());
+      csv += trajectory_row(loop, info, with_z, 0, 0.0);
+    } else {
+      loop.set_setpoint(r.data());
+    }
+    for (int t = 0; t < o.steps_each; ++t) {
+      throw_if_stop_requested(&stop_flag(), "during the tracking run at sample " + std::to_string(totals.steps) +
+                                                " of " + std::to_string(total_steps) + "; no trajectory written");
+      const double reward = loop.step(false, false, false);
+      ++totals.steps;
+      totals.reward += reward;
+      for (uint32_t j = 0; j < info.n_output; ++j) totals.abs_error += std::fabs(loop.r()[j] - loop.y()[j]);
+      csv += trajectory_row(loop, info, with_z, totals.steps, reward);
+    }
+  }
+  return totals;
+}
+
 void run_simulate(const SimulateOptions &o) {
   OutputFile out{o.out, o.out_given};
   claim_output(out, o.force, "--out");
@@ -131,61 +206,15 @@ void run_simulate(const SimulateOptions &o) {
   const PlantInfo &info = session->plant().info();
   const std::vector<double> setpoints = parse_list(o.setpoints, "--setpoints");
   require_admissible_setpoints(info, setpoints, "--setpoints");  // before the plant is driven
-  std::vector<double> x0(info.n_state, 0.0);
-  if (!o.initial.empty()) {
-    x0 = parse_list(o.initial, "--initial");
-    if (x0.size() != info.n_state)
-      throw ManifestError("--initial: " + std::to_string(x0.size()) + " values, the plant has " +
-                          std::to_string(info.n_state) + " states (" + std::to_string(info.n_state) + " needed)");
-    require_admissible_initial_state(info, x0, "--initial");
-  }
-  ClosedLoop &loop = session->loop();
-  std::string csv = "time_s,step,";
-  for (uint32_t j = 0; j < info.n_output; ++j) csv += "setpoint_" + info.output_names[j] + ",";
-  for (uint32_t i = 0; i < info.n_state; ++i) csv += info.state_names[i] + "_" + info.state_units[i] + ",";
-  for (uint32_t k = 0; k < info.n_input; ++k)
-    csv += info.input_names[k] + "_applied," + info.input_names[k] + "_prior,";
-  const bool with_z = session->task().integral_error;
-  if (with_z)
-    for (uint32_t j = 0; j < info.n_output; ++j) csv += "z_" + info.output_names[j] + ",z_observed_" + info.output_names[j] + ",";
-  csv += "reward\n";
-  auto row = [&](int step, double reward) {
-    csv += csv_number(step * info.sample_time_s) + "," + std::to_string(step) + ",";
-    for (double r : loop.r()) csv += csv_number(r) + ",";
-    for (double x : loop.x()) csv += csv_number(x) + ",";
-    for (uint32_t k = 0; k < info.n_input; ++k)
-      csv += (step == 0 ? std::string() : csv_number(loop.u_applied()[k])) + "," +
-             (step == 0 ? std::string() : csv_number(loop.u_prior()[k])) + ",";
-    if (with_z)
-      for (uint32_t j = 0; j < info.n_output; ++j)
-        csv += csv_number(loop.z()[j]) + "," + csv_number(loop.observation()[info.n_state + info.n_output + j]) + ",";
-    csv += (step == 0 ? std::string() : csv_number(reward)) + "\n";
-  };
-  double total_reward = 0.0, abs_error = 0.0;
-  int step = 0;
-  const int total_steps = static_cast<int>(setpoints.size()) * o.steps_each;
-  for (std::size_t s = 0; s < setpoints.size(); ++s) {
-    std::vector<double> r(info.n_output, setpoints[s]);
-    if (s == 0) {
-      loop.start(o.seed, info.simulator ? x0.data() : nullptr, r.data());
-      row(0, 0.0);
-    } else {
-      loop.set_setpoint(r.data());
-    }
-    for (int t = 0; t < o.steps_each; ++t) {
-      throw_if_stop_requested(&stop_flag(), "during the tracking run at sample " + std::to_string(step) + " of " +
-                                                std::to_string(total_steps) + "; no trajectory written");
-      const double reward = loop.step(false, false, false);
-      ++step;
-      total_reward += reward;
-      for (uint32_t j = 0; j < info.n_output; ++j) abs_error += std::fabs(loop.r()[j] - loop.y()[j]);
-      row(step, reward);
-    }
-  }
+  const std::vector<double> x0 = initial_state(o, info);
+  std::string csv = trajectory_header(info, session->task().integral_error);
+  const TrackingTotals totals = track(*session, o, setpoints, x0, csv);
   write_file_atomic(o.out, csv);
+  const int step = totals.steps;
+  const double abs_error = totals.abs_error;
   const double mean_abs = step ? abs_error / step : 0.0;
   if (o.json) {
-    print_json({{"manifest", o.manifest}, {"csv", o.out}, {"steps", step}, {"total_return", total_reward},
+    print_json({{"manifest", o.manifest}, {"csv", o.out}, {"steps", step}, {"total_return", totals.reward},
                 {"mean_abs_error_cm", mean_abs}, {"iae_cm_s", abs_error * info.sample_time_s}});
   } else {
     std::printf("%s: tracking run of %d steps over set points %s: mean |e| %.6f cm per step, IAE %.3f cm*s\n",

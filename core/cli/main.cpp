@@ -117,6 +117,7 @@ int main(int argc, char **argv) {
   aidrl::cli::add_tune_command(app);
   aidrl::cli::add_experiment_command(app);
   aidrl::cli::add_report_command(app);
+  aidrl::cli::add_check_command(app);
   // Every exception ends here, after the stack (and with it the session and
   // its plant, whose destructor calls safe_stop) has unwound.
   try {

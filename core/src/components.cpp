@@ -88,6 +88,9 @@ int32_t HostServices::stop_cb(void *ctx) {
 
 namespace {
 
+// The one prefix of a plugin's error text: "<kind> '<name>': <call> failed
+// with <STATUS>: <text>". Plugins write only what is wrong and how to fix it
+// (plugin.h); everything else wraps this message without prefixing it again.
 std::string describe_failure(const PluginLibrary &lib, const char *call, aidrl_status s, const char *text) {
   std::string msg = std::string(kind_name(lib.kind())) + " '" + lib.name() + "': " + call + " failed with " +
                     status_name(s);

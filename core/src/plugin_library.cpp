@@ -298,30 +298,26 @@ std::string trusted_plugin_file(const std::string &path) {
 
 void check_trusted_plugin(const std::string &path) { trusted_plugin_file(path); }
 
-std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string &path) {
-  const std::string checked = trusted_plugin_file(path);
-  dlerror();
-  void *handle = dlopen(checked.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (handle == nullptr) {
-    const char *why = dlerror();
-    throw PluginError("cannot load plugin '" + path + "': " + (why ? why : "dlopen failed"));
-  }
-  std::shared_ptr<PluginLibrary> lib(new PluginLibrary());
-  lib->path_ = path;
-  lib->handle_ = handle;
+namespace {
 
+// The library's entry point; a library without one is told apart from one
+// built for another ABI major (it exports another version's entry).
+aidrl_plugin_entry_fn find_entry(void *handle, const std::string &path) {
   auto entry = reinterpret_cast<aidrl_plugin_entry_fn>(dlsym(handle, AIDRL_PLUGIN_ENTRY_SYMBOL));
-  if (entry == nullptr) {
-    for (int major = 2; major <= 9; ++major) {
-      const std::string other = "aidrl_plugin_entry_v" + std::to_string(major);
-      if (dlsym(handle, other.c_str()) != nullptr)
-        throw PluginError("plugin '" + path + "' was built for aidrl plugin ABI " + std::to_string(major) +
-                          " (it exports " + other + "), but this host speaks ABI " +
-                          std::to_string(AIDRL_ABI_MAJOR) + "; rebuild the plugin against this aidrl's plugin.h");
-    }
-    throw PluginError("'" + path + "' is not an aidrl plugin: it exports no " AIDRL_PLUGIN_ENTRY_SYMBOL
-                      " symbol (a plugin is built with aidrl_add_plugin() from aidrl's CMake package)");
+  if (entry != nullptr) return entry;
+  for (int major = 2; major <= 9; ++major) {
+    const std::string other = "aidrl_plugin_entry_v" + std::to_string(major);
+    if (dlsym(handle, other.c_str()) != nullptr)
+      throw PluginError("plugin '" + path + "' was built for aidrl plugin ABI " + std::to_string(major) +
+                        " (it exports " + other + "), but this host speaks ABI " + std::to_string(AIDRL_ABI_MAJOR) +
+                        "; rebuild the plugin against this aidrl's plugin.h");
   }
+  throw PluginError("'" + path + "' is not an aidrl plugin: it exports no " AIDRL_PLUGIN_ENTRY_SYMBOL
+                    " symbol (a plugin is built with aidrl_add_plugin() from aidrl's CMake package)");
+}
+
+// The descriptor the entry serves this host, if its size and ABI major fit.
+const aidrl_plugin_descriptor *served_descriptor(aidrl_plugin_entry_fn entry, const std::string &path) {
   const aidrl_plugin_descriptor *d = entry(AIDRL_ABI_MINOR);
   if (d == nullptr)
     throw PluginError("plugin '" + path + "' refused to serve this host (its entry returned NULL for ABI " +
@@ -332,38 +328,68 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string &path) {
   if (d->abi_major != AIDRL_ABI_MAJOR)
     throw PluginError("plugin '" + path + "' declares ABI major " + std::to_string(d->abi_major) +
                       ", this host speaks " + std::to_string(AIDRL_ABI_MAJOR) + "; rebuild it against this aidrl");
-  if (!valid_identifier(d->name))
+  return d;
+}
+
+// Checks the descriptor's name, kind and texts; returns how errors name the
+// plugin from here on: "plugin 'name' (path)".
+std::string check_identity(const aidrl_plugin_descriptor &d, const std::string &path) {
+  if (!valid_identifier(d.name))
     throw PluginError("plugin '" + path + "': its name must be lower case letters, digits and '_'");
-  const std::string where = "plugin '" + std::string(d->name) + "' (" + path + ")";
-  if (d->kind != AIDRL_KIND_PLANT && d->kind != AIDRL_KIND_PRIOR && d->kind != AIDRL_KIND_LEARNER)
-    throw PluginError(where + ": unknown kind " + std::to_string(d->kind));
-  if (d->version == nullptr || d->description == nullptr)
+  const std::string where = "plugin '" + std::string(d.name) + "' (" + path + ")";
+  if (d.kind != AIDRL_KIND_PLANT && d.kind != AIDRL_KIND_PRIOR && d.kind != AIDRL_KIND_LEARNER)
+    throw PluginError(where + ": unknown kind " + std::to_string(d.kind));
+  if (d.version == nullptr || d.description == nullptr)
     throw PluginError(where + ": version and description must not be NULL");
-  if (d->n_params > 0 && d->params == nullptr) throw PluginError(where + ": n_params > 0 but params is NULL");
+  if (d.n_params > 0 && d.params == nullptr) throw PluginError(where + ": n_params > 0 but params is NULL");
+  return where;
+}
+
+// The kind's function table: at least ABI 1.0's size, every mandatory
+// function present.
+void check_api_table(const aidrl_plugin_descriptor &d, const std::string &where) {
+  if (d.api == nullptr) throw PluginError(where + ": api is NULL");
+  const uint32_t api_size = *static_cast<const uint32_t *>(d.api);
+  const uint32_t need = d.kind == AIDRL_KIND_PLANT ? kPlantApiV1 : d.kind == AIDRL_KIND_PRIOR ? kPriorApiV1 : kLearnerApiV1;
+  if (api_size < need)
+    throw PluginError(where + ": its " + kind_name(d.kind) + " table has struct_size " + std::to_string(api_size) +
+                      ", smaller than ABI 1.0's " + std::to_string(need));
+  bool complete = true;
+  if (d.kind == AIDRL_KIND_PLANT) {
+    auto *a = static_cast<const aidrl_plant_api *>(d.api);
+    complete = a->create && a->destroy && a->last_error && a->info && a->reset && a->step;
+  } else if (d.kind == AIDRL_KIND_PRIOR) {
+    auto *a = static_cast<const aidrl_prior_api *>(d.api);
+    complete = a->create && a->destroy && a->last_error && a->reset && a->compute;
+  } else {
+    auto *a = static_cast<const aidrl_learner_api *>(d.api);
+    complete = a->create && a->destroy && a->last_error && a->act && a->observe && a->update && a->state_size &&
+               a->save_state && a->load_state;
+  }
+  if (!complete) throw PluginError(where + ": a mandatory function of its table is NULL");
+}
+
+}  // namespace
+
+std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string &path) {
+  const std::string checked = trusted_plugin_file(path);
+  dlerror();
+  void *handle = dlopen(checked.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char *why = dlerror();
+    throw PluginError("cannot load plugin '" + path + "': " + (why ? why : "dlopen failed"));
+  }
+  std::shared_ptr<PluginLibrary> lib(new PluginLibrary());  // from here on it closes the handle on a throw
+  lib->path_ = path;
+  lib->handle_ = handle;
+  const aidrl_plugin_descriptor *d = served_descriptor(find_entry(handle, path), path);
+  const std::string where = check_identity(*d, path);
   lib->schema_.owner = std::string("plugin ") + d->name;
   for (uint32_t i = 0; i < d->n_params; ++i) {
     check_param(where, d->params[i], i);
     lib->schema_.params.push_back(d->params[i]);
   }
-  if (d->api == nullptr) throw PluginError(where + ": api is NULL");
-  const uint32_t api_size = *static_cast<const uint32_t *>(d->api);
-  const uint32_t need = d->kind == AIDRL_KIND_PLANT ? kPlantApiV1 : d->kind == AIDRL_KIND_PRIOR ? kPriorApiV1 : kLearnerApiV1;
-  if (api_size < need)
-    throw PluginError(where + ": its " + kind_name(d->kind) + " table has struct_size " + std::to_string(api_size) +
-                      ", smaller than ABI 1.0's " + std::to_string(need));
-  bool complete = true;
-  if (d->kind == AIDRL_KIND_PLANT) {
-    auto *a = static_cast<const aidrl_plant_api *>(d->api);
-    complete = a->create && a->destroy && a->last_error && a->info && a->reset && a->step;
-  } else if (d->kind == AIDRL_KIND_PRIOR) {
-    auto *a = static_cast<const aidrl_prior_api *>(d->api);
-    complete = a->create && a->destroy && a->last_error && a->reset && a->compute;
-  } else {
-    auto *a = static_cast<const aidrl_learner_api *>(d->api);
-    complete = a->create && a->destroy && a->last_error && a->act && a->observe && a->update && a->state_size &&
-               a->save_state && a->load_state;
-  }
-  if (!complete) throw PluginError(where + ": a mandatory function of its table is NULL");
+  check_api_table(*d, where);
   lib->descriptor_ = d;
   lib->abi_minor_ = std::min<uint32_t>(d->abi_minor, AIDRL_ABI_MINOR);
   return lib;

@@ -2,37 +2,9 @@
 #include <aidrl/core/random.hpp>
 #include <aidrl/core/session.hpp>
 
-#include "schema_builder.hpp"
-
 #include <cstdio>
 
 namespace aidrl {
-
-const Schema &training_schema() {
-  static const Schema schema =
-      detail::SchemaBuilder("[training]")
-          .integer("seed", 1, 0, 9.2e18, "", "Seed of the run: set points, initial states, plant noise and the learner.")
-          .integer("total_steps", 50000, 0, 1e12, "steps", "Environment steps (samples) to train for.")
-          .integer("episodes_per_update", 5, 1, 1e6, "episodes",
-                   "M: episodes, each with its own set point, collected per learner update (docs/canonical-task.md: 5).")
-          .integer("eval_every", 5000, 0, 1e12, "steps",
-                   "Evaluate on the fixed set every this many steps, and at step 0 and at the end (0: only then).")
-          .integer("checkpoint_every", 0, 0, 1e12, "steps",
-                   "Write a checkpoint every this many steps (0: at every evaluation). Always at the end.")
-          .build();
-  return schema;
-}
-
-const Schema &tuning_schema() {
-  static const Schema schema =
-      detail::SchemaBuilder("[tuning]")
-          .integer("seed", 1, 0, 9.2e18, "", "Seed of the tuning episodes (set points and initial states, drawn like "
-                                             "training episodes) and of a stochastic tuning algorithm.")
-          .integer("episodes", 20, 1, 1e6, "episodes", "Number of closed-loop episodes the tuning cost averages over.")
-          .integer("episode_steps", 0, 0, 1e9, "steps", "Steps per tuning episode (0: the task's episode_steps).")
-          .build();
-  return schema;
-}
 
 // `path = [...]` of the resolved [plugins] section: the folders, absolute,
 // as TOML basic strings.
@@ -59,10 +31,91 @@ static std::string plugin_path_toml(const std::vector<std::string> &dirs) {
 
 uint64_t learner_seed(uint64_t training_seed) { return splitmix64(training_seed ^ 0x6C6561726E6572ull); }
 
+namespace {
+
+// A plugin section's library and its values, validated against its schema.
+struct LoadedSection {
+  std::shared_ptr<PluginLibrary> lib;
+  ParamSet values;
+};
+
+// Loads the plugin a section names and validates the section's values,
+// recording them for the resolved manifest.
+LoadedSection load_section(const Manifest &manifest, const PluginSearchPath &search, const std::string &section,
+                           int32_t kind, std::vector<ResolvedSection> &resolved) {
+  const std::string name = manifest.plugin_of(section);
+  check_plugin_name(name, manifest.location(section, "plugin") + ": [" + section + "] plugin");
+  auto lib = load_plugin(search, name, kind, manifest.path() + ": [" + section + "]");
+  // [prior] may hold a [prior.tuning_plant] subtable, [task] an ensemble;
+  // the core reads those itself.
+  const std::vector<std::string> reserved =
+      section == "prior" ? std::vector<std::string>{"plugin", "tuning_plant"} : std::vector<std::string>{"plugin"};
+  ParamSet values = manifest.resolve(section, lib->schema(), reserved);
+  resolved.push_back({section, name, &lib->schema(), values, {}});
+  return {lib, values};
+}
+
+// The resolved [task] section's `ensemble = { ... }` line ("" without one).
+std::string ensemble_toml(const std::vector<ManifestRange> &ensemble) {
+  std::string text;
+  for (const ManifestRange &r : ensemble) {
+    ParamValue lims;
+    lims.type = AIDRL_PARAM_REAL_LIST;
+    lims.list = {r.lo, r.hi};
+    text += (text.empty() ? "" : ", ") + r.name + " = " + format_value(lims);
+  }
+  return text.empty() ? text : "ensemble = { " + text + " }\n";
+}
+
+// The resolved manifest lives in a run folder: its paths must be absolute.
+ParamSet with_absolute_paths(const Manifest &manifest, const ParamSet &evaluation) {
+  ParamSet resolved = evaluation;
+  ParamValue episodes = evaluation.at("episodes");
+  episodes.text = manifest.resolve_path(episodes.text);
+  resolved.set("episodes", episodes);
+  return resolved;
+}
+
+// The [task] ensemble as the plant will vary it; throws ManifestError for
+// a parameter the plant does not let vary, naming those it does.
+std::vector<EnsembleRange> checked_ensemble(const std::vector<ManifestRange> &ensemble, const Plant &plant,
+                                            const LoadedSection &plant_section, const std::string &path) {
+  std::vector<EnsembleRange> out;
+  for (const ManifestRange &range : ensemble) {
+    if (!plant.can_vary(range.name)) {
+      std::string varying;
+      for (const aidrl_param_info *p : plant_section.lib->schema().params)
+        if (plant.can_vary(p->name)) varying += (varying.empty() ? "" : ", ") + std::string(p->name);
+      throw ManifestError(path + ":" + std::to_string(range.line) + ": [task] ensemble." + range.name + ": plant '" +
+                          plant_section.lib->name() + "' does not let '" + range.name + "' vary between episodes" +
+                          (varying.empty() ? " (it varies none)" : "; it varies: " + varying));
+    }
+    out.push_back({range.name, range.lo, range.hi, plant_section.values.real(range.name)});
+  }
+  return out;
+}
+
+}  // namespace
+
+// Everything a manifest asks for, validated, before anything is created.
+struct Session::Sections {
+  LoadedSection plant;
+  std::optional<LoadedSection> prior, learner, tuning_plant;
+  ParamSet task, safety;
+  std::vector<ManifestRange> ensemble;
+};
+
 Session::Session(Manifest manifest, SessionOptions options)
     : manifest_(std::move(manifest)),
       logger_(options.logger ? options.logger : &default_logger()),
       stop_(options.stop) {
+  // Validate everything before creating anything, so a typo in [learner]
+  // is reported before a real-time plant is opened.
+  const Sections sections = validate_sections(options);
+  create_instances(sections);
+}
+
+Session::Sections Session::validate_sections(const SessionOptions &options) {
   // The manifest's folder is searched only when its [plugins] path names it:
   // a manifest in a folder others can write must not run their code.
   const std::vector<std::string> manifest_dirs =
@@ -70,85 +123,48 @@ Session::Session(Manifest manifest, SessionOptions options)
   const PluginSearchPath search = PluginSearchPath::standard(options.plugin_dirs, manifest_dirs);
   if (!manifest_dirs.empty()) resolved_.push_back({"plugins", "", nullptr, ParamSet{}, plugin_path_toml(manifest_dirs)});
 
-  auto load_section = [&](const std::string &section, int32_t kind) {
-    const std::string name = manifest_.plugin_of(section);
-    check_plugin_name(name, manifest_.location(section, "plugin") + ": [" + section + "] plugin");
-    auto lib = load_plugin(search, name, kind, manifest_.path() + ": [" + section + "]");
-    // [prior] may hold a [prior.tuning_plant] subtable, [task] an ensemble;
-    // the core reads those itself.
-    const std::vector<std::string> reserved =
-        section == "prior" ? std::vector<std::string>{"plugin", "tuning_plant"} : std::vector<std::string>{"plugin"};
-    ParamSet values = manifest_.resolve(section, lib->schema(), reserved);
-    resolved_.push_back({section, name, &lib->schema(), values, {}});
-    return std::make_pair(lib, values);
-  };
-
-  // Validate everything before creating anything, so a typo in [learner]
-  // is reported before a real-time plant is opened.
-  auto plant_part = load_section("plant", AIDRL_KIND_PLANT);
-  std::optional<std::pair<std::shared_ptr<PluginLibrary>, ParamSet>> prior_part, learner_part;
-  if (manifest_.has_section("prior")) prior_part = load_section("prior", AIDRL_KIND_PRIOR);
-  if (manifest_.has_section("learner")) learner_part = load_section("learner", AIDRL_KIND_LEARNER);
-  std::optional<std::pair<std::shared_ptr<PluginLibrary>, ParamSet>> tuning_part;
-  if (manifest_.has_section("prior.tuning_plant")) tuning_part = load_section("prior.tuning_plant", AIDRL_KIND_PLANT);
-  ParamSet task_values = manifest_.resolve("task", task_schema(), {"ensemble"});
+  Sections s{load_section(manifest_, search, "plant", AIDRL_KIND_PLANT, resolved_), {}, {}, {}, {}, {}, {}};
+  if (manifest_.has_section("prior")) s.prior = load_section(manifest_, search, "prior", AIDRL_KIND_PRIOR, resolved_);
+  if (manifest_.has_section("learner"))
+    s.learner = load_section(manifest_, search, "learner", AIDRL_KIND_LEARNER, resolved_);
+  if (manifest_.has_section("prior.tuning_plant"))
+    s.tuning_plant = load_section(manifest_, search, "prior.tuning_plant", AIDRL_KIND_PLANT, resolved_);
+  s.task = manifest_.resolve("task", task_schema(), {"ensemble"});
   training_ = manifest_.resolve("training", training_schema(), {});
   evaluation_ = manifest_.resolve("evaluation", evaluation_schema(), {});
-  ParamSet safety_values = manifest_.resolve("safety", safety_schema(), {});
+  s.safety = manifest_.resolve("safety", safety_schema(), {});
   tuning_ = manifest_.resolve("tuning", tuning_schema(), {});
-  const std::vector<ManifestRange> ensemble = manifest_.ranges("task", "ensemble");
-  std::string ensemble_text;
-  for (const ManifestRange &r : ensemble) {
-    ParamValue lims;
-    lims.type = AIDRL_PARAM_REAL_LIST;
-    lims.list = {r.lo, r.hi};
-    ensemble_text += (ensemble_text.empty() ? "" : ", ") + r.name + " = " + format_value(lims);
-  }
-  if (!ensemble_text.empty()) ensemble_text = "ensemble = { " + ensemble_text + " }\n";
-  resolved_.push_back({"task", "", &task_schema(), task_values, ensemble_text});
+  s.ensemble = manifest_.ranges("task", "ensemble");
+  resolved_.push_back({"task", "", &task_schema(), s.task, ensemble_toml(s.ensemble)});
   resolved_.push_back({"training", "", &training_schema(), training_, {}});
-  // The resolved manifest lives in a run folder: its paths must be absolute.
-  ParamSet evaluation_resolved = evaluation_;
-  {
-    ParamValue episodes = evaluation_.at("episodes");
-    episodes.text = manifest_.resolve_path(episodes.text);
-    evaluation_resolved.set("episodes", episodes);
-  }
-  resolved_.push_back({"evaluation", "", &evaluation_schema(), evaluation_resolved, {}});
-  resolved_.push_back({"safety", "", &safety_schema(), safety_values, {}});
+  resolved_.push_back({"evaluation", "", &evaluation_schema(), with_absolute_paths(manifest_, evaluation_), {}});
+  resolved_.push_back({"safety", "", &safety_schema(), s.safety, {}});
   resolved_.push_back({"tuning", "", &tuning_schema(), tuning_, {}});
+  return s;
+}
 
-  plant_ = std::make_unique<Plant>(plant_part.first, plant_part.second, logger_, stop_);
-  task_ = Task::from_params(task_values, plant_->info(), manifest_.path());
-  for (const ManifestRange &range : ensemble) {
-    if (!plant_->can_vary(range.name)) {
-      std::string varying;
-      for (const aidrl_param_info *p : plant_part.first->schema().params)
-        if (plant_->can_vary(p->name)) varying += (varying.empty() ? "" : ", ") + std::string(p->name);
-      throw ManifestError(manifest_.path() + ":" + std::to_string(range.line) + ": [task] ensemble." + range.name +
-                          ": plant '" + plant_part.first->name() + "' does not let '" + range.name +
-                          "' vary between episodes" + (varying.empty() ? " (it varies none)" : "; it varies: " + varying));
-    }
-    task_.ensemble.push_back({range.name, range.lo, range.hi, plant_part.second.real(range.name)});
-  }
-  safety_ = std::make_unique<SafetySupervisor>(safety_values, plant_->info(), logger_);
-  if (tuning_part) {
-    tuning_plant_ = std::make_unique<Plant>(tuning_part->first, tuning_part->second, logger_, stop_);
+void Session::create_instances(const Sections &s) {
+  plant_ = std::make_unique<Plant>(s.plant.lib, s.plant.values, logger_, stop_);
+  task_ = Task::from_params(s.task, plant_->info(), manifest_.path());
+  for (EnsembleRange &range : checked_ensemble(s.ensemble, *plant_, s.plant, manifest_.path()))
+    task_.ensemble.push_back(std::move(range));
+  safety_ = std::make_unique<SafetySupervisor>(s.safety, plant_->info(), logger_);
+  if (s.tuning_plant) {
+    tuning_plant_ = std::make_unique<Plant>(s.tuning_plant->lib, s.tuning_plant->values, logger_, stop_);
     if (!tuning_plant_->info().simulator)
-      throw ManifestError(manifest_.path() + ": [prior.tuning_plant] plugin '" + tuning_part->first->name() +
+      throw ManifestError(manifest_.path() + ": [prior.tuning_plant] plugin '" + s.tuning_plant->lib->name() +
                           "' is not a simulator; tuning needs a plant that can be reset to a given state");
   }
-  if (prior_part) prior_ = std::make_unique<Prior>(prior_part->first, prior_part->second, plant_->info(), logger_, stop_);
-  if (learner_part) {
+  if (s.prior) prior_ = std::make_unique<Prior>(s.prior->lib, s.prior->values, plant_->info(), logger_, stop_);
+  if (s.learner) {
     aidrl_learner_config config{};
     config.struct_size = sizeof config;
     config.n_obs = task_.n_obs(plant_->info());  // after the task options
     config.n_action = plant_->info().n_input;
     config.residual = prior_ ? 1 : 0;
     config.seed = learner_seed(seed());
-    config.steps_per_update =
-        static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
-    learner_ = std::make_unique<Learner>(learner_part->first, learner_part->second, config, logger_, stop_);
+    config.steps_per_update = static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
+    learner_ = std::make_unique<Learner>(s.learner->lib, s.learner->values, config, logger_, stop_);
   }
   loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_, safety_.get());
 }

@@ -73,13 +73,10 @@ double mean_abs_error(Plant &plant, Session &s, const std::vector<EvalEpisode> &
   return r.abs_error_spread.mean;
 }
 
-}  // namespace
-
-TuneReport tune_prior(Session &s) {
-  if (s.prior() == nullptr) throw ManifestError(s.manifest().path() + ": tuning needs a [prior] section");
-  if (!s.prior()->can_tune())
-    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + s.prior()->library().name() +
-                                                   "' has no tuning; use a prior that can be tuned, e.g. pi_controller");
+// The plant the prior is tuned on: [prior.tuning_plant], else the plant
+// itself when it is a simulator. Throws ManifestError otherwise, or when the
+// two plants' sizes differ.
+Plant &tuning_plant_of(Session &s) {
   Plant *plant = s.tuning_plant();
   if (plant == nullptr) {
     if (!s.plant().info().simulator)
@@ -89,45 +86,49 @@ TuneReport tune_prior(Session &s) {
     plant = &s.plant();
   }
   const PlantInfo &info = plant->info();
-  const Task &task = s.task();
-  const ParamSet &t = s.tuning();
-  const int steps = t.integer("episode_steps") > 0 ? static_cast<int>(t.integer("episode_steps")) : task.episode_steps;
-  const auto n = static_cast<std::size_t>(t.integer("episodes"));
   if (info.n_state != s.plant().info().n_state || info.n_output != s.plant().info().n_output ||
       info.n_input != s.plant().info().n_input)
     throw ManifestError(s.manifest().path() + ": [prior.tuning_plant] has other sizes than [plant]");
+  return *plant;
+}
 
-  // Episodes drawn like training episodes, from their own seeded generator.
-  Random rng(static_cast<uint64_t>(t.integer("seed")));
-  std::vector<EvalEpisode> episodes(n);
+// The tuning episodes, and their set points and initial states laid out
+// episode after episode for aidrl_tuning_plant.
+struct TuningEpisodes {
+  std::vector<EvalEpisode> episodes;
   std::vector<double> setpoints, initial;
+};
+
+// n episodes drawn like training episodes, from the tuning generator.
+TuningEpisodes draw_tuning_episodes(Random &rng, std::size_t n, const Task &task, const PlantInfo &info) {
+  TuningEpisodes t;
+  t.episodes.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    EvalEpisode &e = episodes[i];
+    EvalEpisode &e = t.episodes[i];
     e.index = static_cast<int>(i);
     for (uint32_t j = 0; j < info.n_output; ++j) e.setpoint.push_back(rng.uniform(task.setpoint_min[j], task.setpoint_max[j]));
     for (uint32_t k = 0; k < info.n_state; ++k) e.initial.push_back(rng.uniform(task.initial_min[k], task.initial_max[k]));
-    setpoints.insert(setpoints.end(), e.setpoint.begin(), e.setpoint.end());
-    initial.insert(initial.end(), e.initial.begin(), e.initial.end());
+    t.setpoints.insert(t.setpoints.end(), e.setpoint.begin(), e.setpoint.end());
+    t.initial.insert(t.initial.end(), e.initial.begin(), e.initial.end());
   }
+  return t;
+}
 
-  TuneReport report;
-  report.plant_name = plant->library().name();
-  report.before = prior_values(s);
-  report.cost_before = mean_abs_error(*plant, s, episodes, steps);
-  if (s.plant().info().simulator) report.eval_before = s.evaluate();
-
-  LentPlant lent{plant, s.stop_flag(), {}};
+// Lends the plant to the prior's tune(); a plant failure inside it is
+// added to the prior's error. Throws StopRequested when a stop cut it short.
+void run_tuner(Session &s, Plant &plant, TuningEpisodes &t, int steps, uint64_t seed) {
+  LentPlant lent{&plant, s.stop_flag(), {}};
   aidrl_tuning_plant tp{};
   tp.struct_size = sizeof tp;
   tp.ctx = &lent;
-  tp.info = info.raw;
+  tp.info = plant.info().raw;
   tp.reset = &lent_reset;
   tp.step = &lent_step;
-  tp.n_episodes = static_cast<uint32_t>(n);
+  tp.n_episodes = static_cast<uint32_t>(t.episodes.size());
   tp.episode_steps = static_cast<uint32_t>(steps);
-  tp.setpoints = setpoints.data();
-  tp.initial_states = initial.data();
-  tp.seed = rng.bits();
+  tp.setpoints = t.setpoints.data();
+  tp.initial_states = t.initial.data();
+  tp.seed = seed;
   try {
     s.prior()->tune(tp);
   } catch (const PluginCallError &e) {
@@ -138,9 +139,31 @@ TuneReport tune_prior(Session &s) {
   // A tuner that polls the stop flag returns its best point so far: not
   // the tuned gains the manifest would claim.
   throw_if_stop_requested(s.stop_flag(), "while tuning the prior; nothing written");
+}
 
+}  // namespace
+
+TuneReport tune_prior(Session &s) {
+  if (s.prior() == nullptr) throw ManifestError(s.manifest().path() + ": tuning needs a [prior] section");
+  if (!s.prior()->can_tune())
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + s.prior()->library().name() +
+                                                   "' has no tuning; use a prior that can be tuned, e.g. pi_controller");
+  Plant &plant = tuning_plant_of(s);
+  const ParamSet &t = s.tuning();
+  const int steps = t.integer("episode_steps") > 0 ? static_cast<int>(t.integer("episode_steps")) : s.task().episode_steps;
+  const auto n = static_cast<std::size_t>(t.integer("episodes"));
+  // Episodes drawn like training episodes, from their own seeded generator.
+  Random rng(static_cast<uint64_t>(t.integer("seed")));
+  TuningEpisodes episodes = draw_tuning_episodes(rng, n, s.task(), plant.info());
+
+  TuneReport report;
+  report.plant_name = plant.library().name();
+  report.before = prior_values(s);
+  report.cost_before = mean_abs_error(plant, s, episodes.episodes, steps);
+  if (s.plant().info().simulator) report.eval_before = s.evaluate();
+  run_tuner(s, plant, episodes, steps, rng.bits());
   report.after = prior_values(s);
-  report.cost_after = mean_abs_error(*plant, s, episodes, steps);
+  report.cost_after = mean_abs_error(plant, s, episodes.episodes, steps);
   if (s.plant().info().simulator) report.eval_after = s.evaluate();
   return report;
 }

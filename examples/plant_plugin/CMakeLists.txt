@@ -13,8 +13,9 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# aidrl::abi (the plugin headers) and aidrl_add_plugin(), which builds
-# aidrl_single_tank.so exporting only the entry symbol.
+# aidrl::sdk (plugin.h and the header-only C++ SDK) and aidrl_add_plugin(),
+# which builds aidrl_single_tank.so against it, exporting only the entry
+# symbol.
 find_package(aidrl 0.1 REQUIRED)
 
 aidrl_add_plugin(single_tank SOURCES single_tank.cpp)

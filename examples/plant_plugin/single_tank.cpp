@@ -7,179 +7,122 @@
  *
  * level x in cm, pump voltage u saturated to [0, u_max] V, sampled every
  * sample_time seconds with RK4 substeps. It needs only the installed
- * headers: aidrl/plugin.h (the ABI) and aidrl/plugin_support.hpp (optional
- * C++ helpers). docs/writing-a-plugin.md walks through it.
+ * headers: aidrl/plugin.h (the ABI) and the C++ SDK over it, aidrl/sdk/.
+ * docs/writing-a-plugin.md walks through it.
  */
-#include <aidrl/plugin.h>
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/sdk.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <string>
 
-using aidrl::plugin::Error;
+using aidrl::sdk::Error;
+using aidrl::sdk::format_number;
+using aidrl::sdk::real_param;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kG = 981.0;  // cm/s^2
-
-// The parameter schema: static, readable before any instance exists, so a
-// manifest is checked (unknown key, wrong type, out of range) before the
-// plugin creates anything. Every default is a sensible tank.
-constexpr aidrl_param_info kOutlet = {
-    sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "outlet", 0.0019, nullptr, 1e-6, 1.0, "",
-    "Outlet area over tank cross-section; larger drains faster.", nullptr, 0, 0};
-constexpr aidrl_param_info kPumpGain = {
-    sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "pump_gain", 0.12, nullptr, 1e-6, 10.0, "cm/(V*s)",
-    "Level rise per second per volt of pump input (pump flow over tank area). May vary per training episode "
-    "(model ensembles).",
-    nullptr, AIDRL_PARAM_FLAG_VARIES, 0};
-constexpr aidrl_param_info kUMax = {
-    sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "u_max", 10.0, nullptr, 0.1, 1000.0, "V",
-    "Highest pump voltage; the plant saturates the input to [0, u_max].", nullptr, 0, 0};
-constexpr aidrl_param_info kSampleTime = {
-    sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "sample_time", 2.0, nullptr, 1e-3, 3600.0, "s",
-    "Sample period: the input is held for this long.", nullptr, 0, 0};
-constexpr aidrl_param_info kLevelMax = {
-    sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "level_max", 10.0, nullptr, 0.1, 1000.0, "cm",
-    "Upper end of the nominal level range (set points, initial levels, observation scaling).", nullptr, 0, 0};
-const aidrl_param_info *const kSchema[] = {&kOutlet, &kPumpGain, &kUMax, &kSampleTime, &kLevelMax};
-
 constexpr int kSubsteps = 10;
-const char *const kStateNames[] = {"level"};
+
+// The parameter schema: static, readable before any instance exists, so the
+// host checks a manifest (unknown key, wrong type, out of range) before the
+// plugin creates anything. Every default is a sensible tank.
+constexpr aidrl_param_info kParams[] = {
+    real_param("outlet", 0.0019, 1e-6, 1.0, "",
+               "Outlet area over tank cross-section; larger drains faster."),
+    real_param("pump_gain", 0.12, 1e-6, 10.0, "cm/(V*s)",
+               "Level rise per second per volt of pump input (pump flow over tank area). May vary per "
+               "training episode (model ensembles).",
+               AIDRL_PARAM_FLAG_VARIES),
+    real_param("u_max", 10.0, 0.1, 1000.0, "V",
+               "Highest pump voltage; the plant saturates the input to [0, u_max]."),
+    real_param("sample_time", 2.0, 1e-3, 3600.0, "s", "Sample period: the input is held for this long."),
+    real_param("level_max", 10.0, 0.1, 1000.0, "cm",
+               "Upper end of the nominal level range (set points, initial levels, observation scaling)."),
+};
+constexpr auto kSchema = aidrl::sdk::schema_of(kParams);
+
+const char *const kLevel[] = {"level"};
 const char *const kCm[] = {"cm"};
-const char *const kInputNames[] = {"pump"};
+const char *const kPump[] = {"pump"};
 const char *const kVolt[] = {"V"};
 
-}  // namespace
-
-/** One tank. The plugin defines the opaque struct the ABI declares. */
-struct aidrl_plant {
-  explicit aidrl_plant(const aidrl_host *host) {
-    const aidrl::plugin::Params params(host);  // the host resolved and checked them
-    outlet = params.real("outlet");
-    pump_gain = params.real("pump_gain");
-    u_max[0] = params.real("u_max");
-    sample_time = params.real("sample_time");
-    level_max[0] = params.real("level_max");
-    info.struct_size = sizeof info;
-    info.flags = AIDRL_PLANT_FLAG_SIMULATOR;  // it can start from any state
-    info.n_state = info.n_output = info.n_input = 1;
-    info.sample_time_s = sample_time;
-    info.input_min = u_min;
-    info.input_max = u_max;
-    info.input_safe = u_min;  // pump off
-    info.state_min = info.output_min = level_min;
-    info.state_max = info.output_max = level_max;
-    info.state_names = info.output_names = kStateNames;
-    info.state_units = info.output_units = kCm;
-    info.input_names = kInputNames;
-    info.input_units = kVolt;
-    params.log(AIDRL_LOG_DEBUG, "single_tank: outlet " + std::to_string(outlet) + ", pump_gain " +
-                                    std::to_string(pump_gain) + " cm/(V*s)");
+/** One tank. The SDK wraps it into the C function table: it checks every
+ *  pointer and length, maps exceptions to status codes and keeps the
+ *  message last_error() returns, so the class holds only the physics. */
+class SingleTank {
+ public:
+  explicit SingleTank(const aidrl_host *host) {
+    const aidrl::sdk::Params params(host);  // the host has resolved and validated them
+    outlet_ = params.real("outlet");
+    pump_gain_ = params.real("pump_gain");
+    sample_time_ = params.real("sample_time");
+    shape_.input_max[0] = params.real("u_max");  // input_min and input_safe stay 0: pump off
+    shape_.state_max[0] = shape_.output_max[0] = params.real("level_max");
+    shape_.link(AIDRL_PLANT_FLAG_SIMULATOR, sample_time_, {kLevel, kCm, kLevel, kCm, kPump, kVolt});
+    params.log(AIDRL_LOG_DEBUG,
+               "outlet " + format_number(outlet_) + ", pump_gain " + format_number(pump_gain_) + " cm/(V*s)");
   }
 
+  const aidrl_plant_info &info() const { return shape_.info; }
+
+  void reset(uint64_t seed, const double *x0, double *x, double *y) {
+    if (x0 != nullptr && !(x0[0] >= 0.0))
+      throw Error(AIDRL_E_INVALID_ARG, "x0[0] = " + format_number(x0[0]) + " cm: the level must be >= 0 cm");
+    // Without a given state: a level drawn from the seed (the host's randomness).
+    level_ = x0 != nullptr ? x0[0] : shape_.state_max[0] * static_cast<double>(seed % 10007u) / 10006.0;
+    x[0] = y[0] = level_;
+  }
+
+  void step(const double *u, double *x, double *y, double *u_applied) {
+    if (std::isnan(u[0])) throw Error(AIDRL_E_INVALID_ARG, "u is NaN; give a pump voltage");
+    const double v = std::min(std::max(u[0], shape_.input_min[0]), shape_.input_max[0]);  // pump saturates
+    advance(v);
+    x[0] = y[0] = level_;
+    u_applied[0] = v;
+  }
+
+  // Optional: lets the host redraw pump_gain per training episode (a [task]
+  // ensemble, whose range the host does not check against the schema).
+  void set_param(const char *name, double value) {
+    if (std::strcmp(name, "pump_gain") != 0)
+      throw Error(AIDRL_E_INVALID_ARG, std::string("only pump_gain may vary, not '") + name + "'");
+    if (!(value > 0.0 && std::isfinite(value)))
+      throw Error(AIDRL_E_INVALID_ARG, "pump_gain must be finite and > 0, got " + format_number(value));
+    pump_gain_ = value;
+  }
+
+ private:
   double derivative(double x, double u) const {
-    return -outlet * std::sqrt(2.0 * kG * std::max(x, 0.0)) + pump_gain * u;
+    return -outlet_ * std::sqrt(2.0 * kG * std::max(x, 0.0)) + pump_gain_ * u;
   }
 
   // One sample with the input held: RK4 substeps, the level clamped at 0
   // after each (a tank cannot hold a negative level).
   void advance(double u) {
-    const double h = sample_time / kSubsteps;
+    const double h = sample_time_ / kSubsteps;
     for (int i = 0; i < kSubsteps; ++i) {
-      const double k1 = derivative(level, u);
-      const double k2 = derivative(level + 0.5 * h * k1, u);
-      const double k3 = derivative(level + 0.5 * h * k2, u);
-      const double k4 = derivative(level + h * k3, u);
-      level = std::max(level + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0);
+      const double k1 = derivative(level_, u);
+      const double k2 = derivative(level_ + 0.5 * h * k1, u);
+      const double k3 = derivative(level_ + 0.5 * h * k2, u);
+      const double k4 = derivative(level_ + h * k3, u);
+      level_ = std::max(level_ + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4), 0.0);
     }
   }
 
-  double outlet = 0, pump_gain = 0, sample_time = 0;
-  double u_min[1] = {0.0}, u_max[1] = {0.0}, level_min[1] = {0.0}, level_max[1] = {0.0};
-  double level = 0.0;
-  aidrl_plant_info info{};
-  std::string last_error;  // what last_error() returns
+  double outlet_ = 0, pump_gain_ = 0, sample_time_ = 0;
+  double level_ = 0.0;
+  aidrl::sdk::PlantInfoStore<1, 1, 1> shape_;  // the aidrl_plant_info and the arrays it points to
 };
 
-namespace {
+constexpr aidrl_plant_api kApi = aidrl::sdk::plant_api<SingleTank>();  // no safe_stop: NULL
 
-// Each function of the table runs its body through a guard: exceptions
-// become status codes and last_error text, never cross the boundary.
-
-aidrl_status create(const aidrl_host *host, aidrl_plant **out, char *err, uint32_t err_cap) {
-  return aidrl::plugin::guarded_create(out, err, err_cap, [&] { return new aidrl_plant(host); });
-}
-
-void destroy(aidrl_plant *p) { delete p; }
-
-const char *last_error(aidrl_plant *p) { return p->last_error.c_str(); }
-
-const aidrl_plant_info *info(aidrl_plant *p) { return &p->info; }
-
-aidrl_status reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x, double *y) {
-  return aidrl::plugin::guarded(p->last_error, [&] {
-    if (x0 != nullptr) {
-      aidrl::plugin::check_length("single_tank: reset: x0", nx, 1);
-      if (!(x0[0] >= 0.0)) throw Error(AIDRL_E_INVALID_ARG, "single_tank: reset: the level must be >= 0 cm");
-      p->level = x0[0];
-    } else {
-      // No state given: a level drawn from the seed (the host's randomness).
-      p->level = p->level_max[0] * static_cast<double>(seed % 10007u) / 10006.0;
-    }
-    x[0] = y[0] = p->level;
-    return AIDRL_OK;
-  });
-}
-
-aidrl_status step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y, double *u_applied) {
-  return aidrl::plugin::guarded(p->last_error, [&] {
-    aidrl::plugin::check_length("single_tank: step: u", nu, 1);
-    if (std::isnan(u[0])) throw Error(AIDRL_E_INVALID_ARG, "single_tank: step: u is NaN");
-    const double v = std::min(std::max(u[0], p->u_min[0]), p->u_max[0]);  // the pump saturates
-    p->advance(v);
-    x[0] = y[0] = p->level;
-    u_applied[0] = v;
-    return AIDRL_OK;
-  });
-}
-
-// Optional: lets the host redraw pump_gain per training episode.
-aidrl_status set_param(aidrl_plant *p, const char *name, double value) {
-  return aidrl::plugin::guarded(p->last_error, [&] {
-    if (name == nullptr || std::strcmp(name, "pump_gain") != 0)
-      throw Error(AIDRL_E_INVALID_ARG, std::string("single_tank: only pump_gain may vary, not '") +
-                                           (name ? name : "(null)") + "'");
-    if (!(value > 0.0 && value < kInf)) throw Error(AIDRL_E_INVALID_ARG, "single_tank: pump_gain must be > 0");
-    p->pump_gain = value;
-    return AIDRL_OK;
-  });
-}
-
-const aidrl_plant_api kApi = {sizeof(aidrl_plant_api), create, destroy, last_error, info, reset, step,
-                              nullptr /* safe_stop: a simulator has nothing to make safe */, set_param};
-
-const aidrl_plugin_descriptor kDescriptor = {
-    sizeof(aidrl_plugin_descriptor),
-    AIDRL_ABI_MAJOR,
-    AIDRL_ABI_MINOR,
-    AIDRL_KIND_PLANT,
-    "single_tank",
-    "1.0.0",
-    "One tank with a pump and a free outlet (RK4), an out-of-tree example plant",
-    static_cast<uint32_t>(sizeof kSchema / sizeof kSchema[0]),
-    kSchema,
-    &kApi,
-};
+constexpr aidrl_plugin_descriptor kDescriptor = aidrl::sdk::make_descriptor(
+    AIDRL_KIND_PLANT, "single_tank", "1.0.0",
+    "One tank with a pump and a free outlet (RK4), an out-of-tree example plant", kSchema, &kApi);
 
 }  // namespace
 
-/** The one exported symbol. */
-const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) {
-  (void)host_abi_minor;  // ABI 1.0 has nothing to leave out for older hosts
-  return &kDescriptor;
-}
+AIDRL_SDK_ENTRY(kDescriptor)  // the one exported symbol, aidrl_plugin_entry_v1()

@@ -4,42 +4,39 @@
  */
 #include "double_tank_model.hpp"
 
+#include <aidrl/sdk/format.hpp>
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace aidrl::double_tank {
 namespace {
 
-/** A number for a message: enough digits to tell 0.0019 from 0.002. */
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+using sdk::format_number;  // the shortest text that reads back to the same double
 
-[[noreturn]] void reject(const std::string &message) {
-  throw std::invalid_argument("double_tank: " + message);
-}
+/** The message names the manifest key, not the plugin: the host prefixes
+ *  it with where it came from. */
+[[noreturn]] void reject(const std::string &message) { throw std::invalid_argument(message); }
 
 void require_finite(const char *name, double v, const char *unit) {
-  if (!std::isfinite(v)) reject(std::string(name) + " must be finite, got " + number(v) + " " + unit);
+  if (!std::isfinite(v)) reject(std::string(name) + " must be finite, got " + format_number(v) + " " + unit);
 }
 
 void require_at_least(const char *name, double v, double lo, const char *unit) {
   require_finite(name, v, unit);
-  if (v < lo) reject(std::string(name) + " must be >= " + number(lo) + " " + unit + ", got " + number(v));
+  if (v < lo)
+    reject(std::string(name) + " must be >= " + format_number(lo) + " " + unit + ", got " + format_number(v));
 }
 
 void require_positive(const char *name, double v, const char *unit) {
   require_finite(name, v, unit);
-  if (!(v > 0.0)) reject(std::string(name) + " must be > 0 " + unit + ", got " + number(v));
+  if (!(v > 0.0)) reject(std::string(name) + " must be > 0 " + unit + ", got " + format_number(v));
 }
 
 void require_fraction(const char *name, double v) {
   require_finite(name, v, "");
-  if (v < 0.0 || v > 1.0) reject(std::string(name) + " must be in [0, 1], got " + number(v));
+  if (v < 0.0 || v > 1.0) reject(std::string(name) + " must be in [0, 1], got " + format_number(v));
 }
 
 /** x + h*d, component-wise: one RK4 stage's argument. */
@@ -57,7 +54,7 @@ void validate(const Parameters &p) {
   require_finite("u_min", p.u_min, "V");
   require_finite("u_max", p.u_max, "V");
   if (!(p.u_min < p.u_max))
-    reject("u_min (" + number(p.u_min) + " V) must be below u_max (" + number(p.u_max) + " V)");
+    reject("u_min (" + format_number(p.u_min) + " V) must be below u_max (" + format_number(p.u_max) + " V)");
   require_positive("sample_time", p.sample_time, "s");
   if (p.substeps < 1) reject("substeps must be >= 1, got " + std::to_string(p.substeps));
   require_at_least("process_noise_std", p.process_noise_std, 0.0, "cm");
@@ -67,12 +64,12 @@ void validate(const Parameters &p) {
   // Initial states are drawn in the nominal range; above the overflow level
   // they would spill before the first step, so such a range is a mistake.
   if (p.overflow_level > 0.0 && p.level_max_nominal > p.overflow_level)
-    reject("level_max_nominal (" + number(p.level_max_nominal) + " cm) exceeds overflow_level (" +
-           number(p.overflow_level) + " cm)");
+    reject("level_max_nominal (" + format_number(p.level_max_nominal) + " cm) exceeds overflow_level (" +
+           format_number(p.overflow_level) + " cm)");
   require_finite("safe_input", p.safe_input, "V");
   if (p.safe_input < p.u_min || p.safe_input > p.u_max)
-    reject("safe_input (" + number(p.safe_input) + " V) must lie in [u_min, u_max] = [" +
-           number(p.u_min) + ", " + number(p.u_max) + "] V");
+    reject("safe_input (" + format_number(p.safe_input) + " V) must lie in [u_min, u_max] = [" +
+           format_number(p.u_min) + ", " + format_number(p.u_max) + "] V");
 }
 
 DoubleTankModel::DoubleTankModel(const Parameters &p) : p_(p) { validate(p_); }

@@ -63,7 +63,7 @@ std::string list_names(const std::set<std::string> &names) {
 }
 
 [[noreturn]] void reject(const std::string &key, const std::string &text, const std::string &why) {
-  throw std::invalid_argument("serial_rig: parameter '" + key + "' = \"" + text + "\": " + why);
+  throw std::invalid_argument("parameter '" + key + "' = \"" + text + "\": " + why);
 }
 
 std::vector<std::string> split_parts(const std::string &text) {
@@ -145,7 +145,7 @@ CommandFormat build_command(Op op, const std::string &request, const std::string
   const std::vector<std::string> req_parts = split_parts(request);
   const std::vector<std::string> rep_parts = split_parts(reply);
   if (req_parts.size() != rep_parts.size())
-    throw std::invalid_argument("serial_rig: '" + req_key + "' = \"" + request + "\" has " +
+    throw std::invalid_argument("'" + req_key + "' = \"" + request + "\" has " +
                                 std::to_string(req_parts.size()) + " exchange(s) but '" + rep_key +
                                 "' = \"" + reply + "\" has " + std::to_string(rep_parts.size()) +
                                 " (separate exchanges with ';' in both)");
@@ -193,7 +193,7 @@ Dialect make_dialect(std::string_view name, const std::array<TemplateText, kOpCo
     base = kPlain;
     d.framing = Framing::plain;
   } else {
-    throw std::invalid_argument("serial_rig: parameter 'dialect' = \"" + std::string(name) +
+    throw std::invalid_argument("parameter 'dialect' = \"" + std::string(name) +
                                 "\" is not a known dialect (aidrl, plain)");
   }
   d.name = std::string(name);

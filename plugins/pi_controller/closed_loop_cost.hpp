@@ -21,6 +21,7 @@
 
 #include <aidrl/plugin.h>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -39,11 +40,12 @@ struct CostTerms {
   double total = 0.0;
 };
 
-/** Throws aidrl::plugin::Error (AIDRL_E_INVALID_ARG) unless plant is a
+/** Throws aidrl::sdk::Error (AIDRL_E_INVALID_ARG) unless plant is a
  *  complete tuning plant whose sizes match the plant the prior was created
  *  for, with at least one episode of at least one step and finite episode
- *  data. */
-void check_tuning_plant(const aidrl_tuning_plant *plant, const aidrl_plant_info &prior_plant);
+ *  data. (The SDK's table has already refused a NULL plant and one shorter
+ *  than ABI 1.0.) */
+void check_tuning_plant(const aidrl_tuning_plant &plant, const aidrl_plant_info &prior_plant);
 
 /** Runs the closed loop for candidate gains. Holds its own copy of the law,
  *  so evaluating never disturbs the prior's running state. */
@@ -56,10 +58,24 @@ class ClosedLoopCost {
   /** The cost of gains over every episode. Before each episode stop() is
    *  polled; when it returns true the evaluation is abandoned and
    *  std::nullopt returned (a partial cost must never count as a result).
-   *  Throws aidrl::plugin::Error when the plant fails. */
+   *  Throws aidrl::sdk::Error when the plant fails. */
   std::optional<CostTerms> evaluate(const Gains &gains, const std::function<bool()> &stop);
 
  private:
+  /** The sums of one evaluation, over its episodes, steps and channels. */
+  struct Sums {
+    double abs_error = 0.0;  ///< of |r - y| after each step
+    double variation = 0.0;  ///< of |u_k - u_{k-1}| of the applied input
+    double overshoot = 0.0;  ///< of each episode's largest overshoot
+  };
+
+  /** Runs episode ep from its initial state and adds its terms to sums. */
+  void run_episode(uint32_t ep, Sums &sums);
+  /** One step of episode ep at step t towards set point r. */
+  void step(uint32_t ep, uint32_t t, const double *r, Sums &sums);
+  /** The means and their weighted total. */
+  CostTerms terms(const Sums &sums) const;
+
   const aidrl_tuning_plant &plant_;
   PiLaw law_;
   CostWeights weights_;

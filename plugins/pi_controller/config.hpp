@@ -1,8 +1,9 @@
 /**
  * @file config.hpp
  * The resolved manifest values of one pi_controller instance, read through
- * the host services and checked together (a range that depends on another
- * parameter, a known algorithm name).
+ * the host services. The host has checked each value against the schema
+ * (type, range, choices); what is checked here is what the schema cannot
+ * say: that each search range is ordered.
  */
 #ifndef AIDRL_PI_CONTROLLER_CONFIG_HPP
 #define AIDRL_PI_CONTROLLER_CONFIG_HPP
@@ -24,10 +25,11 @@ struct Config {
   TuneSettings tune;
 };
 
-/** Reads and checks every parameter. Throws aidrl::plugin::Error
- *  (AIDRL_E_INVALID_ARG) with a message naming the offending key. Tuning
- *  settings are checked here too, so a bad search box is reported when the
- *  manifest is loaded, not after a long training run has started. */
+/** Reads every parameter. Throws aidrl::sdk::Error: AIDRL_E_INVALID_ARG
+ *  naming both keys when a search range is empty or reversed (checked here,
+ *  so a bad search box is reported when the manifest is loaded, not after a
+ *  long training run has started), or the host's status when it cannot give
+ *  a value. */
 Config read_config(const aidrl_host *host);
 
 }  // namespace aidrl::pi_controller

@@ -44,6 +44,10 @@ enum class AntiWindup {
   none,
 };
 
+/** Every scheme's manifest text, '|'-separated: the choices of the schema's
+ *  anti_windup. */
+inline constexpr char kAntiWindupChoices[] = "conditional|back_calculation|none";
+
 /** The manifest text of a scheme ("conditional", ...). */
 const char *anti_windup_name(AntiWindup scheme) noexcept;
 

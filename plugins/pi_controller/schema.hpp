@@ -8,15 +8,17 @@
 
 #include <aidrl/plugin.h>
 
-#include <cstdint>
+#include <array>
+#include <cstddef>
 
 namespace aidrl::pi_controller {
 
-/** The schema as the descriptor hands it out: pointers to static entries. */
-const aidrl_param_info *const *schema() noexcept;
+/** Number of parameters in kSchema. */
+inline constexpr std::size_t kParamCount = 23;
 
-/** Number of entries in schema(). */
-std::uint32_t schema_size() noexcept;
+/** The schema as the descriptor hands it out: pointers to static entries
+ *  (schema.cpp defines it; a wrong kParamCount does not compile). */
+extern const std::array<const aidrl_param_info *, kParamCount> kSchema;
 
 }  // namespace aidrl::pi_controller
 

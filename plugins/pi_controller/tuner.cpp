@@ -4,9 +4,8 @@
  */
 #include "tuner.hpp"
 
-#include "format.hpp"
-
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
+#include <aidrl/sdk/format.hpp>
 
 #include <nlopt.hpp>
 
@@ -21,6 +20,8 @@
 
 namespace aidrl::pi_controller {
 namespace {
+
+using aidrl::sdk::format_number;
 
 constexpr double kHuge = std::numeric_limits<double>::max();
 
@@ -52,14 +53,14 @@ std::string describe(nlopt::result r) {
 }
 
 std::string gains_text(const Gains &g) {
-  return "kp " + number(g.kp, 6) + " V/cm, ki " + number(g.ki, 6) + " V/(cm*s), u0 " +
-         number(g.u0, 6) + " V";
+  return "kp " + format_number(g.kp) + " V/cm, ki " + format_number(g.ki) + " V/(cm*s), u0 " +
+         format_number(g.u0) + " V";
 }
 
 std::string cost_text(const CostTerms &c) {
-  return number(c.total, 6) + " (mean |e| " + number(c.mean_abs_error, 6) +
-         " cm, input variation " + number(c.input_variation, 4) + " V/step, overshoot " +
-         number(c.overshoot, 4) + " cm)";
+  return format_number(c.total) + " (mean |e| " + format_number(c.mean_abs_error) +
+         " cm, input variation " + format_number(c.input_variation) + " V/step, overshoot " +
+         format_number(c.overshoot) + " cm)";
 }
 
 /** The search state shared by the NLopt phases. */
@@ -138,8 +139,8 @@ class Search {
       // them is kept rather than the tuning lost.
       outcome = std::string("NLopt failed: ") + e.what();
       if (!failure_)
-        log_(AIDRL_LOG_WARNING, "pi_controller: tune: " + std::string(algorithm.name) + ": " +
-                                    outcome + "; keeping the best gains so far");
+        log_(AIDRL_LOG_WARNING,
+             std::string(algorithm.name) + ": " + outcome + "; keeping the best gains so far");
     }
     if (failure_) std::rethrow_exception(failure_);
     return std::string(algorithm.name) + ": " + outcome;
@@ -225,10 +226,10 @@ class Search {
 
   void log_progress() const {
     if (settings_.log_every <= 0 || evaluations_ % settings_.log_every != 0) return;
-    log_(AIDRL_LOG_INFO, "pi_controller: tune: " + std::to_string(evaluations_) + "/" +
+    log_(AIDRL_LOG_INFO, std::to_string(evaluations_) + "/" +
                              std::to_string(settings_.max_evaluations) +
-                             " evaluations, best cost " + number(best_cost_.total, 6) + " at " +
-                             gains_text(to_gains(best_x_)));
+                             " evaluations, best cost " + format_number(best_cost_.total) +
+                             " at " + gains_text(to_gains(best_x_)));
   }
 
   const TuneSettings &settings_;
@@ -247,6 +248,71 @@ class Search {
   std::exception_ptr failure_;
 };
 
+/** "tuning with sbplx: kp in [0, 10], ...": what the search will do. */
+std::string plan_text(const TuneSettings &settings, const aidrl_tuning_plant &plant) {
+  const AlgorithmInfo &main = *settings.algorithm;
+  std::string text = std::string("tuning with ") + main.name;
+  if (main.global && settings.polish != nullptr) text += std::string(" + ") + settings.polish->name;
+  text += ": kp in [" + format_number(settings.kp.min) + ", " + format_number(settings.kp.max) +
+          "], ki in [" + format_number(settings.ki.min) + ", " + format_number(settings.ki.max) + "]";
+  if (settings.tune_u0)
+    text += ", u0 in [" + format_number(settings.u0.min) + ", " + format_number(settings.u0.max) + "]";
+  return text + ", budget " + std::to_string(settings.max_evaluations) + " evaluations of " +
+         std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) +
+         " steps";
+}
+
+/** The evaluations the main algorithm may use: all of them, or with a
+ *  polish to follow, (1 - tune_polish_fraction) of them and at least one. */
+std::int64_t main_budget(const TuneSettings &settings, bool polish) {
+  if (!polish) return settings.max_evaluations;
+  const double share =
+      std::round(static_cast<double>(settings.max_evaluations) * (1.0 - settings.polish_fraction));
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(share));
+}
+
+/** The error when no evaluation gave a finite cost: the plant, not the
+ *  gains, is at fault. */
+aidrl::sdk::Error no_finite_cost(const Search &search, const TuneReport &report) {
+  return aidrl::sdk::Error(
+      AIDRL_E_INTERNAL, "the closed-loop cost was not finite at any of the " +
+                            std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
+                            gains_text(report.before) + ": " + cost_text(report.cost_before) +
+                            "); the tuning plant gives non-finite levels; the gains are unchanged");
+}
+
+/** Runs the main algorithm from the start point and, after a global one,
+ *  the polish from its best point; fills the report's outcome, stop flag
+ *  and result. */
+void run_phases(Search &search, const TuneSettings &settings, TuneReport &report) {
+  const AlgorithmInfo &main = *settings.algorithm;
+  const bool polish = main.global && settings.polish != nullptr;
+  report.outcome = search.run(main, main_budget(settings, polish), search.start_point());
+  const std::int64_t left = settings.max_evaluations - search.evaluations();
+  if (polish && !search.stopped() && left > 0 && search.has_best())
+    report.outcome += "; " + search.run(*settings.polish, left, search.best_x(), kPolishStepFraction);
+  report.stopped = search.stopped();
+  if (!search.finite_seen() && !report.stopped) throw no_finite_cost(search, report);
+  if (search.has_best()) {
+    report.after = search.to_gains(search.best_x());
+    report.cost_after = search.best_cost();
+  } else {
+    report.cost_after = report.cost_before;  // nothing in the box was evaluated
+  }
+}
+
+/** "tuning done (...): gains before -> after; cost before -> after". The
+ *  time is rounded to 10 ms, so its shortest form is short. */
+std::string summary_text(const TuneReport &report) {
+  std::string summary = "tuning done (" + report.outcome + ", " +
+                        std::to_string(report.evaluations) + " evaluations, " +
+                        format_number(std::round(report.seconds * 100.0) / 100.0) +
+                        " s): " + gains_text(report.before) + " -> " + gains_text(report.after);
+  if (report.has_cost_before)
+    summary += "; cost " + cost_text(report.cost_before) + " -> " + cost_text(report.cost_after);
+  return summary;
+}
+
 }  // namespace
 
 TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
@@ -255,69 +321,22 @@ TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
   TuneReport report;
   report.before = report.after = law.gains();
   Search search(law, plant, settings, log, stop);
-
-  log(AIDRL_LOG_INFO,
-      "pi_controller: tune: " + std::string(settings.algorithm->name) +
-          (settings.algorithm->global && settings.polish
-               ? std::string(" + ") + settings.polish->name
-               : "") +
-          ", kp in [" + number(settings.kp.min) + ", " + number(settings.kp.max) + "], ki in [" +
-          number(settings.ki.min) + ", " + number(settings.ki.max) + "]" +
-          (settings.tune_u0
-               ? ", u0 in [" + number(settings.u0.min) + ", " + number(settings.u0.max) + "]"
-               : "") +
-          ", budget " + std::to_string(settings.max_evaluations) + " evaluations of " +
-          std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) +
-          " steps");
-
-  if (!search.measure_start(report)) {
+  log(AIDRL_LOG_INFO, plan_text(settings, plant));
+  if (search.measure_start(report)) {
+    log(AIDRL_LOG_INFO, "tuning starts from " + gains_text(report.before) + ", cost " +
+                            cost_text(report.cost_before));
+    run_phases(search, settings, report);
+  } else {
     report.stopped = true;
     report.outcome = "stopped by request before the first evaluation";
-  } else {
-    log(AIDRL_LOG_INFO, "pi_controller: tune: start " + gains_text(report.before) + ", cost " +
-                            cost_text(report.cost_before));
-    const AlgorithmInfo &main = *settings.algorithm;
-    const bool polish = main.global && settings.polish != nullptr;
-    std::int64_t budget = settings.max_evaluations;
-    if (polish) {
-      const double share =
-          std::round(static_cast<double>(budget) * (1.0 - settings.polish_fraction));
-      budget = std::max<std::int64_t>(1, static_cast<std::int64_t>(share));
-    }
-    report.outcome = search.run(main, budget, search.start_point());
-    const std::int64_t left = settings.max_evaluations - search.evaluations();
-    if (polish && !search.stopped() && left > 0 && search.has_best())
-      report.outcome +=
-          "; " + search.run(*settings.polish, left, search.best_x(), kPolishStepFraction);
-    report.stopped = search.stopped();
-    if (!search.finite_seen() && !report.stopped)
-      throw aidrl::plugin::Error(
-          AIDRL_E_INTERNAL,
-          "pi_controller: tune: the closed-loop cost was not finite at any of the " +
-              std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
-              gains_text(report.before) + ": " + cost_text(report.cost_before) +
-              "); the tuning plant gives non-finite levels; the gains are unchanged");
-    if (search.has_best()) {
-      report.after = search.to_gains(search.best_x());
-      report.cost_after = search.best_cost();
-    } else {
-      report.cost_after = report.cost_before;  // nothing in the box was evaluated
-    }
   }
   report.evaluations = search.evaluations();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
   if (report.stopped)
-    log(AIDRL_LOG_WARNING, "pi_controller: tune: stopped by request after " +
+    log(AIDRL_LOG_WARNING, "tuning stopped by request after " +
                                std::to_string(report.evaluations) +
                                " evaluations; keeping the best gains so far");
-  std::string summary = "pi_controller: tune: done (" + report.outcome + ", " +
-                        std::to_string(report.evaluations) + " evaluations, " +
-                        number(report.seconds, 3) + " s): " + gains_text(report.before) + " -> " +
-                        gains_text(report.after);
-  if (report.has_cost_before)
-    summary += "; cost " + cost_text(report.cost_before) + " -> " + cost_text(report.cost_after);
-  log(AIDRL_LOG_INFO, summary);
+  log(AIDRL_LOG_INFO, summary_text(report));
   return report;
 }
 

@@ -56,7 +56,7 @@ using StopFn = std::function<bool()>;
 
 /** Tunes law's gains on plant (checked with check_tuning_plant) within
  *  settings. Does not modify law; the caller installs report.after. Throws
- *  aidrl::plugin::Error with the plant's status when the plant fails, and
+ *  aidrl::sdk::Error with the plant's status when the plant fails, and
  *  with AIDRL_E_INTERNAL when no evaluation gave a finite cost (a point
  *  with a non-finite cost is otherwise just worse than any finite one); when
  *  NLopt itself fails it logs a warning and keeps the best gains so far. */

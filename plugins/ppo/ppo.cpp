@@ -1,11 +1,11 @@
 #include "ppo.hpp"
 
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
+#include <aidrl/sdk/format.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
-#include <stdexcept>
+#include <string>
 
 #include "gaussian.hpp"
 #include "nn/grad_clip.hpp"
@@ -18,7 +18,7 @@ const std::array<const char*, UpdateStats::kCount> UpdateStats::kNames = {
 
 namespace {
 
-using plugin::Error;
+using sdk::Error;
 
 ActorCriticSpec make_spec(const PpoConfig& c, const LearnerSetup& s) {
   ActorCriticSpec spec;
@@ -29,10 +29,15 @@ ActorCriticSpec make_spec(const PpoConfig& c, const LearnerSetup& s) {
   return spec;
 }
 
+// The hyperparameters are in the schema's ranges (the host checked them);
+// the sizes come from the host's learner config, which no schema covers.
 const PpoConfig& validated(const PpoConfig& c, const LearnerSetup& s) {
-  c.validate();
-  if (s.n_obs < 1) throw std::invalid_argument("observation size must be >= 1");
-  if (s.n_action < 1) throw std::invalid_argument("action size must be >= 1");
+  if (s.n_obs < 1)
+    throw Error(AIDRL_E_INVALID_ARG, "observation size " + std::to_string(s.n_obs) +
+                                         ": a learner needs at least one observation");
+  if (s.n_action < 1)
+    throw Error(AIDRL_E_INVALID_ARG, "action size " + std::to_string(s.n_action) +
+                                         ": a learner needs at least one action");
   return c;
 }
 
@@ -90,18 +95,17 @@ void PpoLearner::reserve_batch(Index max_batch) {
 }
 
 void PpoLearner::to_float(const double* in, float* out, const char* what) const {
-  if (in == nullptr) throw Error(AIDRL_E_INVALID_ARG, std::string(what) + " is NULL");
   for (Index i = 0; i < setup_.n_obs; ++i) {
     if (!std::isfinite(in[i]))
-      throw Error(AIDRL_E_INVALID_ARG, std::string(what) + "[" + std::to_string(i) +
-                                           "] is not finite (" + std::to_string(in[i]) + ")");
+      throw Error(AIDRL_E_INVALID_ARG, std::string(what) + "[" + std::to_string(i) + "] = " +
+                                           sdk::format_number(in[i]) +
+                                           " is not finite; observations must be finite numbers");
     out[i] = static_cast<float>(in[i]);
   }
 }
 
 void PpoLearner::act(const double* obs, bool explore, double* action) {
-  if (action == nullptr) throw Error(AIDRL_E_INVALID_ARG, "act: action is NULL");
-  to_float(obs, obs_f_.data(), "act: obs");
+  to_float(obs, obs_f_.data(), "obs");
   const float* p = net_.params().data();
   const Index n_act = setup_.n_action;
   const auto mean =
@@ -122,13 +126,13 @@ void PpoLearner::act(const double* obs, bool explore, double* action) {
 
 void PpoLearner::observe(double reward, const double* next_obs, bool terminated, bool truncated) {
   if (!std::isfinite(reward))
-    throw Error(AIDRL_E_INVALID_ARG,
-                "observe: reward is not finite (" + std::to_string(reward) + ")");
+    throw Error(AIDRL_E_INVALID_ARG, "reward = " + sdk::format_number(reward) +
+                                         " is not finite; rewards must be finite numbers");
   nn::Vector<float>& next = obs_f_;  // act()'s scratch is free here
-  to_float(next_obs, next.data(), "observe: next_obs");
-  if (!buffer_.has_pending())
-    throw Error(AIDRL_E_BAD_STATE, "observe: no exploring act() began a transition");
-  buffer_.complete(reward, next.data(), terminated, truncated);
+  to_float(next_obs, next.data(), "next_obs");
+  if (!buffer_.complete(reward, next.data(), terminated, truncated))
+    throw Error(AIDRL_E_BAD_STATE,
+                "no transition to complete: call act with explore before each observe");
 }
 
 void PpoLearner::compute_values(const nn::Matrix<float>& obs, Index n, double* out) {
@@ -143,98 +147,133 @@ void PpoLearner::compute_values(const nn::Matrix<float>& obs, Index n, double* o
 UpdateStats PpoLearner::update() {
   const auto t0 = std::chrono::steady_clock::now();
   const Index n = buffer_.size();
-  if (n == 0) throw Error(AIDRL_E_BAD_STATE, "update: no transitions collected");
+  if (n == 0)
+    throw Error(AIDRL_E_BAD_STATE,
+                "no transitions collected since the last update: call act with explore and observe "
+                "before update");
   const Index batch = std::min<Index>(config_.minibatch_size, n);
   if (batch > max_batch_) reserve_batch(batch);  // more steps than announced
-  const auto un = static_cast<std::size_t>(n);
+  compute_advantages(n);
+  const StepSums sums = run_epochs(n, batch);
+  ++update_count_;
+  const double ev = explained_variance(static_cast<long>(n), values_.data(), returns_.data());
+  buffer_.clear();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return make_stats(sums, n, ev, ms);
+}
 
-  // Values of every observation, and of the next observations that
-  // bootstrap, with the weights that collected them (unchanged since).
+// GAE advantages and returns of the whole buffer, from the values of every
+// observation and of the next observations that bootstrap, all with the
+// weights that collected them (unchanged since).
+void PpoLearner::compute_advantages(Index n) {
+  const auto un = static_cast<std::size_t>(n);
   values_.resize(un);
-  next_values_.assign(un, 0.0);
   compute_values(buffer_.obs(), n, values_.data());
+  bootstrap_next_values(n);
+  advantages_.resize(un);
+  returns_.resize(un);
+  compute_gae(static_cast<long>(n), buffer_.rewards().data(), values_.data(), next_values_.data(),
+              buffer_.terminated().data(), buffer_.truncated().data(),
+              GaeConfig{config_.gamma, config_.gae_lambda}, advantages_.data(), returns_.data());
+  adv_f_ = Eigen::Map<const Eigen::RowVectorXd>(advantages_.data(), n).cast<float>();
+  ret_f_ = Eigen::Map<const Eigen::RowVectorXd>(returns_.data(), n).cast<float>();
+}
+
+// next_values_[t] = V(next_obs[t]) where GAE bootstraps from it (a truncated
+// episode, the unfinished last one), 0 elsewhere.
+void PpoLearner::bootstrap_next_values(Index n) {
+  next_values_.assign(static_cast<std::size_t>(n), 0.0);
   const uint8_t* term = buffer_.terminated().data();
   const uint8_t* trunc = buffer_.truncated().data();
   std::vector<int>& boot = perm_;  // indices needing V(next_obs); perm_ is free until the epochs
   boot.clear();
   for (Index t = 0; t < n; ++t)
     if (needs_next_value(t, n, term, trunc)) boot.push_back(static_cast<int>(t));
-  if (!boot.empty()) {
-    const auto k = static_cast<Index>(boot.size());
-    boot_obs_.resize(setup_.n_obs, k);
-    // A Map as the index: Eigen copies a std::vector index list to the heap.
-    boot_obs_ = buffer_.next_obs()(Eigen::all, Eigen::Map<const Eigen::ArrayXi>(boot.data(), k));
-    std::vector<double>& boot_values = advantages_;  // scratch before GAE fills it
-    boot_values.resize(boot.size());
-    compute_values(boot_obs_, k, boot_values.data());
-    for (std::size_t i = 0; i < boot.size(); ++i)
-      next_values_[static_cast<std::size_t>(boot[i])] = boot_values[i];
-  }
-  advantages_.resize(un);
-  returns_.resize(un);
-  compute_gae(static_cast<long>(n), buffer_.rewards().data(), values_.data(), next_values_.data(),
-              term, trunc, GaeConfig{config_.gamma, config_.gae_lambda}, advantages_.data(),
-              returns_.data());
-  adv_f_ = Eigen::Map<const Eigen::RowVectorXd>(advantages_.data(), n).cast<float>();
-  ret_f_ = Eigen::Map<const Eigen::RowVectorXd>(returns_.data(), n).cast<float>();
+  if (boot.empty()) return;
+  const auto k = static_cast<Index>(boot.size());
+  boot_obs_.resize(setup_.n_obs, k);
+  // A Map as the index: Eigen copies a std::vector index list to the heap.
+  boot_obs_ = buffer_.next_obs()(Eigen::all, Eigen::Map<const Eigen::ArrayXi>(boot.data(), k));
+  std::vector<double>& boot_values = advantages_;  // scratch before GAE fills it
+  boot_values.resize(boot.size());
+  compute_values(boot_obs_, k, boot_values.data());
+  for (std::size_t i = 0; i < boot.size(); ++i)
+    next_values_[static_cast<std::size_t>(boot[i])] = boot_values[i];
+}
 
+// The epochs: each a fresh permutation of the buffer, cut into minibatches
+// of batch samples (the last one takes the remainder).
+PpoLearner::StepSums PpoLearner::run_epochs(Index n, Index batch) {
   const bool train_policy = update_count_ >= static_cast<uint64_t>(config_.critic_warmup_updates);
-  const PpoLossConfig loss_config{config_.clip_range, config_.value_coef, config_.entropy_coef};
-  const nn::Segment policy = net_.policy_segment(), value = net_.value_segment();
-  float* params = net_.params().data();
-  float* grads = net_.grads().data();
-  double sum_policy = 0, sum_value = 0, sum_entropy = 0, sum_clip = 0, sum_norm = 0, sum_kl = 0;
-  long steps = 0, epoch_steps = 0;
+  StepSums sums;
   for (long epoch = 0; epoch < config_.epochs; ++epoch) {
     rng_.permutation(perm_, static_cast<int>(n));
-    sum_kl = 0;
-    epoch_steps = 0;
+    sums.last_epoch_kl = 0;
+    sums.last_epoch_steps = 0;
     for (Index start = 0; start < n; start += batch) {
       const Index b = std::min(batch, n - start);
-      const Eigen::Map<const Eigen::ArrayXi> idx(perm_.data() + start, b);
-      mb_obs_.leftCols(b) = buffer_.obs()(Eigen::all, idx);
-      mb_actions_.leftCols(b) = buffer_.actions()(Eigen::all, idx);
-      mb_log_prob_.leftCols(b) = buffer_.log_probs()(Eigen::all, idx);
-      mb_adv_.leftCols(b) = adv_f_(Eigen::all, idx);
-      mb_ret_.leftCols(b) = ret_f_(Eigen::all, idx);
-      if (config_.normalize_advantage) normalize_advantages<float>(mb_adv_.leftCols(b));
-      const Minibatch<float> mb{mb_obs_.leftCols(b), mb_actions_.leftCols(b),
-                                mb_log_prob_.leftCols(b), mb_adv_.leftCols(b), mb_ret_.leftCols(b)};
-      const PpoLossTerms t = net_.loss_and_gradient(mb, loss_, loss_config, train_policy);
-      // A frozen policy has no gradient: it takes no part in the norm, as
-      // parameters without .grad take none in clip_grad_norm_.
-      const double norm = train_policy
-                              ? nn::clip_global_norm(grads, {policy, value}, config_.max_grad_norm)
-                              : nn::clip_global_norm(grads, {value}, config_.max_grad_norm);
-      if (train_policy) adam_.step(0, params, grads);
-      adam_.step(1, params, grads);
-      sum_policy += t.policy_loss;
-      sum_value += t.value_loss;
-      sum_entropy += t.entropy;
-      sum_clip += t.clip_fraction;
-      sum_norm += norm;
-      sum_kl += t.approx_kl;
-      ++steps;
-      ++epoch_steps;
+      gather_minibatch(start, b);
+      gradient_step(b, train_policy, sums);
     }
   }
-  ++update_count_;
-  const double ev = explained_variance(static_cast<long>(n), values_.data(), returns_.data());
-  buffer_.clear();
+  return sums;
+}
 
+// Copies samples perm_[start, start + b) into the minibatch workspaces.
+void PpoLearner::gather_minibatch(Index start, Index b) {
+  const Eigen::Map<const Eigen::ArrayXi> idx(perm_.data() + start, b);
+  mb_obs_.leftCols(b) = buffer_.obs()(Eigen::all, idx);
+  mb_actions_.leftCols(b) = buffer_.actions()(Eigen::all, idx);
+  mb_log_prob_.leftCols(b) = buffer_.log_probs()(Eigen::all, idx);
+  mb_adv_.leftCols(b) = adv_f_(Eigen::all, idx);
+  mb_ret_.leftCols(b) = ret_f_(Eigen::all, idx);
+  if (config_.normalize_advantage) normalize_advantages<float>(mb_adv_.leftCols(b));
+}
+
+// One gradient step on the gathered minibatch of b samples: loss and
+// gradient, the global norm clip, Adam; its loss terms go into sums.
+void PpoLearner::gradient_step(Index b, bool train_policy, StepSums& sums) {
+  const PpoLossConfig loss_config{config_.clip_range, config_.value_coef, config_.entropy_coef};
+  const Minibatch<float> mb{mb_obs_.leftCols(b), mb_actions_.leftCols(b), mb_log_prob_.leftCols(b),
+                            mb_adv_.leftCols(b), mb_ret_.leftCols(b)};
+  const PpoLossTerms t = net_.loss_and_gradient(mb, loss_, loss_config, train_policy);
+  float* params = net_.params().data();
+  float* grads = net_.grads().data();
+  const nn::Segment policy = net_.policy_segment(), value = net_.value_segment();
+  // A frozen policy has no gradient: it takes no part in the norm, as
+  // parameters without .grad take none in clip_grad_norm_.
+  const double norm = train_policy
+                          ? nn::clip_global_norm(grads, {policy, value}, config_.max_grad_norm)
+                          : nn::clip_global_norm(grads, {value}, config_.max_grad_norm);
+  if (train_policy) adam_.step(0, params, grads);
+  adam_.step(1, params, grads);
+  sums.policy += t.policy_loss;
+  sums.value += t.value_loss;
+  sums.entropy += t.entropy;
+  sums.clip += t.clip_fraction;
+  sums.grad_norm += norm;
+  sums.last_epoch_kl += t.approx_kl;
+  ++sums.steps;
+  ++sums.last_epoch_steps;
+}
+
+// The statistics in kNames order: means over every gradient step, except
+// approx_kl, the last epoch's mean (as SB3 logs it).
+UpdateStats PpoLearner::make_stats(const StepSums& sums, Index n, double explained_var,
+                                   double ms) const {
   UpdateStats s;
-  const auto ns = static_cast<double>(steps);
-  s.values = {
-      sum_policy / ns,
-      sum_value / ns,
-      sum_entropy / ns,
-      sum_kl / static_cast<double>(epoch_steps),  // SB3 logs the last epoch's mean
-      sum_clip / ns,
-      ev,
-      static_cast<double>(net_.log_std().array().exp().mean()),
-      sum_norm / ns,
-      static_cast<double>(n),
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()};
+  const auto steps = static_cast<double>(sums.steps);
+  s.values = {sums.policy / steps,
+              sums.value / steps,
+              sums.entropy / steps,
+              sums.last_epoch_kl / static_cast<double>(sums.last_epoch_steps),
+              sums.clip / steps,
+              explained_var,
+              static_cast<double>(net_.log_std().array().exp().mean()),
+              sums.grad_norm / steps,
+              static_cast<double>(n),
+              ms};
   return s;
 }
 

@@ -53,24 +53,27 @@ struct UpdateStats {
 /** A PPO learner instance. Not thread-safe; one thread at a time. */
 class PpoLearner {
  public:
-  /** Validates config and setup (std::invalid_argument) and draws the
-   *  initial parameters from the seed. */
+  /** Draws the initial parameters from the seed. config holds values
+   *  inside the ranges of the plugin's schema (the host checked them);
+   *  setup's sizes are checked here (sdk::Error, AIDRL_E_INVALID_ARG). */
   PpoLearner(const PpoConfig& config, const LearnerSetup& setup);
 
   /**
    * The action for obs (n_obs values, all finite). explore: a sample
    * mean + std * N(0, 1), and the transition is begun (obs, action and its
    * log-probability remembered); else the mean, nothing remembered.
-   * Throws plugin::Error(AIDRL_E_INVALID_ARG) for a non-finite obs.
+   * Throws sdk::Error(AIDRL_E_INVALID_ARG) for a non-finite obs.
    */
   void act(const double* obs, bool explore, double* action);
 
-  /** Completes the begun transition. Throws plugin::Error: INVALID_ARG for
-   *  a non-finite reward or next_obs, BAD_STATE if no act(explore) began one. */
+  /** Completes the begun transition. Throws sdk::Error: INVALID_ARG for
+   *  a non-finite reward or next_obs, BAD_STATE if no act(explore) began one
+   *  (the plugin's table refuses that call before; direct users get the
+   *  same answer). */
   void observe(double reward, const double* next_obs, bool terminated, bool truncated);
 
   /** One PPO update over the collected transitions, which are then
-   *  forgotten. Throws plugin::Error(AIDRL_E_BAD_STATE) if there are none. */
+   *  forgotten. Throws sdk::Error(AIDRL_E_BAD_STATE) if there are none. */
   UpdateStats update();
 
   /** Exact size of the blob save_state() writes now. */
@@ -78,7 +81,7 @@ class PpoLearner {
   /** Writes the complete state into out (state_size() bytes). */
   void save_state(uint8_t* out) const;
   /** Replaces the complete state with a blob from save_state(). On any
-   *  error (plugin::Error: FORMAT, VERSION, INVALID_ARG) nothing changes. */
+   *  error (sdk::Error: FORMAT, VERSION, INVALID_ARG) nothing changes. */
   void load_state(const void* blob, std::size_t len);
 
   /** The networks and parameters (tests, benchmark). */
@@ -95,8 +98,22 @@ class PpoLearner {
   bool zero_mean_head() const { return zero_mean_head_; }
 
  private:
+  /** Sums over the gradient steps of one update, for its statistics. */
+  struct StepSums {
+    double policy = 0, value = 0, entropy = 0, clip = 0, grad_norm = 0;
+    double last_epoch_kl = 0;  ///< approx_kl summed over the last epoch only
+    long steps = 0, last_epoch_steps = 0;
+  };
+
   void to_float(const double* in, float* out, const char* what) const;
   void compute_values(const nn::Matrix<float>& obs, Index n, double* out);
+  // The steps of update(), in order.
+  void compute_advantages(Index n);
+  void bootstrap_next_values(Index n);
+  StepSums run_epochs(Index n, Index batch);
+  void gather_minibatch(Index start, Index b);
+  void gradient_step(Index b, bool train_policy, StepSums& sums);
+  UpdateStats make_stats(const StepSums& sums, Index n, double explained_var, double ms) const;
   void write_body(BlobWriter& w) const;
   void reserve_batch(Index max_batch);
 

@@ -24,7 +24,8 @@ enum class ZeroInitMeanHead {
 /** Parses "auto", "on" or "off"; throws std::invalid_argument otherwise. */
 ZeroInitMeanHead parse_zero_init(const std::string& text);
 
-/** The learner's hyperparameters. */
+/** The learner's hyperparameters. Their ranges are the plugin's schema
+ *  (ppo_plugin.cpp), which the host checks before a learner is made. */
 struct PpoConfig {
   double learning_rate = 3e-4;                        ///< Adam step size
   double adam_eps = 1e-5;                             ///< Adam epsilon (SB3 sets 1e-5)
@@ -46,9 +47,6 @@ struct PpoConfig {
   double value_head_gain = 1.0;                       ///< orthogonal gain of the value head
   ZeroInitMeanHead zero_init_mean_head = ZeroInitMeanHead::kAuto;  ///< zero mean head
   long critic_warmup_updates = 0;  ///< first updates train the critic only
-
-  /** Throws std::invalid_argument naming the first value out of range. */
-  void validate() const;
 
   /** "name=value;..." of every field, exact (17 significant digits): two
    *  configurations train identically iff their texts are equal. Saved

@@ -1,6 +1,6 @@
 // The learner's complete state: what save_state() writes and load_state()
 // checks and restores (blob layout in state_blob.hpp).
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
 
 #include <algorithm>
 #include <string>
@@ -12,7 +12,7 @@
 namespace aidrl::ppo {
 namespace {
 
-using plugin::Error;
+using sdk::Error;
 
 /** The first "key=value" field where two canonical texts differ. */
 std::string first_difference(const std::string& saved, const std::string& ours) {
@@ -83,17 +83,18 @@ void PpoLearner::save_state(uint8_t* out) const {
 void PpoLearner::load_state(const void* blob, std::size_t len) {
   BlobReader r = open_state_blob(blob, len);
   const auto malformed = [](const std::string& what) {
-    return Error(AIDRL_E_FORMAT, "ppo state: " + what);
+    return Error(AIDRL_E_FORMAT, "the state is malformed: " + what);
   };
   const std::string saved = r.text();
   const std::string ours = config_.canonical_text();
   if (saved != ours)
-    throw Error(AIDRL_E_INVALID_ARG, "ppo state: saved with other hyperparameters (" +
-                                         first_difference(saved, ours) + ")");
+    throw Error(AIDRL_E_INVALID_ARG, "the state was saved with other hyperparameters (" +
+                                         first_difference(saved, ours) +
+                                         "); load it into a learner with the same settings");
   const auto n_obs = r.value<uint32_t>(), n_act = r.value<uint32_t>();
   if (n_obs != setup_.n_obs || n_act != setup_.n_action)
     throw Error(AIDRL_E_INVALID_ARG,
-                "ppo state: saved for " + std::to_string(n_obs) + " observations and " +
+                "the state was saved for " + std::to_string(n_obs) + " observations and " +
                     std::to_string(n_act) + " actions, this learner has " +
                     std::to_string(setup_.n_obs) + " and " + std::to_string(setup_.n_action));
   const auto n = r.value<uint64_t>();

@@ -1,6 +1,6 @@
 #include "state_blob.hpp"
 
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
 
 #include "crc32.hpp"
 
@@ -8,14 +8,14 @@ namespace aidrl::ppo {
 namespace {
 
 [[noreturn]] void malformed(const std::string& what) {
-  throw plugin::Error(AIDRL_E_FORMAT, "ppo state: " + what);
+  throw sdk::Error(AIDRL_E_FORMAT, what);
 }
 
 }  // namespace
 
 void BlobReader::check(std::size_t count, std::size_t size) const {
   if (size != 0 && count > remaining() / size)
-    malformed("truncated body (a field runs past the end of the blob)");
+    malformed("the state is truncated: a field runs past the end of the blob");
 }
 
 void BlobReader::bytes(void* out, std::size_t n) {
@@ -33,23 +33,23 @@ std::string BlobReader::text() {
 }
 
 BlobReader open_state_blob(const void* blob, std::size_t len) {
-  if (blob == nullptr) throw plugin::Error(AIDRL_E_INVALID_ARG, "ppo state: buffer is NULL");
   const auto* p = static_cast<const uint8_t*>(blob);
   if (len < kStateHeaderBytes + kStateTrailerBytes)
-    malformed("truncated: " + std::to_string(len) + " bytes is shorter than any state");
+    malformed("the state is truncated: " + std::to_string(len) + " bytes is shorter than any PPO state");
   if (std::memcmp(p, kStateMagic, sizeof kStateMagic) != 0)
     malformed("not a PPO learner state (bad magic)");
   uint32_t version = 0;
   std::memcpy(&version, p + 8, sizeof version);
   if (version != kStateFormatVersion)
-    throw plugin::Error(AIDRL_E_VERSION, "ppo state: format version " + std::to_string(version) +
-                                             ", this build reads version " +
-                                             std::to_string(kStateFormatVersion));
+    throw sdk::Error(AIDRL_E_VERSION, "the state has format version " + std::to_string(version) +
+                                          ", this build reads version " +
+                                          std::to_string(kStateFormatVersion) +
+                                          "; load it with the build that saved it");
   uint64_t total = 0;
   std::memcpy(&total, p + 16, sizeof total);
   if (total != len)
-    malformed("length " + std::to_string(len) + " bytes, the header says " + std::to_string(total) +
-              " (truncated or padded)");
+    malformed("the state has length " + std::to_string(len) + " bytes, its header says " +
+              std::to_string(total) + " (truncated or padded)");
   uint32_t stored = 0;
   std::memcpy(&stored, p + len - kStateTrailerBytes, sizeof stored);
   if (crc32(p, len - kStateTrailerBytes) != stored)

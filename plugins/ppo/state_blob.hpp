@@ -61,7 +61,7 @@ class BlobWriter {
 };
 
 /** Reads values back; every read past the end throws
- *  aidrl::plugin::Error(AIDRL_E_FORMAT). */
+ *  aidrl::sdk::Error(AIDRL_E_FORMAT). */
 class BlobReader {
  public:
   /** Reads n bytes at p. */

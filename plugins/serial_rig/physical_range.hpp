@@ -9,8 +9,6 @@
 #ifndef AIDRL_SERIAL_RIG_PHYSICAL_RANGE_HPP
 #define AIDRL_SERIAL_RIG_PHYSICAL_RANGE_HPP
 
-#include <string>
-
 namespace aidrl::serial_rig {
 
 /** A closed interval [min, max] widened by a tolerance on both sides, for
@@ -31,11 +29,6 @@ struct PhysicalRange {
   /** True if v is finite and within [lowest(), highest()]. NaN is not. */
   bool admits(double v) const noexcept;
 };
-
-/** v with up to 6 significant digits and an exponent only where needed
- *  ("2.5", "-1.25", "2.5e+300", "inf", "nan"), independent of the C locale:
- *  for messages that quote a value which may be absurd. */
-std::string short_number(double v);
 
 }  // namespace aidrl::serial_rig
 

@@ -4,13 +4,14 @@
  */
 #include "rig_client.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <utility>
 
 namespace aidrl::serial_rig {
 namespace {
 
-using aidrl::plugin::Error;
+using aidrl::sdk::Error;
 
 /** A disconnect inside a handshake: recover() catches it and keeps trying
  *  to reopen, instead of the handshake recursing into recover(). */
@@ -42,7 +43,7 @@ std::uint16_t RigClient::next_seq() noexcept {
 
 void RigClient::connect() {
   const OpenResult r = port_.open();
-  if (!r.ok) throw Error(AIDRL_E_IO, "serial_rig: " + r.message + open_hint(r.error_number));
+  if (!r.ok) throw Error(AIDRL_E_IO, r.message + open_hint(r.error_number));
   link_given_up_ = false;
   settle();
   handshake();
@@ -70,11 +71,11 @@ void RigClient::handshake() {
     if (!identity_.firmware.empty()) reported += " " + identity_.firmware;
     if (identity_.channels >= 0) reported += " " + std::to_string(identity_.channels);
     if (!settings_.expected_identity.empty() && identity_.id != settings_.expected_identity)
-      throw Error(AIDRL_E_VERSION, "serial_rig: the device on '" + path() + "' identifies as '" + reported +
+      throw Error(AIDRL_E_VERSION, "the device on '" + path() + "' identifies as '" + reported +
                                        "', not as '" + settings_.expected_identity +
                                        "' (parameter 'expected_identity'); refusing to drive it");
     if (identity_.channels >= 0 && identity_.channels < settings_.min_channels)
-      throw Error(AIDRL_E_VERSION, "serial_rig: the rig on '" + path() + "' reports " +
+      throw Error(AIDRL_E_VERSION, "the rig on '" + path() + "' reports " +
                                        std::to_string(identity_.channels) + " sensor channel(s); the double tank needs " +
                                        std::to_string(settings_.min_channels));
   } else if (!warned_no_id_) {
@@ -115,7 +116,7 @@ void RigClient::recover(std::string why, Reconnect policy) {
     const OpenResult r = port_.reopen(deadline, [this] { return hooks_.stop_requested(); });
     if (!r.ok) {
       link_given_up_ = true;
-      throw Error(AIDRL_E_IO, "serial_rig: lost '" + path() + "' (" + why + ") and could not reopen it within " +
+      throw Error(AIDRL_E_IO, "lost '" + path() + "' (" + why + ") and could not reopen it within " +
                                   ms_text(deadline - start) + ": " + r.message);
     }
     link_given_up_ = false;
@@ -131,7 +132,7 @@ void RigClient::recover(std::string why, Reconnect policy) {
       port_.close();
       if (hooks_.now_ns() >= deadline) {
         link_given_up_ = true;
-        throw Error(AIDRL_E_IO, "serial_rig: lost '" + path() + "' and the handshake after reopening failed: " + why);
+        throw Error(AIDRL_E_IO, "lost '" + path() + "' and the handshake after reopening failed: " + why);
       }
     } catch (const Error &e) {
       // Another device under the rig's name gets no further command, not
@@ -150,65 +151,68 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
   const CommandFormat &cmd = dialect_[op];
   const std::string word = op_word(op);
   if (!cmd.supported)
-    throw Error(AIDRL_E_UNSUPPORTED, "serial_rig: the '" + dialect_.name + "' dialect has no " + word + " command");
+    throw Error(AIDRL_E_UNSUPPORTED, "the '" + dialect_.name + "' dialect has no " + word + " command");
   const int attempts = 1 + settings_.max_retries;
-  int used = 0;
-  int reconnects_here = 0;
-  int timeouts = 0;
-  int corrupt = 0;
+  Tally tally;
   Attempt last;
   // Every attempt sends the same idempotent request, so an intact reply to
   // an earlier attempt of this operation answers it as well as the latest.
   std::vector<Unanswered> unanswered;
-  while (used < attempts) {
+  while (tally.used < attempts) {
     if (!port_.is_open()) {
       const std::string why = last.detail.empty() ? "the port is closed" : last.detail;
-      if (policy == Reconnect::never) throw LinkLost("serial_rig: " + word + ": " + why);
+      if (policy == Reconnect::never) throw LinkLost(word + ": " + why);
       recover(why, policy);
     }
-    if (used > 0) ++counters_.retries;
-    ++used;
+    if (tally.used > 0) ++counters_.retries;
+    ++tally.used;
     last = attempt(cmd, values, unanswered);
-    switch (last.outcome) {
-      case Outcome::ok:
-        ++counters_.exchanges;
-        return last.fields;
-      case Outcome::disconnected:
-        ++counters_.disconnects;
-        port_.close();
-        unanswered.clear();  // their replies went with the old line
-        hooks_.log(AIDRL_LOG_WARNING, "lost '" + path() + "' during " + word + ": " + last.detail);
-        if (policy == Reconnect::never) throw LinkLost("serial_rig: lost '" + path() + "' during " + word + ": " + last.detail);
-        // Reopening is bounded by reopen_timeout; an exchange that fails
-        // only because the line dropped gets its attempt back, but a line
-        // that keeps dropping is not retried for ever.
-        if (++reconnects_here > attempts)
-          throw Error(AIDRL_E_IO, "serial_rig: '" + path() + "' dropped " + std::to_string(reconnects_here) +
-                                      " times during one " + word + "; giving up");
-        --used;
-        break;
-      case Outcome::refused:
-        throw Error(AIDRL_E_IO, "serial_rig: the rig on '" + path() + "' refused " + word + ": " + last.detail);
-      case Outcome::failed:
-        throw Error(AIDRL_E_IO, "serial_rig: I/O error on '" + path() + "' during " + word + ": " + last.detail);
-      case Outcome::timeout:
-        ++timeouts;
-        hooks_.log(AIDRL_LOG_INFO, "" + word + " attempt " + std::to_string(used) + "/" +
-                                       std::to_string(attempts) + ": " + last.detail);
-        break;
-      case Outcome::corrupt:
-        ++corrupt;
-        hooks_.log(AIDRL_LOG_INFO, "" + word + " attempt " + std::to_string(used) + "/" +
-                                       std::to_string(attempts) + ": " + last.detail);
-        break;
+    if (last.outcome == Outcome::ok) {
+      ++counters_.exchanges;
+      return last.fields;
     }
+    if (last.outcome == Outcome::disconnected) {
+      unanswered.clear();  // their replies went with the old line
+      on_disconnect(word, last.detail, policy, ++tally.reconnects, attempts);
+      --tally.used;  // an exchange that fails only because the line dropped gets its attempt back
+      continue;
+    }
+    note_failed_attempt(word, last, tally, attempts);
   }
-  const std::string message = "serial_rig: no valid reply from '" + path() + "' to " + word + " after " +
+  const std::string message = "no valid reply from '" + path() + "' to " + word + " after " +
                               std::to_string(attempts) + " attempt(s) (reply_timeout " +
-                              ms_text(settings_.reply_timeout_ns) + "; " + std::to_string(timeouts) +
-                              " timed out, " + std::to_string(corrupt) + " corrupt); last: " + last.detail;
+                              ms_text(settings_.reply_timeout_ns) + "; " + std::to_string(tally.timeouts) +
+                              " timed out, " + std::to_string(tally.corrupt) + " corrupt); last: " + last.detail;
   // Silence is a timeout; a line that only delivers garbage is an I/O fault.
   throw Error(last.outcome == Outcome::timeout ? AIDRL_E_TIMEOUT : AIDRL_E_IO, message);
+}
+
+void RigClient::on_disconnect(const std::string &word, const std::string &detail, Reconnect policy,
+                              int reconnects_here, int attempts) {
+  ++counters_.disconnects;
+  port_.close();
+  hooks_.log(AIDRL_LOG_WARNING, "lost '" + path() + "' during " + word + ": " + detail);
+  if (policy == Reconnect::never) throw LinkLost("lost '" + path() + "' during " + word + ": " + detail);
+  // Reopening is bounded by reopen_timeout; a line that keeps dropping is
+  // not retried for ever.
+  if (reconnects_here > attempts)
+    throw Error(AIDRL_E_IO, "'" + path() + "' dropped " + std::to_string(reconnects_here) + " times during one " +
+                                word + "; giving up");
+}
+
+void RigClient::note_failed_attempt(const std::string &word, const Attempt &last, Tally &tally, int attempts) {
+  switch (last.outcome) {
+    case Outcome::refused:
+      throw Error(AIDRL_E_IO, "the rig on '" + path() + "' refused " + word + ": " + last.detail);
+    case Outcome::failed:
+      throw Error(AIDRL_E_IO, "I/O error on '" + path() + "' during " + word + ": " + last.detail);
+    case Outcome::timeout: ++tally.timeouts; break;
+    case Outcome::corrupt: ++tally.corrupt; break;
+    case Outcome::ok:
+    case Outcome::disconnected: return;  // handled by run()
+  }
+  hooks_.log(AIDRL_LOG_INFO, word + " attempt " + std::to_string(tally.used) + "/" + std::to_string(attempts) +
+                                 ": " + last.detail);
 }
 
 RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestValues &values,
@@ -218,103 +222,109 @@ RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestVal
   // tell). Not so after a line that could not be read: the intact reply
   // may be right behind it, already received, and it answers this request.
   if (unanswered.empty()) counters_.stale_bytes += port_.discard_input();
-  const Framing framing = dialect_.framing;
   Attempt out;
   for (std::size_t index = 0; index < cmd.exchanges.size(); ++index) {
     const Exchange &ex = cmd.exchanges[index];
-    const std::string body = fill_request(ex.request, values);
-    const std::uint16_t seq = next_seq();
-    const std::string line = frame_request(framing, seq, body);
-    const std::int64_t deadline = hooks_.now_ns() + settings_.reply_timeout_ns;
-    const IoResult w = port_.write_all(line, deadline);
+    Request req{index, fill_request(ex.request, values), next_seq(), 0};
+    req.deadline_ns = hooks_.now_ns() + settings_.reply_timeout_ns;
+    const IoResult w = port_.write_all(frame_request(dialect_.framing, req.seq, req.body), req.deadline_ns);
     if (!w.ok()) {
+      if (w.status == IoStatus::timeout) ++counters_.timeouts;
       out.outcome = w.status == IoStatus::disconnected ? Outcome::disconnected
                     : w.status == IoStatus::timeout    ? Outcome::timeout
                                                        : Outcome::failed;
       out.detail = w.detail;
-      if (w.status == IoStatus::timeout) ++counters_.timeouts;
       return out;
     }
-    if (!ex.expects_reply) continue;
-    // Set after a line that could not be read: what to report if nothing
-    // readable is already here behind it.
-    std::string unreadable;
-    for (;;) {
-      std::string text;
-      // After an unreadable line only input that has already arrived is
-      // read: noise and the reply behind it often come in one read, and if
-      // the line was our reply, damaged, the resend should not wait.
-      const IoResult r = port_.read_line(text, unreadable.empty() ? deadline : hooks_.now_ns());
-      if (r.status == IoStatus::timeout && !unreadable.empty()) {
-        out.outcome = Outcome::corrupt;
-        out.detail = unreadable;
-        return out;
-      }
-      if (r.status == IoStatus::timeout) {
-        ++counters_.timeouts;
-        out.outcome = Outcome::timeout;
-        out.detail = "no reply to '" + body + "' within " + ms_text(settings_.reply_timeout_ns);
-        return out;
-      }
-      if (!r.ok()) {
-        out.outcome = r.status == IoStatus::disconnected ? Outcome::disconnected : Outcome::failed;
-        out.detail = r.detail;
-        return out;
-      }
-      const ReplyLine reply = parse_reply(framing, text);
-      if (reply.kind == ReplyKind::malformed) {
-        // Its seq cannot be trusted, so it may well have been our reply:
-        // resend now rather than wait out the timeout. If it was noise in
-        // front of our intact reply instead, that reply is taken from what
-        // has already arrived, or else by the next attempt (sequenced
-        // framing: its seq says which request it answers).
-        ++counters_.corrupt_replies;
-        const std::string detail = "discarded reply '" + printable(text) + "': " + printable(reply.problem);
-        if (framing == Framing::plain) {
-          out.outcome = Outcome::corrupt;
-          out.detail = detail;
-          return out;
-        }
-        if (unreadable.empty()) unanswered.push_back({index, seq});
-        unreadable = detail;
-        continue;
-      }
-      const auto answers_earlier_attempt = [&] {
-        for (const Unanswered &u : unanswered)
-          if (u.exchange == index && u.seq == reply.seq) return true;
-        return false;
-      };
-      // ERR with seq 0: the rig could not read our seq (a damaged request).
-      const bool ours = framing == Framing::plain || reply.seq == seq ||
-                        (reply.kind == ReplyKind::error && reply.seq == 0) || answers_earlier_attempt();
-      if (!ours) {
-        ++counters_.out_of_sequence;
-        hooks_.log(AIDRL_LOG_DEBUG, "discarded reply '" + printable(text) + "' with seq " +
-                                        std::to_string(reply.seq) + " (waiting for " + std::to_string(seq) + ")");
-        continue;
-      }
-      if (reply.kind == ReplyKind::error) {
-        if (reply.error_code == rig_error::checksum) {
-          ++counters_.rig_checksum_errors;
-          out.outcome = Outcome::corrupt;
-          out.detail = "the rig received '" + body + "' corrupted: " + printable(text);
-          return out;
-        }
-        out.outcome = Outcome::refused;
-        out.detail = "'" + body + "' -> ERR " + std::to_string(reply.error_code) + " " + reply.error_text;
-        return out;
-      }
-      std::string why;
-      if (!match_reply(ex.reply, reply.tokens, out.fields, &why)) {
-        ++counters_.corrupt_replies;
-        out.outcome = Outcome::corrupt;
-        out.detail = "unexpected reply '" + printable(text) + "' to '" + body + "': " + printable(why);
-        return out;
-      }
-      break;
-    }
+    if (ex.expects_reply && !await_reply(ex, req, unanswered, out)) return out;
   }
   return out;
+}
+
+bool RigClient::await_reply(const Exchange &ex, const Request &req, std::vector<Unanswered> &unanswered,
+                            Attempt &out) {
+  // Set after a line that could not be read: what to report if nothing
+  // readable is already here behind it.
+  std::string unreadable;
+  for (;;) {
+    std::string text;
+    // After an unreadable line only input that is right behind it is read:
+    // if the line was our reply, damaged, the resend should not wait out
+    // the timeout. "Right behind" is not "already here": a USB adapter
+    // passes on what it has every few ms (FTDI: a 16 ms latency timer), a
+    // pty when the kernel's tty worker runs, so the intact reply behind
+    // noise can come a little after it. A tenth of the reply timeout covers
+    // that and still resends soon.
+    const std::int64_t behind = std::min(req.deadline_ns, hooks_.now_ns() + settings_.reply_timeout_ns / 10);
+    const IoResult r = port_.read_line(text, unreadable.empty() ? req.deadline_ns : behind);
+    if (!r.ok()) return read_failed(r, req, unreadable, out);
+    const ReplyLine reply = parse_reply(dialect_.framing, text);
+    if (reply.kind == ReplyKind::malformed) {
+      // Its seq cannot be trusted, so it may well have been our reply:
+      // resend now rather than wait out the timeout. If it was noise in
+      // front of our intact reply instead, that reply is taken from what
+      // has already arrived, or else by the next attempt (sequenced
+      // framing: its seq says which request it answers).
+      ++counters_.corrupt_replies;
+      const std::string detail = "discarded reply '" + printable(text) + "': " + printable(reply.problem);
+      if (dialect_.framing == Framing::plain) return failed(Outcome::corrupt, detail, out);
+      if (unreadable.empty()) unanswered.push_back({req.index, req.seq});
+      unreadable = detail;
+      continue;
+    }
+    if (answers(reply, req, unanswered)) return accept_reply(ex, req, reply, text, out);
+    ++counters_.out_of_sequence;
+    hooks_.log(AIDRL_LOG_DEBUG, "discarded reply '" + printable(text) + "' with seq " + std::to_string(reply.seq) +
+                                    " (waiting for " + std::to_string(req.seq) + ")");
+    // An intact reply to an earlier request: the line before it was noise in
+    // front of that reply, not ours damaged (the rig answers in order), so
+    // ours is still to come: wait for it until the deadline. Giving up now
+    // would resend while our reply is on its way and leave the link one
+    // reply behind, attempt after attempt.
+    unreadable.clear();
+  }
+}
+
+bool RigClient::failed(Outcome outcome, std::string detail, Attempt &out) {
+  out.outcome = outcome;
+  out.detail = std::move(detail);
+  return false;
+}
+
+bool RigClient::read_failed(const IoResult &r, const Request &req, const std::string &unreadable, Attempt &out) {
+  if (r.status == IoStatus::timeout && !unreadable.empty()) return failed(Outcome::corrupt, unreadable, out);
+  if (r.status == IoStatus::timeout) {
+    ++counters_.timeouts;
+    return failed(Outcome::timeout,
+                  "no reply to '" + req.body + "' within " + ms_text(settings_.reply_timeout_ns), out);
+  }
+  return failed(r.status == IoStatus::disconnected ? Outcome::disconnected : Outcome::failed, r.detail, out);
+}
+
+bool RigClient::answers(const ReplyLine &reply, const Request &req,
+                        const std::vector<Unanswered> &unanswered) const {
+  if (dialect_.framing == Framing::plain || reply.seq == req.seq) return true;
+  // ERR with seq 0: the rig could not read our seq (a damaged request).
+  if (reply.kind == ReplyKind::error && reply.seq == 0) return true;
+  for (const Unanswered &u : unanswered)
+    if (u.exchange == req.index && u.seq == reply.seq) return true;
+  return false;
+}
+
+bool RigClient::accept_reply(const Exchange &ex, const Request &req, const ReplyLine &reply,
+                             const std::string &text, Attempt &out) {
+  if (reply.kind == ReplyKind::error && reply.error_code == rig_error::checksum) {
+    ++counters_.rig_checksum_errors;
+    return failed(Outcome::corrupt, "the rig received '" + req.body + "' corrupted: " + printable(text), out);
+  }
+  if (reply.kind == ReplyKind::error)
+    return failed(Outcome::refused,
+                  "'" + req.body + "' -> ERR " + std::to_string(reply.error_code) + " " + reply.error_text, out);
+  std::string why;
+  if (match_reply(ex.reply, reply.tokens, out.fields, &why)) return true;
+  ++counters_.corrupt_replies;
+  return failed(Outcome::corrupt,
+                "unexpected reply '" + printable(text) + "' to '" + req.body + "': " + printable(why), out);
 }
 
 }  // namespace aidrl::serial_rig

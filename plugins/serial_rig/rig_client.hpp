@@ -3,7 +3,7 @@
  * Request/reply engine over a serial port: sequence numbers, deadlines,
  * retries, discarding of corrupt and stale replies, reconnection with a
  * fresh handshake, and the counters of all of it. Failures are thrown as
- * aidrl::plugin::Error with the status code the ABI returns.
+ * aidrl::sdk::Error with the status code the ABI returns.
  */
 #ifndef AIDRL_SERIAL_RIG_RIG_CLIENT_HPP
 #define AIDRL_SERIAL_RIG_RIG_CLIENT_HPP
@@ -12,7 +12,7 @@
 #include "rig_dialect.hpp"
 #include "serial_port.hpp"
 
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
 
 #include <cstddef>
 #include <cstdint>
@@ -126,8 +126,46 @@ class RigClient {
     std::uint16_t seq;     ///< the request's sequence number
   };
 
-  Attempt attempt(const CommandFormat &cmd, const RequestValues &values, std::vector<Unanswered> &unanswered);
+  /** One request of an attempt, as sent. */
+  struct Request {
+    std::size_t index;        ///< index of the exchange in the command
+    std::string body;         ///< the request text without framing
+    std::uint16_t seq;        ///< its sequence number
+    std::int64_t deadline_ns; ///< when its reply is overdue
+  };
+
+  /** What one operation has used up so far. */
+  struct Tally {
+    int used = 0;        ///< attempts made (a dropped line gives its attempt back)
+    int reconnects = 0;  ///< line drops during this operation
+    int timeouts = 0;    ///< attempts without a reply in time
+    int corrupt = 0;     ///< attempts that got only unreadable or wrong replies
+  };
+
+  /** transact(): attempts until one gets a reply, reopening as policy allows. */
   ReplyFields run(Op op, const RequestValues &values, Reconnect policy);
+  /** Counts and logs a dropped line; throws if the operation may not (or
+   *  may no longer) reconnect. */
+  void on_disconnect(const std::string &word, const std::string &detail, Reconnect policy,
+                     int reconnects_here, int attempts);
+  /** Throws for a refusal or an I/O error; counts and logs a timeout or a
+   *  corrupt reply, which the next attempt retries. */
+  void note_failed_attempt(const std::string &word, const Attempt &last, Tally &tally, int attempts);
+  /** One attempt: every exchange of cmd, sent and answered in turn. */
+  Attempt attempt(const CommandFormat &cmd, const RequestValues &values, std::vector<Unanswered> &unanswered);
+  /** Reads lines until one answers req (true, its fields added to out) or
+   *  the attempt fails (false, out says how). */
+  bool await_reply(const Exchange &ex, const Request &req, std::vector<Unanswered> &unanswered, Attempt &out);
+  /** Sets out to a failed outcome; returns false for await_reply(). */
+  static bool failed(Outcome outcome, std::string detail, Attempt &out);
+  /** The outcome of a read that returned no line. */
+  bool read_failed(const IoResult &r, const Request &req, const std::string &unreadable, Attempt &out);
+  /** True if reply answers req or an unanswered earlier attempt of it. */
+  bool answers(const ReplyLine &reply, const Request &req, const std::vector<Unanswered> &unanswered) const;
+  /** Takes a reply that answers req: an ERR fails the attempt, values that
+   *  do not fit the template make it corrupt. */
+  bool accept_reply(const Exchange &ex, const Request &req, const ReplyLine &reply, const std::string &text,
+                    Attempt &out);
   void settle();
   void handshake();
   void recover(std::string why, Reconnect policy);

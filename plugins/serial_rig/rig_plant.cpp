@@ -4,6 +4,8 @@
  */
 #include "rig_plant.hpp"
 
+#include <aidrl/sdk/format.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,17 +15,19 @@
 namespace aidrl::serial_rig {
 namespace {
 
-using aidrl::plugin::Error;
+using aidrl::sdk::Error;
+using aidrl::sdk::format_number;
 
 /** Rounding of an applied voltage in a SET reply, with a margin (V). */
 constexpr double kAppliedInputTolerance = 1e-3;
 
-std::string number(double v, int decimals = 3) { return format_fixed(v, decimals); }
+/** A duration measured on the host clock, to 0.1 ms. */
+std::string ms_text(std::int64_t ns) { return format_fixed(static_cast<double>(ns) / 1e6, 1) + " ms"; }
 
-std::string ms_text(std::int64_t ns) { return number(static_cast<double>(ns) / 1e6, 1) + " ms"; }
-
+/** Measured levels to 0.001 cm: a fixed precision for measurements, whose
+ *  shortest round-trip text would show the noise digits of a calibration. */
 std::string levels_text(const Measurement &m) {
-  return "x1 = " + number(m.x1) + " cm, x2 = " + number(m.x2) + " cm";
+  return "x1 = " + format_fixed(m.x1, 3) + " cm, x2 = " + format_fixed(m.x2, 3) + " cm";
 }
 
 }  // namespace
@@ -72,16 +76,13 @@ void RigPlant::fail_safe(const Error &e) {
       // One open attempt at most: after a lost link the reopen timeout has
       // just been spent, and the caller should hear about it now.
       apply_safe_input(Reconnect::once);
-      note = "; the pump was set to the safe input (" + number(settings_.safe_input, 1) + " V)";
+      note = "; the pump was set to the safe input (" + format_number(settings_.safe_input) + " V)";
     } catch (const std::exception &s) {
       note = "; the pump could not be set to the safe input (" + std::string(s.what()) + ")" + watchdog_note();
     }
   }
   const std::string message = e.what() + note;
-  // The host names the plugin in its log lines; the error text keeps the
-  // prefix because it may travel further (an exception, a report).
-  const std::string prefix = "serial_rig: ";
-  hooks_.log(AIDRL_LOG_ERROR, message.compare(0, prefix.size(), prefix) == 0 ? message.substr(prefix.size()) : message);
+  hooks_.log(AIDRL_LOG_ERROR, message);
   throw Error(e.code(), message);
 }
 
@@ -105,7 +106,7 @@ void RigPlant::safe_stop() {
   try {
     apply_safe_input(client_.link_given_up() ? Reconnect::once : Reconnect::full);
   } catch (const Error &e) {
-    throw Error(e.code(), "serial_rig: safe_stop: could not confirm that the pump is off: " + std::string(e.what()) +
+    throw Error(e.code(), "could not confirm that the pump is off: " + std::string(e.what()) +
                               watchdog_note());
   }
 }
@@ -133,14 +134,16 @@ void RigPlant::require_plausible_level(std::size_t channel, double reading, doub
   // The CRC only says the line delivered what the rig sent; whether the
   // rig's value can be true is a separate question, asked here.
   const std::string x = "x" + std::to_string(channel + 1);
-  throw Error(AIDRL_E_IO, "serial_rig: implausible reading from '" + client_.path() + "': sensor " +
-                              std::to_string(channel + 1) + " reads " + short_number(reading) + ", that is " + x +
-                              " = " + short_number(level) + " cm, outside the physical range [" +
-                              short_number(range.lowest()) + ", " + short_number(range.highest()) + "] cm (" + x +
-                              "_level_min = " + short_number(range.min) + ", " + x + "_level_max = " +
-                              short_number(range.max) + ", level_tolerance = " + short_number(range.tolerance) +
-                              " cm); the sample was not used. Check the sensor and its calibration (" + x +
-                              "_gain, " + x + "_offset)");
+  const std::string what = "sensor " + std::to_string(channel + 1) + " reads " + format_number(reading) +
+                           ", that is " + x + " = " + format_number(level) + " cm";
+  const std::string limits = "[" + format_number(range.lowest()) + ", " + format_number(range.highest()) + "] cm (" +
+                             x + "_level_min = " + format_number(range.min) + ", " + x + "_level_max = " +
+                             format_number(range.max) + ", level_tolerance = " + format_number(range.tolerance) +
+                             " cm)";
+  throw Error(AIDRL_E_IO, "implausible reading from '" + client_.path() + "': " + what +
+                              ", outside the physical range " + limits +
+                              "; the sample was not used. Check the sensor and its calibration (" + x + "_gain, " +
+                              x + "_offset)");
 }
 
 double RigPlant::plausible_applied_input(const ReplyFields &reply, double commanded) const {
@@ -150,11 +153,12 @@ double RigPlant::plausible_applied_input(const ReplyFields &reply, double comman
   // of the reply ({u} has 4 decimals, {u_mv} whole mV).
   const PhysicalRange range{settings_.u_min, settings_.u_max, kAppliedInputTolerance};
   if (range.admits(*reply.u)) return *reply.u;
-  throw Error(AIDRL_E_IO, "serial_rig: implausible reply from '" + client_.path() + "' to SET " +
-                              format_fixed(commanded, 4) + " V: the rig reports applying " + short_number(*reply.u) +
-                              " V, outside [u_min, u_max] = [" + short_number(settings_.u_min) + ", " +
-                              short_number(settings_.u_max) + "] V; check that the rig's pump range and "
-                              "firmware match u_min and u_max");
+  const std::string range_text = "[" + format_number(settings_.u_min) + ", " + format_number(settings_.u_max) + "]";
+  // The request is quoted as sent: format_fixed is the wire's formatter.
+  throw Error(AIDRL_E_IO, "implausible reply from '" + client_.path() + "' to SET " + format_fixed(commanded, 4) +
+                              " V: the rig reports applying " + format_number(*reply.u) +
+                              " V, outside [u_min, u_max] = " + range_text +
+                              " V; check that the rig's pump range and firmware match u_min and u_max");
 }
 
 void RigPlant::note_status(std::uint32_t status, bool has_status, bool in_reset) {
@@ -223,14 +227,14 @@ Measurement RigPlant::drain() {
   std::int64_t samples = 0;
   if (!(m.x1 < level && m.x2 < level))
     hooks_.log(AIDRL_LOG_INFO, "draining with the pump off until both levels are below " +
-                                   number(level, 2) + " cm (" + levels_text(m) + ")");
+                                   format_number(level) + " cm (" + levels_text(m) + ")");
   while (!(m.x1 < level && m.x2 < level)) {
     if (samples >= max_samples)
-      throw Error(AIDRL_E_TIMEOUT, "serial_rig: reset: the tanks did not drain below " + number(level, 2) +
-                                       " cm within drain_timeout = " + number(settings_.drain_timeout_s, 1) +
+      throw Error(AIDRL_E_TIMEOUT, "the tanks did not drain below " + format_number(level) +
+                                       " cm within drain_timeout = " + format_number(settings_.drain_timeout_s) +
                                        " s (" + levels_text(m) + "); check the outlets");
     if (hooks_.stop_requested())
-      throw Error(AIDRL_E_DISCARD, "serial_rig: reset interrupted by a stop request while draining (" +
+      throw Error(AIDRL_E_DISCARD, "reset interrupted by a stop request while draining (" +
                                        levels_text(m) + ")");
     // Re-sending the safe input once per sample feeds the rig's watchdog,
     // and in lock-step it is what lets the next GET advance one sample.
@@ -253,7 +257,7 @@ Measurement RigPlant::drain() {
 
 StepResult RigPlant::step(double u) {
   if (!std::isfinite(u))
-    throw Error(AIDRL_E_INVALID_ARG, "serial_rig: step: u = " + number(u) + " V is not finite; nothing was sent");
+    throw Error(AIDRL_E_INVALID_ARG, "u = " + format_number(u) + " V is not finite; nothing was sent");
   const double u_sat = std::min(std::max(u, settings_.u_min), settings_.u_max);
   return guarded([&] {
     std::int64_t instant = 0;

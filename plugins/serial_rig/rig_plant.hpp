@@ -3,8 +3,9 @@
  * The real double-tank rig as a plant: real-time pacing on the host's
  * monotonic clock, calibration of the sensor readings to levels, reset
  * from the measured state (optionally after draining the tanks), and the
- * safe input on every exit path. Free of the ABI tables: the plugin glue
- * (serial_rig_plugin.cpp) only converts arguments and status codes.
+ * safe input on every exit path. Free of the ABI tables: the plugin
+ * (serial_rig_plugin.cpp) hands it to the SDK's function table, which
+ * checks the arguments and maps its exceptions to status codes.
  */
 #ifndef AIDRL_SERIAL_RIG_RIG_PLANT_HPP
 #define AIDRL_SERIAL_RIG_RIG_PLANT_HPP
@@ -91,7 +92,7 @@ struct PlantCounters {
 /** The rig. Connecting happens in the constructor, which leaves the pump
  *  off; the destructor leaves it at the safe input. Every failing call
  *  first tries to set the safe input and says in its message whether that
- *  worked. Methods throw aidrl::plugin::Error. */
+ *  worked. Methods throw aidrl::sdk::Error. */
 class RigPlant {
  public:
   /** Opens the device, checks the rig's identity, configures its watchdog
@@ -128,7 +129,7 @@ class RigPlant {
  private:
   template <class Body>
   auto guarded(Body &&body) -> decltype(body());
-  [[noreturn]] void fail_safe(const aidrl::plugin::Error &e);
+  [[noreturn]] void fail_safe(const aidrl::sdk::Error &e);
   std::string watchdog_note() const;
   void apply_safe_input(Reconnect policy);
   Measurement measure(bool in_reset);

@@ -1,142 +1,81 @@
 /**
  * @file serial_rig_plugin.cpp
- * ABI glue of the serial_rig plant: descriptor and the aidrl_plant_api
- * functions over RigPlant. The driver lives in rig_plant.cpp and below;
- * this file only checks what crosses the boundary and converts it.
+ * The serial_rig plant as the SDK's function table sees it: one rig
+ * connection (RigPlant) and the info the host reads. The SDK wrapper checks
+ * every pointer and length and the order of calls; the driver lives in
+ * rig_plant.cpp and below.
  */
+#include "double_tank_signals.hpp"
 #include "rig_config.hpp"
 #include "rig_plant.hpp"
+#include "rig_schema.hpp"
 
 #include <aidrl/plugin.h>
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
+#include <aidrl/sdk/plugin_table.hpp>
 
-#include <memory>
-#include <string>
+#include <cstdint>
 
-using aidrl::plugin::Error;
-using aidrl::serial_rig::HostHooks;
-using aidrl::serial_rig::RigConfig;
-using aidrl::serial_rig::RigPlant;
-
+namespace aidrl::serial_rig {
 namespace {
 
-const char *const kStateNames[] = {"x1", "x2"};
-const char *const kStateUnits[] = {"cm", "cm"};
-const char *const kOutputNames[] = {"x2"};
-const char *const kOutputUnits[] = {"cm"};
-const char *const kInputNames[] = {"u"};
-const char *const kInputUnits[] = {"V"};
+/** One rig connection. Its destruction (the SDK's destroy) destroys the
+ *  RigPlant, which leaves the pump at the safe input: STOP on every exit
+ *  path, including a host that never calls safe_stop. */
+class SerialRigPlant {
+ public:
+  explicit SerialRigPlant(const aidrl_host *host) : SerialRigPlant(host, read_config(host)) {}
 
-void require_pointer(const void *p, const char *what) {
-  if (p == nullptr) throw Error(AIDRL_E_INVALID_ARG, std::string("serial_rig: ") + what + " is NULL");
-}
+  const aidrl_plant_info &info() const { return info_.info; }
 
-}  // namespace
-
-/** One rig connection with the info the host reads. */
-struct aidrl_plant {
-  aidrl_plant(const aidrl_host *host, const RigConfig &config)
-      : rig(std::make_unique<RigPlant>(config, HostHooks(host))) {
-    const auto &p = config.plant;
-    shape.input_min[0] = p.u_min;
-    shape.input_max[0] = p.u_max;
-    shape.input_safe[0] = p.safe_input;
-    shape.state_max[0] = shape.state_max[1] = p.level_max_nominal;
-    shape.output_max[0] = p.level_max_nominal;
-    shape.link(AIDRL_PLANT_FLAG_REALTIME, p.sample_time_s, {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
-  }
-
-  /** The driver; its destructor leaves the pump at the safe input. */
-  std::unique_ptr<RigPlant> rig;
-  /** Text of the last failed call. */
-  std::string last_error;
-  /** What info() returns. */
-  aidrl::plugin::PlantInfoStore<2, 1, 1> shape;
-};
-
-namespace {
-
-aidrl_status plant_create(const aidrl_host *host, aidrl_plant **out, char *err, uint32_t err_cap) {
-  return aidrl::plugin::guarded_create(out, err, err_cap, [&] {
-    const RigConfig config = aidrl::serial_rig::read_config(host);
-    return new aidrl_plant(host, config);
-  });
-}
-
-void plant_destroy(aidrl_plant *plant) {
-  // ~RigPlant sends STOP and logs the counters; it never throws.
-  delete plant;
-}
-
-const char *plant_last_error(aidrl_plant *plant) { return plant->last_error.c_str(); }
-
-const aidrl_plant_info *plant_info(aidrl_plant *plant) { return &plant->shape.info; }
-
-aidrl_status plant_reset(aidrl_plant *plant, uint64_t seed, const double *x0, uint32_t nx, double *x,
-                         double *y) {
-  (void)seed;  // nothing random: the rig is measured, not drawn
-  (void)nx;
-  return aidrl::plugin::guarded(plant->last_error, [&] {
+  void reset(std::uint64_t seed, const double *x0, double *x, double *y) {
+    (void)seed;  // nothing random: the rig is measured, not drawn
     if (x0 != nullptr)
-      throw Error(AIDRL_E_INVALID_ARG,
-                  "serial_rig: reset: a real rig cannot be put into a given state (x0 must be NULL); it starts "
-                  "from whatever state the process is in");
-    require_pointer(x, "reset: x");
-    require_pointer(y, "reset: y");
-    const auto m = plant->rig->reset();
+      throw sdk::Error(AIDRL_E_INVALID_ARG,
+                       "a real rig cannot be put into a given state (x0 must be NULL); it starts from "
+                       "whatever state the process is in");
+    const Measurement m = rig_.reset();
     x[0] = m.x1;
     x[1] = m.x2;
     y[0] = m.x2;
-    return AIDRL_OK;
-  });
-}
+  }
 
-aidrl_status plant_step(aidrl_plant *plant, const double *u, uint32_t nu, double *x, double *y,
-                        double *u_applied) {
-  return aidrl::plugin::guarded(plant->last_error, [&] {
-    require_pointer(u, "step: u");
-    require_pointer(x, "step: x");
-    require_pointer(y, "step: y");
-    require_pointer(u_applied, "step: u_applied");
-    aidrl::plugin::check_length("serial_rig: step: u", nu, 1);
-    const auto r = plant->rig->step(u[0]);
+  void step(const double *u, double *x, double *y, double *u_applied) {
+    const StepResult r = rig_.step(u[0]);
     x[0] = r.measurement.x1;
     x[1] = r.measurement.x2;
     y[0] = r.measurement.x2;
     u_applied[0] = r.u_applied;
-    return AIDRL_OK;
-  });
-}
+  }
 
-aidrl_status plant_safe_stop(aidrl_plant *plant) {
-  return aidrl::plugin::guarded(plant->last_error, [&] {
-    plant->rig->safe_stop();
-    return AIDRL_OK;
-  });
-}
+  void safe_stop() { rig_.safe_stop(); }
 
-const aidrl_plant_api kApi = {
-    sizeof(aidrl_plant_api), plant_create, plant_destroy,   plant_last_error, plant_info,
-    plant_reset,             plant_step,   plant_safe_stop, nullptr,
+ private:
+  SerialRigPlant(const aidrl_host *host, const RigConfig &config) : rig_(config, HostHooks(host)) {
+    const PlantSettings &p = config.plant;
+    info_.input_min[0] = p.u_min;
+    info_.input_max[0] = p.u_max;
+    info_.input_safe[0] = p.safe_input;
+    info_.state_max[0] = info_.state_max[1] = p.level_max_nominal;
+    info_.output_max[0] = p.level_max_nominal;
+    info_.link(AIDRL_PLANT_FLAG_REALTIME, p.sample_time_s, double_tank::kSignalNames);
+  }
+
+  /** What info() returns: the double tank's signals, this rig's ranges. */
+  double_tank::DoubleTankInfo info_;
+  /** The driver; connected in the constructor, pump off in its destructor. */
+  RigPlant rig_;
 };
 
-const aidrl_plugin_descriptor kDescriptor = {
-    sizeof(aidrl_plugin_descriptor),
-    AIDRL_ABI_MAJOR,
-    AIDRL_ABI_MINOR,
-    AIDRL_KIND_PLANT,
-    "serial_rig",
-    "0.1.0",
+constexpr aidrl_plant_api kApi = sdk::plant_api<SerialRigPlant>();
+
+constexpr aidrl_plugin_descriptor kDescriptor = sdk::make_descriptor(
+    AIDRL_KIND_PLANT, "serial_rig", "0.1.0",
     "A real double-tank rig on a serial line (termios): real-time sampling, calibrated level sensors, "
     "retries and reconnects, pump stopped on every exit path",
-    aidrl::serial_rig::rig_schema_size(),
-    aidrl::serial_rig::rig_schema(),
-    &kApi,
-};
+    kRigSchema, &kApi);
 
 }  // namespace
+}  // namespace aidrl::serial_rig
 
-const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) {
-  (void)host_abi_minor;  // minor 0 has nothing to leave out for older hosts
-  return &kDescriptor;
-}
+AIDRL_SDK_ENTRY(aidrl::serial_rig::kDescriptor)

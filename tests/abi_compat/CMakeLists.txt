@@ -42,24 +42,63 @@ catch_discover_tests(test_abi_compat TEST_PREFIX "abi_compat/" PROPERTIES TIMEOU
 # Both directions of the minor-version promise, with the real plugins.
 
 # (a) Plugins built against a future 1.1 header (plugin.h with a member
-# appended to aidrl_host, aidrl_learner_config and aidrl_tuning_plant, and
-# minor 1) in today's host: the shipped ppo and pi_controller sources
-# rebuilt against it, and a probe plant that reads the appended member only
-# under AIDRL_STRUCT_HAS(). Kept in their own folder, out of the install.
+# appended to aidrl_host, aidrl_learner_config, aidrl_tuning_plant and
+# aidrl_plant_info, a function appended to aidrl_plant_api, and minor 1) in
+# today's host: the shipped ppo and pi_controller rebuilt against it from
+# their own targets' sources, and a probe plant that reads the host's
+# appended member only under AIDRL_STRUCT_HAS() and hands the host a larger
+# info struct and table. Kept in their own folder, out of the install.
 include("${CMAKE_CURRENT_SOURCE_DIR}/future/future_header.cmake")
 set(AIDRL_FUTURE_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/future_include")
 aidrl_make_future_header("${PROJECT_SOURCE_DIR}/abi/include/aidrl/plugin.h"
                          "${AIDRL_FUTURE_INCLUDE_DIR}/aidrl/plugin.h")
 set(AIDRL_FUTURE_PLUGIN_DIR "${CMAKE_BINARY_DIR}/abi_future_plugins")
 
+# The sources of target as absolute paths.
+function(_aidrl_absolute_sources target out_var)
+  get_target_property(sources ${target} SOURCES)
+  get_target_property(dir ${target} SOURCE_DIR)
+  set(result "")
+  foreach(source IN LISTS sources)
+    if(NOT IS_ABSOLUTE "${source}")
+      set(source "${dir}/${source}")
+    endif()
+    list(APPEND result "${source}")
+  endforeach()
+  set(${out_var} "${result}" PARENT_SCOPE)
+endfunction()
+
+# aidrl_add_future_plugin(<target> <output name> SOURCES <files>... |
+#                         FROM <shipped plugin target> [REBUILD <static libs it links>...])
+# FROM takes the shipped plugin's sources and link libraries, so the future
+# build follows every change of the plugin's CMakeLists; REBUILD compiles
+# those static libraries' sources into the plugin too (against the future
+# header) instead of linking the 1.0 builds.
 function(aidrl_add_future_plugin target output_name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
-  add_library(${target} MODULE ${ARG_SOURCES})
+  cmake_parse_arguments(ARG "" "FROM" "SOURCES;REBUILD" ${ARGN})
+  set(sources ${ARG_SOURCES})
+  set(links "")
+  set(includes "")
+  if(ARG_FROM)
+    _aidrl_absolute_sources(${ARG_FROM} sources)
+    get_target_property(links ${ARG_FROM} LINK_LIBRARIES)
+    list(REMOVE_ITEM links ${ARG_REBUILD})
+    foreach(lib IN LISTS ARG_REBUILD)
+      _aidrl_absolute_sources(${lib} lib_sources)
+      list(APPEND sources ${lib_sources})
+      get_target_property(lib_links ${lib} LINK_LIBRARIES)
+      get_target_property(lib_includes ${lib} INCLUDE_DIRECTORIES)
+      list(APPEND links ${lib_links})
+      list(APPEND includes ${lib_includes})
+    endforeach()
+  endif()
+  add_library(${target} MODULE ${sources})
   # BEFORE: <aidrl/plugin.h> is the future header, also where
   # the SDK headers (abi/sdk/include) include it.
   target_include_directories(${target} BEFORE PRIVATE "${AIDRL_FUTURE_INCLUDE_DIR}")
-  target_include_directories(${target} PRIVATE "${PROJECT_SOURCE_DIR}/abi/include" "${PROJECT_SOURCE_DIR}/abi/sdk/include")
-  target_link_libraries(${target} PRIVATE ${ARG_LINK})
+  target_include_directories(${target} PRIVATE ${includes} "${PROJECT_SOURCE_DIR}/abi/include"
+                                               "${PROJECT_SOURCE_DIR}/abi/sdk/include")
+  target_link_libraries(${target} PRIVATE ${links})
   target_compile_options(${target} PRIVATE ${AIDRL_WARNINGS})
   set_target_properties(${target} PROPERTIES PREFIX "" OUTPUT_NAME ${output_name}
     C_STANDARD 99 C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
@@ -70,23 +109,14 @@ endfunction()
 
 aidrl_add_future_plugin(aidrl_future_probe aidrl_future_probe SOURCES future/future_probe_plant.c)
 target_compile_options(aidrl_future_probe PRIVATE -Werror)
-if(TARGET aidrl_ppo_core)
-  aidrl_add_future_plugin(aidrl_future_ppo aidrl_ppo
-    SOURCES "${PROJECT_SOURCE_DIR}/plugins/ppo/ppo_plugin.cpp" LINK aidrl_ppo_core)
-  target_compile_options(aidrl_future_ppo PRIVATE ${AIDRL_EIGEN_WARNINGS})
+aidrl_add_future_plugin(aidrl_future_ppo aidrl_ppo FROM aidrl_ppo REBUILD aidrl_ppo_core)
+target_compile_options(aidrl_future_ppo PRIVATE ${AIDRL_EIGEN_WARNINGS})
+# Imported targets are scoped to the folder that found them: find NLopt
+# again here, at the NLopt_DIR plugins/pi_controller left in the cache.
+if(NOT TARGET NLopt::nlopt_cxx)
+  find_package(NLopt REQUIRED CONFIG PATHS "${NLopt_DIR}" NO_DEFAULT_PATH)
 endif()
-if(TARGET aidrl_pi_controller)
-  # Imported targets are scoped to the folder that found them: find NLopt
-  # again here, at the NLopt_DIR plugins/pi_controller left in the cache.
-  if(NOT TARGET NLopt::nlopt_cxx)
-    find_package(NLopt REQUIRED CONFIG PATHS "${NLopt_DIR}" NO_DEFAULT_PATH)
-  endif()
-  set(_pi "${PROJECT_SOURCE_DIR}/plugins/pi_controller")
-  aidrl_add_future_plugin(aidrl_future_pi_controller aidrl_pi_controller
-    SOURCES "${_pi}/pi_controller_plugin.cpp" "${_pi}/pi_law.cpp" "${_pi}/config.cpp" "${_pi}/schema.cpp"
-            "${_pi}/nlopt_algorithms.cpp" "${_pi}/closed_loop_cost.cpp" "${_pi}/tuner.cpp"
-    LINK NLopt::nlopt_cxx)
-endif()
+aidrl_add_future_plugin(aidrl_future_pi_controller aidrl_pi_controller FROM aidrl_pi_controller)
 target_compile_definitions(test_abi_compat PRIVATE AIDRL_TEST_FUTURE_PLUGIN_DIR="${AIDRL_FUTURE_PLUGIN_DIR}")
 add_dependencies(test_abi_compat aidrl_future_probe aidrl_future_ppo aidrl_future_pi_controller
                  aidrl_double_tank aidrl_ppo aidrl_pi_controller)

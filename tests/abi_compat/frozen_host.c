@@ -283,8 +283,8 @@ static void run_tuning(plant_handle *plant, const aidrl_plugin_descriptor *pi_d,
   tp.initial_states = initial;
   tp.seed = 3;
   tp.struct_size = (uint32_t)(END_OF(aidrl_tuning_plant, seed) - sizeof(uint64_t));
-  snprintf(expected, sizeof expected, "struct_size %u is below the %u bytes of ABI 1.0", (unsigned)tp.struct_size,
-           (unsigned)END_OF(aidrl_tuning_plant, seed));
+  snprintf(expected, sizeof expected, "aidrl_tuning_plant has struct_size %u, below the %u bytes of ABI 1.0",
+           (unsigned)tp.struct_size, (unsigned)END_OF(aidrl_tuning_plant, seed));
   status = api->tune(prior, &tp); /* before last_error(): argument order is unspecified */
   expect_refused("tune with a short aidrl_tuning_plant", status, api->last_error(prior), expected);
   tp.struct_size = sizeof tp;

@@ -8,6 +8,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* The tables are laid out by hand, several entries a line; clang-format
+ * would fold them into one ragged macro. */
+/* clang-format off */
 #define AIDRL_V1_0_FIELDS(FIELD)                                                                                \
   FIELD(aidrl_param_info, struct_size) FIELD(aidrl_param_info, type) FIELD(aidrl_param_info, name)              \
   FIELD(aidrl_param_info, default_value) FIELD(aidrl_param_info, default_text)                                 \
@@ -59,6 +62,7 @@
   CONSTANT(AIDRL_PARAM_BOOL) CONSTANT(AIDRL_PARAM_STRING) CONSTANT(AIDRL_PARAM_REAL_LIST)                  \
   CONSTANT(AIDRL_PARAM_INT_LIST) CONSTANT(AIDRL_PARAM_FLAG_VARIES) CONSTANT(AIDRL_PARAM_FLAG_OPTIONAL)     \
   CONSTANT(AIDRL_PLANT_FLAG_SIMULATOR) CONSTANT(AIDRL_PLANT_FLAG_REALTIME)
+/* clang-format on */
 
 /* The last member of every struct of the current plugin.h, with the
  * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant: expanded against the current

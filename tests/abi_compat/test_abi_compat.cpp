@@ -181,9 +181,10 @@ TEST_CASE("a session runs the frozen plugin's plant exactly as it computes", "[a
 // ---------------------------------------------------------------------------
 // A plugin built against a future 1.1 header (tests/abi_compat/future: the
 // current plugin.h with uint64_t future_member appended to aidrl_host,
-// aidrl_learner_config and aidrl_tuning_plant, and minor 1) in today's host,
-// whose structs have the 1.0 size. Before the fix, ppo and pi_controller
-// compared struct_size with their own (now larger) sizeof and refused.
+// aidrl_learner_config, aidrl_tuning_plant and aidrl_plant_info, a function
+// appended to aidrl_plant_api, and minor 1) in today's host, whose structs
+// have the 1.0 size. Before the fix, ppo and pi_controller compared
+// struct_size with their own (now larger) sizeof and refused.
 
 namespace {
 
@@ -206,6 +207,9 @@ const char *const kTankWithP =
 
 TEST_CASE("a plant built against a future 1.1 header runs in today's host and finds no future_member",
           "[abi_compat][future]") {
+  // Both directions of growth at once: the probe reads a 1.0 aidrl_host,
+  // and hands today's host (and today's p_controller, which reads the
+  // plant's info) an info struct and a table larger than their sizeof here.
   const std::string text =
       "[plant]\nplugin = \"future_probe\"\nsample_time = 0.5\n\n"
       "[prior]\nplugin = \"p_controller\"\nkp = 0.8\nu0 = 1.0\n\n"
@@ -215,6 +219,10 @@ TEST_CASE("a plant built against a future 1.1 header runs in today's host and fi
   aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
   CHECK(session.plant().library().descriptor().abi_minor == 1);
   CHECK(session.plant().library().abi_minor() == 0);  // the lower: today's host is 1.0
+  const auto *table = static_cast<const aidrl_plant_api *>(session.plant().library().descriptor().api);
+  CHECK(table->struct_size == sizeof(aidrl_plant_api) + sizeof(void *));
+  REQUIRE(session.plant().info().raw != nullptr);
+  CHECK(session.plant().info().raw->struct_size == sizeof(aidrl_plant_info) + sizeof(uint64_t));
 
   const aidrl::EvalResult r = session.evaluate();
   REQUIRE(r.returns.size() == 5);

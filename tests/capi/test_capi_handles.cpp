@@ -121,6 +121,24 @@ TEST_CASE("a failed open returns handle 0 and its message on the thread", "[capi
     CHECK(m.find(":6") != std::string::npos);
     CHECK(m.find("kp") != std::string::npos);  // the suggestion
   }
+  SECTION("a plugin's own refusal is prefixed once: the call, then the plugin and its failed call") {
+    // u_min > u_max passes the schema (each is in range); the plugin refuses it.
+    const std::string text = "[plant]\nplugin = \"double_tank\"\nu_min = 5.0\nu_max = 1.0\n";
+    CHECK(aidrl_open_text(text.c_str(), example("").c_str(), &h) == AIDRL_E_INVALID_ARG);
+    CHECK(h == 0);
+    const std::string m = errmsg(0);
+    CHECK(m.rfind("aidrl_open_text: plant 'double_tank': create failed with AIDRL_E_INVALID_ARG", 0) == 0);
+    CHECK(m.find("u_min") != std::string::npos);
+    CHECK(m.find("u_max") != std::string::npos);
+    auto count = [&m](const std::string &word) {
+      std::size_t n = 0;
+      for (std::size_t at = m.find(word); at != std::string::npos; at = m.find(word, at + 1)) ++n;
+      return n;
+    };
+    CHECK(count("double_tank") == 1);  // no "double_tank: " of the plugin's own
+    CHECK(count("create") == 1);
+    CHECK(count("aidrl_open_text") == 1);
+  }
   SECTION("an unknown plugin is an I/O failure that lists the search path") {
     const std::string text = "[plant]\nplugin = \"no_such_plant\"\n";
     CHECK(aidrl_open_text(text.c_str(), nullptr, &h) == AIDRL_E_IO);

@@ -127,7 +127,7 @@ TEST_CASE("a plugin's failing calls surface as PluginCallError with the plugin's
     } catch (const PluginCallError &e) {
       CHECK(e.status() == AIDRL_E_INVALID_ARG);
       CHECK_THAT(e.what(), Contains("plant 'lag_plant': create failed with AIDRL_E_INVALID_ARG") &&
-                               Contains("create refused on purpose"));
+                               Contains("): create refused on purpose"));
     }
   }
   SECTION("step, in the middle of an evaluation") {
@@ -140,7 +140,7 @@ TEST_CASE("a plugin's failing calls surface as PluginCallError with the plugin's
     } catch (const PluginCallError &e) {
       CHECK(e.status() == AIDRL_E_IO);
       CHECK_THAT(e.what(), Contains("plant 'lag_plant': step failed with AIDRL_E_IO") &&
-                               Contains("sensor read failed on purpose after 5 steps"));
+                               Contains("): sensor read failed on purpose after 5 steps"));
     }
     // A failed step is recoverable after a reset (AIDRL_E_IO's guarantee): the
     // session is still usable.

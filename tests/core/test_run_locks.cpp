@@ -385,7 +385,8 @@ TEST_CASE("run lock: a unit that fails says so in run.json, with the reason", "[
     const nlohmann::json info = run_json(unit);
     if (unit.parent_path().filename() == "A") {
       CHECK(info["status"] == "failed");
-      CHECK_THAT(info.value("error", std::string()), Contains("test_learner: update 3 failed on purpose"));
+      CHECK_THAT(info.value("error", std::string()),
+                 Contains("failed with AIDRL_E_INTERNAL (internal error): update 3 failed on purpose"));
       CHECK_FALSE(fs::exists(unit / "final.ckpt"));
     } else {
       CHECK(info["status"] == "finished");

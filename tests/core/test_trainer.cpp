@@ -160,7 +160,7 @@ TEST_CASE("a learner's failing update reaches the caller with its message", "[tr
   } catch (const PluginCallError &e) {
     CHECK(e.status() == AIDRL_E_INTERNAL);
     CHECK_THAT(e.what(), Contains("learner 'test_learner': update failed with AIDRL_E_INTERNAL") &&
-                             Contains("update 2 failed on purpose"));
+                             Contains("): update 2 failed on purpose"));
   }
   CHECK(trainer.progress().updates == 1);
 }

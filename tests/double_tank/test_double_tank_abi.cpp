@@ -1,22 +1,21 @@
-// The double-tank plugin through its C table, loaded with dlopen the way the
-// core loads it: descriptor and schema, create/reset/step, error codes and
-// messages, set_param, and a closed loop with the P prior plugin against the
-// reference trajectory.
-#include "descriptor_checks.hpp"
-#include "plugin_test_host.hpp"
+// The double-tank plugin through its C table, loaded by the one plugin host
+// (aidrl::PluginHost, as the core loads it): descriptor and schema,
+// create/reset/step, error codes and messages, set_param, and a closed loop
+// with the P prior plugin against the reference trajectory.
 #include "reference_data.hpp"
+#include "support/descriptor_checks.hpp"
 
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <string>
 
-using aidrl_test::PluginLibrary;
-using aidrl_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -24,47 +23,38 @@ const aidrl_plant_api &plant_api(const aidrl_plugin_descriptor &d) {
   return *static_cast<const aidrl_plant_api *>(d.api);
 }
 
-/** A plant instance created through the C table; destroyed with it. */
+/** A plant instance the host created, with the buffers its calls fill. */
 class Plant {
  public:
-  Plant(const aidrl_plugin_descriptor &d, const TestHost &host) : api_(plant_api(d)) {
-    char err[256] = "";
-    status_ = api_.create(host.services(), &plant_, err, sizeof err);
-    error_ = err;
-  }
-  ~Plant() { api_.destroy(plant_); }
-  Plant(const Plant &) = delete;
-  Plant &operator=(const Plant &) = delete;
+  explicit Plant(PluginHost &host) : instance_(host.create_plant()) {}
 
-  aidrl_status create_status() const { return status_; }
-  const std::string &create_error() const { return error_; }
-  aidrl_plant *get() const { return plant_; }
-  const aidrl_plant_api &api() const { return api_; }
-  const aidrl_plant_info &info() const { return *api_.info(plant_); }
-  std::string last_error() const { return api_.last_error(plant_); }
+  aidrl_status create_status() const { return instance_.status(); }
+  const std::string &create_error() const { return instance_.error(); }
+  aidrl_plant *get() const { return instance_.get(); }
+  const aidrl_plant_api &api() const { return instance_.api(); }
+  const aidrl_plant_info &info() const { return *api().info(get()); }
+  std::string last_error() const { return instance_.last_error(); }
+  const aidrl_host *host() const { return instance_.host(); }
 
   aidrl_status reset(uint64_t seed, const double *x0, uint32_t nx) {
-    return api_.reset(plant_, seed, x0, nx, x, y);
+    return api().reset(get(), seed, x0, nx, x, y);
   }
   aidrl_status step(double u_in) {
     const double u[1] = {u_in};
-    return api_.step(plant_, u, 1, x, y, u_applied);
+    return api().step(get(), u, 1, x, y, u_applied);
   }
 
   double x[2] = {-1, -1}, y[1] = {-1}, u_applied[1] = {-1};
 
  private:
-  const aidrl_plant_api &api_;
-  aidrl_plant *plant_ = nullptr;
-  aidrl_status status_ = AIDRL_E_INTERNAL;
-  std::string error_;
+  aidrl::PlantInstance instance_;
 };
 
 }  // namespace
 
 TEST_CASE("double_tank: descriptor and parameter schema", "[double_tank][abi]") {
-  PluginLibrary lib(AIDRL_DOUBLE_TANK_PLUGIN);
-  const aidrl_plugin_descriptor *d = lib.descriptor();
+  PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+  const aidrl_plugin_descriptor *d = &host.descriptor();
   aidrl_test::check_descriptor(d, AIDRL_KIND_PLANT, "double_tank");
 
   const aidrl_plant_api &api = plant_api(*d);
@@ -112,9 +102,8 @@ TEST_CASE("double_tank: descriptor and parameter schema", "[double_tank][abi]") 
 }
 
 TEST_CASE("double_tank: create, info, reset and step through the C table", "[double_tank][abi]") {
-  PluginLibrary lib(AIDRL_DOUBLE_TANK_PLUGIN);
-  TestHost host(*lib.descriptor());
-  Plant plant(*lib.descriptor(), host);
+  PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+  Plant plant(host);
   REQUIRE(plant.create_status() == AIDRL_OK);
   REQUIRE(plant.get() != nullptr);
   CHECK(plant.create_error().empty());
@@ -180,73 +169,81 @@ TEST_CASE("double_tank: create, info, reset and step through the C table", "[dou
 }
 
 TEST_CASE("double_tank: rejected calls return a code and a message", "[double_tank][abi]") {
-  PluginLibrary lib(AIDRL_DOUBLE_TANK_PLUGIN);
-  const aidrl_plugin_descriptor &d = *lib.descriptor();
-
   SECTION("u_min >= u_max at create") {
-    TestHost host(d);
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
     host.set("u_min", 5.0);
     host.set("u_max", 1.0);
-    Plant plant(d, host);
+    Plant plant(host);
     CHECK(plant.create_status() == AIDRL_E_INVALID_ARG);
     CHECK(plant.get() == nullptr);
-    CHECK_THAT(plant.create_error(), Catch::Contains("u_min") && Catch::Contains("u_max"));
+    // No "double_tank:" prefix: the host says where a message came from.
+    CHECK(plant.create_error() == "u_min (5 V) must be below u_max (1 V)");
   }
-  SECTION("a value outside the schema range at create") {
-    TestHost host(d);
-    host.set("substeps", 0.0);
-    Plant plant(d, host);
-    CHECK(plant.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(plant.create_error(), Catch::Contains("'substeps'") && Catch::Contains("outside"));
+  SECTION("a value outside the schema range is refused by the host's schema check") {
+    // The schema range is the host's to check, as for a manifest: the value
+    // never reaches create(). (The model's own refusal of substeps = 0 is
+    // reachable only without a host; the model's tests cover it.)
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+    CHECK_THROWS_AS(host.set("substeps", 0.0), aidrl::ManifestError);
+    CHECK_THROWS_WITH(host.set("substeps", 0.0),
+                      Catch::Contains("substeps") && Catch::Contains("value 0 is out of range [1, 1e+06]"));
   }
-  SECTION("a non-integral INT at create") {
-    TestHost host(d);
-    host.set("substeps", 2.5);
-    Plant plant(d, host);
-    CHECK(plant.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(plant.create_error(), Catch::Contains("integer"));
+  SECTION("a non-integral INT is refused by the host's schema check") {
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+    CHECK_THROWS_AS(host.set("substeps", "2.5"), aidrl::ManifestError);
+    CHECK_THROWS_WITH(host.set("substeps", "2.5"), Catch::Contains("substeps") && Catch::Contains("integer"));
   }
   SECTION("a parameter the host cannot supply at create") {
-    TestHost host(d);
-    host.erase("k");
-    Plant plant(d, host);
-    CHECK(plant.create_status() == AIDRL_E_INVALID_ARG);
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+    host.erase("k");  // the host answers AIDRL_E_DISCARD for a name without a value
+    Plant plant(host);
+    CHECK(plant.create_status() == AIDRL_E_DISCARD);  // passed on
     CHECK_THAT(plant.create_error(), Catch::Contains("'k'"));
   }
   SECTION("a short error buffer is truncated and NUL-terminated") {
-    TestHost host(d);
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
     host.set("u_min", 5.0);
+    const Plant refused(host);  // lends its host services to a create() with a short buffer
+    REQUIRE(refused.create_status() == AIDRL_E_INVALID_ARG);
     aidrl_plant *out = reinterpret_cast<aidrl_plant *>(&host);  // must be overwritten
     char err[8];
-    CHECK(plant_api(d).create(host.services(), &out, err, sizeof err) == AIDRL_E_INVALID_ARG);
+    CHECK(host.plant_api().create(refused.host(), &out, err, sizeof err) == AIDRL_E_INVALID_ARG);
     CHECK(out == nullptr);
     CHECK(std::string(err).size() == 7);
   }
+  SECTION("a step before the first reset") {
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+    Plant plant(host);
+    REQUIRE(plant.create_status() == AIDRL_OK);
+    CHECK(plant.step(1.0) == AIDRL_E_BAD_STATE);
+    CHECK_THAT(plant.last_error(), Catch::Contains("before the first reset"));
+  }
   SECTION("step and reset arguments") {
-    TestHost host(d);
-    Plant plant(d, host);
+    PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+    Plant plant(host);
     REQUIRE(plant.create_status() == AIDRL_OK);
     const double x0[2] = {4.0, 3.0};
     REQUIRE(plant.reset(1, x0, 2) == AIDRL_OK);
 
     CHECK(plant.step(std::numeric_limits<double>::quiet_NaN()) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(plant.last_error(), Catch::Contains("not finite"));
+    CHECK(plant.last_error() == "u = nan V is not finite; state unchanged");
     CHECK(plant.step(std::numeric_limits<double>::infinity()) == AIDRL_E_INVALID_ARG);
     const double two[2] = {1.0, 1.0};
     CHECK(plant.api().step(plant.get(), two, 2, plant.x, plant.y, plant.u_applied) ==
           AIDRL_E_INVALID_ARG);
-    CHECK_THAT(plant.last_error(), Catch::Contains("length 2, expected 1"));
+    CHECK(plant.last_error() == "u: length 2, expected 1");
     const double three[3] = {1.0, 1.0, 1.0};
     CHECK(plant.reset(1, three, 3) == AIDRL_E_INVALID_ARG);
+    CHECK(plant.last_error() == "x0: length 3, expected 2");
     const double negative[2] = {-1.0, 1.0};
     CHECK(plant.reset(1, negative, 2) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(plant.last_error(), Catch::Contains("x0[0]"));
+    CHECK(plant.last_error() == "x0[0] = -1 cm is not a level (finite and >= 0)");
 
     // The rejected calls left the state at x0: the next step equals the
     // first step of a fresh instance from x0.
     REQUIRE(plant.step(3.0) == AIDRL_OK);
     CHECK(plant.last_error().empty());
-    Plant fresh(d, host);
+    Plant fresh(host);
     REQUIRE(fresh.reset(1, x0, 2) == AIDRL_OK);
     REQUIRE(fresh.step(3.0) == AIDRL_OK);
     CHECK(plant.x[0] == fresh.x[0]);
@@ -256,9 +253,8 @@ TEST_CASE("double_tank: rejected calls return a code and a message", "[double_ta
 
 TEST_CASE("double_tank: set_param changes c1, c2, g, k from the next reset",
           "[double_tank][abi]") {
-  PluginLibrary lib(AIDRL_DOUBLE_TANK_PLUGIN);
-  TestHost host(*lib.descriptor());
-  Plant plant(*lib.descriptor(), host);
+  PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
+  Plant plant(host);
   REQUIRE(plant.create_status() == AIDRL_OK);
   const double x0[2] = {5.0, 5.0};
   REQUIRE(plant.reset(1, x0, 2) == AIDRL_OK);
@@ -276,39 +272,32 @@ TEST_CASE("double_tank: set_param changes c1, c2, g, k from the next reset",
   CHECK(plant.x[0] == Approx(5.0 + 0.5 * 2.0 * 2.0).epsilon(0).margin(1e-12));
 
   CHECK(plant.api().set_param(plant.get(), "c2", -1.0) == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(plant.last_error(), Catch::Contains("c2"));
+  CHECK(plant.last_error() == "c2 must be in [0, 1], got -1");
   CHECK(plant.api().set_param(plant.get(), "g", std::nan("")) == AIDRL_E_INVALID_ARG);
   CHECK(plant.api().set_param(plant.get(), "u_max", 5.0) == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(plant.last_error(), Catch::Contains("fixed at create"));
+  CHECK(plant.last_error() == "'u_max' is fixed at create; only c1, c2, g and k vary between episodes");
   CHECK(plant.api().set_param(plant.get(), "no_such", 1.0) == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(plant.last_error(), Catch::Contains("unknown parameter 'no_such'"));
+  CHECK(plant.last_error() == "unknown parameter 'no_such'; only c1, c2, g and k vary between episodes");
 }
 
 TEST_CASE("double_tank + p_controller plugins reproduce the reference P-prior episode",
           "[double_tank][p_controller][abi]") {
-  PluginLibrary plant_lib(AIDRL_DOUBLE_TANK_PLUGIN);
-  PluginLibrary prior_lib(AIDRL_P_CONTROLLER_PLUGIN);
-  TestHost plant_host(*plant_lib.descriptor());
-  TestHost prior_host(*prior_lib.descriptor());
-  Plant plant(*plant_lib.descriptor(), plant_host);
+  PluginHost plant_host(AIDRL_DOUBLE_TANK_PLUGIN);
+  PluginHost prior_host(AIDRL_P_CONTROLLER_PLUGIN);
+  Plant plant(plant_host);
   REQUIRE(plant.create_status() == AIDRL_OK);
-  const auto &prior_api = *static_cast<const aidrl_prior_api *>(prior_lib.descriptor()->api);
-  aidrl_prior *prior = nullptr;
-  char err[256];
-  REQUIRE(prior_api.create(prior_host.services(), &plant.info(), &prior, err, sizeof err) ==
-          AIDRL_OK);
-  const std::unique_ptr<aidrl_prior, void (*)(aidrl_prior *)> prior_owner(prior,
-                                                                          prior_api.destroy);
+  const aidrl::PriorInstance prior = prior_host.create_prior(plant.info());
+  REQUIRE(prior.ok());
 
   const auto cases = aidrl_test::read_reference_trajectories(AIDRL_REFERENCE_TRAJECTORIES_CSV);
   const auto &rows = cases.at("p_prior");
   const double x0[2] = {rows[0].x1, rows[0].x2};
   const double r[1] = {rows[0].setpoint};
   REQUIRE(plant.reset(0, x0, 2) == AIDRL_OK);
-  REQUIRE(prior_api.reset(prior) == AIDRL_OK);
+  REQUIRE(prior.api().reset(prior.get()) == AIDRL_OK);
   for (std::size_t t = 1; t < rows.size(); ++t) {
     double u[1];
-    REQUIRE(prior_api.compute(prior, plant.x, 2, plant.y, 1, r, 1, u, 1) == AIDRL_OK);
+    REQUIRE(prior.api().compute(prior.get(), plant.x, 2, plant.y, 1, r, 1, u, 1) == AIDRL_OK);
     REQUIRE(plant.step(u[0]) == AIDRL_OK);
     INFO("t = " << t);
     REQUIRE(plant.x[0] == Approx(rows[t].x1).epsilon(0).margin(1e-9));

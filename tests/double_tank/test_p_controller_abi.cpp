@@ -1,8 +1,8 @@
 // The P prior plugin through its C table: descriptor, the law
 // u = kp*(r - y) + u0 per channel, clamping, get_param and rejected calls.
-#include "descriptor_checks.hpp"
-#include "plugin_test_host.hpp"
+#include "support/descriptor_checks.hpp"
 
+#include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
 #include <catch2/catch.hpp>
@@ -11,8 +11,7 @@
 #include <limits>
 #include <string>
 
-using aidrl_test::PluginLibrary;
-using aidrl_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -38,47 +37,36 @@ struct FakePlantInfo {
   aidrl_plant_info info{};
 };
 
-/** A prior instance created through the C table; destroyed with it. */
+/** A prior instance the host created for a plant. */
 class Prior {
  public:
-  Prior(const aidrl_plugin_descriptor &d, const TestHost &host, const aidrl_plant_info &plant)
-      : api_(prior_api(d)) {
-    char err[256] = "";
-    status_ = api_.create(host.services(), &plant, &prior_, err, sizeof err);
-    error_ = err;
-  }
-  ~Prior() { api_.destroy(prior_); }
-  Prior(const Prior &) = delete;
-  Prior &operator=(const Prior &) = delete;
+  Prior(PluginHost &host, const aidrl_plant_info &plant) : instance_(host.create_prior(plant)) {}
 
-  aidrl_status create_status() const { return status_; }
-  const std::string &create_error() const { return error_; }
-  aidrl_prior *get() const { return prior_; }
-  const aidrl_prior_api &api() const { return api_; }
-  std::string last_error() const { return api_.last_error(prior_); }
+  aidrl_status create_status() const { return instance_.status(); }
+  const std::string &create_error() const { return instance_.error(); }
+  aidrl_prior *get() const { return instance_.get(); }
+  const aidrl_prior_api &api() const { return instance_.api(); }
+  std::string last_error() const { return instance_.last_error(); }
 
   /** u for one channel of a 2-state plant. */
   double compute(double y, double r) {
     const double x[2] = {0.0, y};
     double u = std::nan("");
-    last_status_ = api_.compute(prior_, x, 2, &y, 1, &r, 1, &u, 1);
+    last_status_ = api().compute(get(), x, 2, &y, 1, &r, 1, &u, 1);
     return u;
   }
   aidrl_status last_status() const { return last_status_; }
 
  private:
-  const aidrl_prior_api &api_;
-  aidrl_prior *prior_ = nullptr;
-  aidrl_status status_ = AIDRL_E_INTERNAL;
+  aidrl::PriorInstance instance_;
   aidrl_status last_status_ = AIDRL_E_INTERNAL;
-  std::string error_;
 };
 
 }  // namespace
 
 TEST_CASE("p_controller: descriptor and parameter schema", "[p_controller][abi]") {
-  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor *d = lib.descriptor();
+  PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor *d = &host.descriptor();
   aidrl_test::check_descriptor(d, AIDRL_KIND_PRIOR, "p_controller");
   const aidrl_prior_api &api = prior_api(*d);
   CHECK(api.struct_size == sizeof(aidrl_prior_api));
@@ -106,13 +94,11 @@ TEST_CASE("p_controller: descriptor and parameter schema", "[p_controller][abi]"
 }
 
 TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
-  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = *lib.descriptor();
   const FakePlantInfo plant(2, 1, 1);
 
   SECTION("defaults kp = 2 V/cm, u0 = 5 V, no clamping") {
-    TestHost host(d);
-    Prior prior(d, host, plant.info);
+    PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
+    Prior prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.api().reset(prior.get()) == AIDRL_OK);
     const struct {
@@ -137,10 +123,10 @@ TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
     CHECK_THAT(prior.last_error(), Catch::Contains("clamp"));
   }
   SECTION("other gains from the manifest") {
-    TestHost host(d);
+    PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
     host.set("kp", 0.5);
     host.set("u0", 2.22);
-    Prior prior(d, host, plant.info);
+    Prior prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(4.0, 6.0) == 0.5 * (6.0 - 4.0) + 2.22);
     double value = 0.0;
@@ -148,18 +134,18 @@ TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
     CHECK(value == 0.5);
   }
   SECTION("clamp = true limits u to the plant's input bounds") {
-    TestHost host(d);
+    PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
     host.set("clamp", 1.0);
-    Prior prior(d, host, plant.info);
+    Prior prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(0.0, 10.0) == 10.0);
     CHECK(prior.compute(10.0, 0.0) == 0.0);
     CHECK(prior.compute(2.0, 3.0) == 7.0);
   }
   SECTION("several channels act independently") {
-    TestHost host(d);
+    PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
     const FakePlantInfo three(4, 3, 3);
-    Prior prior(d, host, three.info);
+    Prior prior(host, three.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     const double x[4] = {0, 0, 0, 0}, y[3] = {1.0, 2.0, 3.0}, r[3] = {3.0, 2.0, 1.0};
     double u[3];
@@ -171,39 +157,39 @@ TEST_CASE("p_controller: u = kp*(r - y) + u0", "[p_controller][abi]") {
 }
 
 TEST_CASE("p_controller: rejected calls return a code and a message", "[p_controller][abi]") {
-  PluginLibrary lib(AIDRL_P_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = *lib.descriptor();
-  TestHost host(d);
+  PluginHost host(AIDRL_P_CONTROLLER_PLUGIN);
 
   SECTION("a plant with n_output != n_input") {
     const FakePlantInfo mismatched(2, 1, 2);
-    Prior prior(d, host, mismatched.info);
+    Prior prior(host, mismatched.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
     CHECK(prior.get() == nullptr);
-    CHECK_THAT(prior.create_error(),
-               Catch::Contains("n_output = 1") && Catch::Contains("n_input = 2"));
+    CHECK(prior.create_error() ==
+          "needs a plant with as many outputs as inputs (one P loop per channel), "
+          "got n_output = 1 and n_input = 2");
   }
   SECTION("a non-finite gain") {
     host.set("kp", std::numeric_limits<double>::infinity());
     const FakePlantInfo plant(2, 1, 1);
-    Prior prior(d, host, plant.info);
+    Prior prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(), Catch::Contains("'kp'"));
+    CHECK(prior.create_error() == "parameter 'kp' must be finite, got inf V/cm");
   }
   SECTION("compute with bad values or lengths") {
     const FakePlantInfo plant(2, 1, 1);
-    Prior prior(d, host, plant.info);
+    Prior prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     prior.compute(std::nan(""), 3.0);
     CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.last_error(), Catch::Contains("finite"));
+    CHECK(prior.last_error() == "channel 0: y = nan, r = 3 must be finite");
     prior.compute(1.0, std::numeric_limits<double>::infinity());
     CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
     const double x[2] = {0, 0}, y[2] = {1, 1}, r[2] = {2, 2};
     double u[2];
     CHECK(prior.api().compute(prior.get(), x, 2, y, 2, r, 2, u, 2) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.last_error(), Catch::Contains("length 2, expected 1"));
+    CHECK(prior.last_error() == "y: length 2, expected 1");
     CHECK(prior.api().compute(prior.get(), x, 1, y, 1, r, 1, u, 1) == AIDRL_E_INVALID_ARG);
+    CHECK(prior.last_error() == "x: length 1, expected 2");
     // A good call afterwards clears the message.
     CHECK(prior.compute(1.0, 2.0) == 7.0);
     CHECK(prior.last_error().empty());

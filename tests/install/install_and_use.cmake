@@ -6,8 +6,9 @@
 #    needs are there;
 # 2. the installed `aidrl` finds its plugins in the prefix, not the build;
 # 3. examples/plant_plugin (as installed) builds against the package with
-#    find_package(aidrl) and aidrl_add_plugin(), and the installed `aidrl`
-#    trains ResidualPPO on it: the learner must match or beat the P prior;
+#    find_package(aidrl) and aidrl_add_plugin(), `aidrl check` passes it,
+#    and the installed `aidrl` trains ResidualPPO on it: the learner must
+#    match or beat the P prior;
 # 4. examples/c builds against aidrl::aidrl and runs with libaidrl.
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 
@@ -84,6 +85,13 @@ run(COMMAND "${prefix}/bin/aidrl" describe single_tank --plugin-path "${WORK_DIR
 if(NOT described MATCHES "pump_gain")
   message(FATAL_ERROR "aidrl describe single_tank does not list pump_gain:\n${described}")
 endif()
+# The installed conformance checker passes the out-of-tree plant (it exits
+# non-zero, failing run(), when any row FAILs).
+run(COMMAND "${prefix}/bin/aidrl" check single_tank --plugin-path "${WORK_DIR}/tank" OUTPUT checked)
+if(NOT checked MATCHES "0 failed, [0-9]+ skipped: the plugin conforms")
+  message(FATAL_ERROR "aidrl check single_tank did not conform:\n${checked}")
+endif()
+message(STATUS "aidrl check passes the out-of-tree plant")
 run(COMMAND "${prefix}/bin/aidrl" train "${examples}/plant_plugin/single_tank.toml" --plugin-path "${WORK_DIR}/tank"
             --steps 5000 --out "${WORK_DIR}/run" --json --no-progress
     OUTPUT train_json)

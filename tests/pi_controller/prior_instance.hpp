@@ -1,10 +1,9 @@
-// A pi_controller instance created through the C table, destroyed with the
-// object, plus a one-channel compute() for hand-computation tests.
+// A pi_controller instance created by the one plugin host, destroyed with
+// the object, plus a one-channel compute() for hand-computation tests.
 #ifndef AIDRL_TESTS_PRIOR_INSTANCE_HPP
 #define AIDRL_TESTS_PRIOR_INSTANCE_HPP
 
-#include "pi_test_host.hpp"
-
+#include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
 #include <cmath>
@@ -36,37 +35,33 @@ struct FakePlantInfo {
   aidrl_plant_info info{};
 };
 
-/** A prior created with host and plant; check create_status() first. */
+/** A prior created by host for plant (which must outlive it); check
+ *  create_status() first. */
 class PriorInstance {
  public:
-  PriorInstance(const PluginLibrary &lib, const TestHost &host, const aidrl_plant_info &plant)
-      : api_(lib.prior_api()) {
-    char err[512] = "";
-    status_ = api_.create(host.services(), &plant, &prior_, err, sizeof err);
-    create_error_ = err;
-  }
-  ~PriorInstance() { api_.destroy(prior_); }
-  PriorInstance(const PriorInstance &) = delete;
-  PriorInstance &operator=(const PriorInstance &) = delete;
+  PriorInstance(aidrl::PluginHost &host, const aidrl_plant_info &plant)
+      : instance_(host.create_prior(plant)) {}
 
   /** What create() returned. */
-  aidrl_status create_status() const { return status_; }
+  aidrl_status create_status() const { return instance_.status(); }
   /** The message create() wrote ("" on success). */
-  const std::string &create_error() const { return create_error_; }
+  const std::string &create_error() const { return instance_.error(); }
   /** The handle (NULL if create failed). */
-  aidrl_prior *get() const { return prior_; }
+  aidrl_prior *get() const { return instance_.get(); }
   /** The C table. */
-  const aidrl_prior_api &api() const { return api_; }
+  const aidrl_prior_api &api() const { return instance_.api(); }
   /** last_error() of the instance. */
-  std::string last_error() const { return api_.last_error(prior_); }
+  std::string last_error() const { return instance_.last_error(); }
+  /** The host services the instance was created with (for raw create() calls). */
+  const aidrl_host *host() const { return instance_.host(); }
 
   /** reset() through the table. */
-  aidrl_status reset() { return api_.reset(prior_); }
+  aidrl_status reset() { return api().reset(get()); }
   /** u for one channel of a 2-state plant; NaN unless the call succeeded. */
   double compute(double y, double r) {
     const double x[2] = {0.0, y};
     double u = std::nan("");
-    last_status_ = api_.compute(prior_, x, 2, &y, 1, &r, 1, &u, 1);
+    last_status_ = api().compute(get(), x, 2, &y, 1, &r, 1, &u, 1);
     return last_status_ == AIDRL_OK ? u : std::nan("");
   }
   /** Status of the last compute(). */
@@ -74,17 +69,14 @@ class PriorInstance {
   /** get_param(name); NaN if it fails. */
   double param(const char *name) const {
     double v = std::nan("");
-    return api_.get_param(prior_, name, &v) == AIDRL_OK ? v : std::nan("");
+    return api().get_param(get(), name, &v) == AIDRL_OK ? v : std::nan("");
   }
   /** tune() through the table. */
-  aidrl_status tune(const aidrl_tuning_plant *plant) { return api_.tune(prior_, plant); }
+  aidrl_status tune(const aidrl_tuning_plant *plant) { return api().tune(get(), plant); }
 
  private:
-  const aidrl_prior_api &api_;
-  aidrl_prior *prior_ = nullptr;
-  aidrl_status status_ = AIDRL_E_INTERNAL;
+  aidrl::PriorInstance instance_;
   aidrl_status last_status_ = AIDRL_E_INTERNAL;
-  std::string create_error_;
 };
 
 }  // namespace pi_test

@@ -4,7 +4,6 @@
 // followed by a reachable one with each anti-windup scheme.
 
 #include "episodes.hpp"
-#include "pi_test_host.hpp"
 #include "prior_instance.hpp"
 #include "tank_tuning_plant.hpp"
 
@@ -24,10 +23,9 @@
 
 using pi_test::Episode;
 using pi_test::FakePlantInfo;
-using pi_test::PluginLibrary;
 using pi_test::PriorInstance;
 using pi_test::TankTuningPlant;
-using pi_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -134,36 +132,30 @@ bool finite_gains(const PriorInstance &prior) {
 
 TEST_CASE("pi_controller failures: an invalid search box is refused, naming the bound",
           "[pi_controller][failures]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
 
   SECTION("kp_min > kp_max") {
     host.set("kp_min", 5.0);
     host.set("kp_max", 1.0);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
     CHECK(prior.get() == nullptr);
-    CHECK(prior.create_error() == "pi_controller: kp_min (5) must be below kp_max (1)");
+    CHECK(prior.create_error() ==
+          "kp_min (5) must be below kp_max (1): the tuner searches in [kp_min, kp_max]");
   }
   SECTION("ki_min == ki_max (an empty box)") {
     host.set("ki_min", 0.05);
     host.set("ki_max", 0.05);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
     CHECK_THAT(prior.create_error(), Catch::Contains("ki_min") && Catch::Contains("ki_max"));
-  }
-  SECTION("a non-finite u0_max") {
-    host.set("u0_max", std::numeric_limits<double>::infinity());
-    PriorInstance prior(lib, host, plant.info);
-    CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(), Catch::Contains("'u0_max' must be finite"));
   }
   SECTION("a start outside the box is not refused: it is clipped, and never the result") {
     host.set("kp", 50.0);  // kp_max is 10
     host.set("tune_max_evaluations", 5.0);
     TankTuningPlant tank(eval_subset(2), kSteps, 1);
-    PriorInstance prior(lib, host, tank.info());
+    PriorInstance prior(host, tank.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(tank.get()) == AIDRL_OK);
     CHECK(prior.param("kp") >= 0.0);
@@ -173,20 +165,19 @@ TEST_CASE("pi_controller failures: an invalid search box is refused, naming the 
 
 TEST_CASE("pi_controller failures: non-finite closed-loop costs never become the gains",
           "[pi_controller][failures]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   host.set("tune_max_evaluations", 20.0);
 
   SECTION("every cost is NaN or infinite: tune() fails and keeps the gains") {
     const double bad = GENERATE(std::nan(""), std::numeric_limits<double>::infinity());
     BrokenPlant plant(eval_subset(2), 50, bad, 5);  // non-finite from step 5 of every episode
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.tune(plant.get()) == AIDRL_E_INTERNAL);
-    INFO(host.log_text());
-    CHECK_THAT(prior.last_error(), Catch::StartsWith("pi_controller: tune: ") &&
-                                       Catch::Contains("closed-loop cost") &&
-                                       Catch::Contains("not finite"));
+    INFO(host.log().text());
+    CHECK_THAT(prior.last_error(),
+               Catch::StartsWith("the closed-loop cost was not finite at any of the ") &&
+                   Catch::Contains("the gains are unchanged"));
     CHECK(plant.bad_steps() > 0);
     CHECK(finite_gains(prior));
     CHECK(prior.param("kp") == 1.7);
@@ -208,15 +199,15 @@ TEST_CASE("pi_controller failures: non-finite closed-loop costs never become the
     host.set("clamp", 0.0);
     host.set("ki_max", 1e-3);  // a NaN error winds a nonzero integrator up for good
     BrokenPlant plant({{5.0, 4.0, 4.0}}, 50, std::nan(""), 0, 9.5);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-    INFO(host.log_text());
+    INFO(host.log().text());
     CHECK(plant.bad_steps() > 0);
     CHECK(finite_gains(prior));
     CHECK_FALSE((prior.param("kp") == 2.0 && prior.param("u0") == 8.0));
     // The summary's cost after tuning is a finite figure.
-    const std::string text = host.log_text();
+    const std::string text = host.log().text();
     const std::size_t arrow = text.rfind("-> ");
     REQUIRE(arrow != std::string::npos);
     CHECK(std::isfinite(std::strtod(text.c_str() + arrow + 3, nullptr)));
@@ -225,8 +216,7 @@ TEST_CASE("pi_controller failures: non-finite closed-loop costs never become the
 
 TEST_CASE("pi_controller failures: an exhausted budget returns the best of its evaluations",
           "[pi_controller][failures]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   host.set("kp", 2.0);
   host.set("ki", 0.0);
   host.set("u0", 5.0);
@@ -234,10 +224,10 @@ TEST_CASE("pi_controller failures: an exhausted budget returns the best of its e
   host.set("tune_log_every", 1.0);
   const std::vector<Episode> episodes = eval_subset(3);
   TankTuningPlant plant(episodes, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-  const std::string text = host.log_text();
+  const std::string text = host.log().text();
   INFO(text);
   // The start measurement plus exactly 3 search evaluations ran.
   CHECK(plant.resets() == 4 * 3);
@@ -283,13 +273,13 @@ constexpr double kReachable = 10.0;    // cm
 constexpr int kHold = 40;              // steps at the unreachable set point
 constexpr int kAfter = 400;            // steps at the reachable one
 
-WindupRun run_windup(const PluginLibrary &lib, const std::string &scheme) {
-  TestHost host(lib.descriptor());
-  host.set_text("anti_windup", scheme);
+WindupRun run_windup(const std::string &scheme) {
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  host.set("anti_windup", scheme);
   host.set("clamp", 0.0);  // the law's raw output, so q can be read back from u
   FakePlantInfo info;
   info.u_max[0] = kUMax;
-  PriorInstance prior(lib, host, info.info);
+  PriorInstance prior(host, info.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   const double kp = prior.param("kp"), u0 = prior.param("u0");
 
@@ -320,13 +310,12 @@ WindupRun run_windup(const PluginLibrary &lib, const std::string &scheme) {
 
 TEST_CASE("pi_controller failures: anti-windup bounds the integral at an unreachable set point",
           "[pi_controller][failures]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
   // Hand figures with the default gains kp 1.7, ki 0.012, u0 0.85, Ts 2 s,
   // tracking_gain 0.01: the pump saturates (kp*e alone exceeds 3 V while
   // e > 1.3 cm, and e stays above 20 cm in the first phase).
-  const WindupRun none = run_windup(lib, "none");
-  const WindupRun conditional = run_windup(lib, "conditional");
-  const WindupRun back = run_windup(lib, "back_calculation");
+  const WindupRun none = run_windup("none");
+  const WindupRun conditional = run_windup("conditional");
+  const WindupRun back = run_windup("back_calculation");
   WARN("anti-windup: y at switch none " << none.y_at_switch << ", conditional "
                                         << conditional.y_at_switch << ", back_calculation "
                                         << back.y_at_switch << " cm; max |q| none "

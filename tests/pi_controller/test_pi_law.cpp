@@ -3,7 +3,6 @@
 //     q_k = q_{k-1} + ki*Ts*e_k,   u_k = kp*e_k + q_k + u0,
 // and the two anti-windup schemes at both bounds, reset, the bumpless start,
 // clamping, get_param and rejected calls.
-#include "pi_test_host.hpp"
 #include "prior_instance.hpp"
 
 #include <aidrl/plugin.h>
@@ -15,9 +14,8 @@
 #include <string>
 
 using pi_test::FakePlantInfo;
-using pi_test::PluginLibrary;
 using pi_test::PriorInstance;
-using pi_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -28,24 +26,23 @@ constexpr double kTs = 2.0;  // FakePlantInfo's sample period (s)
 Approx near(double v) { return Approx(v).epsilon(1e-12).margin(1e-12); }
 
 /** A host with kp = 1 V/cm, ki = 0.1 V/(cm*s), u0 = 2 V and the scheme. */
-void set_hand_gains(TestHost &host, const char *scheme) {
+void set_hand_gains(PluginHost &host, const char *scheme) {
   host.set("kp", 1.0);
   host.set("ki", 0.1);
   host.set("u0", 2.0);
-  host.set_text("anti_windup", scheme);
+  host.set("anti_windup", scheme);
 }
 
 }  // namespace
 
 TEST_CASE("pi_controller: the integrator sums ki*e*Ts and reset() empties it",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   const char *scheme = GENERATE("none", "conditional", "back_calculation");
   INFO("anti_windup = " << scheme);  // inside the bounds all three agree
   set_hand_gains(host, scheme);
-  PriorInstance prior(lib, host, plant.info);
+  PriorInstance prior(host, plant.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   REQUIRE(prior.reset() == AIDRL_OK);
 
@@ -71,11 +68,10 @@ TEST_CASE("pi_controller: the integrator sums ki*e*Ts and reset() empties it",
 
 TEST_CASE("pi_controller: without anti-windup the integrator winds up at saturation",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "none");
-  PriorInstance prior(lib, host, plant.info);
+  PriorInstance prior(host, plant.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   // e = 20 for three steps: q grows by 0.1*2*20 = 4 each time, far past 10 V.
   CHECK(prior.compute(0.0, 20.0) == near(20.0 + 4.0 + 2.0));
@@ -87,13 +83,12 @@ TEST_CASE("pi_controller: without anti-windup the integrator winds up at saturat
 
 TEST_CASE("pi_controller: conditional integration stops while the error drives u past a bound",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "conditional");
 
   SECTION("upper bound") {
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     // e = 20: with integration u would be 20 + 4 + 2 = 26 > 10 and ki*e > 0,
     // so q stays 0 and u = 20 + 0 + 2, step after step.
@@ -106,7 +101,7 @@ TEST_CASE("pi_controller: conditional integration stops while the error drives u
     CHECK(prior.compute(4.0, 5.0) == near(1.0 + 0.0 + 2.0));
   }
   SECTION("lower bound") {
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     // e = -20: u would be -20 - 4 + 2 < 0 with ki*e < 0: q stays 0.
     CHECK(prior.compute(20.0, 0.0) == near(-18.0));
@@ -116,7 +111,7 @@ TEST_CASE("pi_controller: conditional integration stops while the error drives u
   }
   SECTION("beyond a bound but with the error pulling back, it integrates") {
     host.set("u0", 12.0);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     // e = -1: u = -1 - 0.2 + 12 = 10.8 > 10, but ki*e < 0 unwinds: q = -0.2.
     CHECK(prior.compute(6.0, 5.0) == near(-1.0 - 0.2 + 12.0));
@@ -126,14 +121,13 @@ TEST_CASE("pi_controller: conditional integration stops while the error drives u
 
 TEST_CASE("pi_controller: back-calculation feeds kt*(u_sat - u) back into the integrator",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "back_calculation");
 
   SECTION("kt = 0.25 1/s at both bounds (a = kt*Ts = 0.5)") {
     host.set("tracking_gain", 0.25);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     const double a = 0.25 * kTs;
     // Implicit Euler: u = w + a*(sat(u) - u)  =>  u = (w + a*bound)/(1 + a)
@@ -161,14 +155,14 @@ TEST_CASE("pi_controller: back-calculation feeds kt*(u_sat - u) back into the in
   }
   SECTION("kt = 0 is no anti-windup") {
     host.set("tracking_gain", 0.0);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(0.0, 20.0) == near(26.0));
     CHECK(prior.compute(0.0, 20.0) == near(30.0));
   }
   SECTION("a very large kt holds the output at the bound") {
     host.set("tracking_gain", 1e12);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(0.0, 20.0) == Approx(10.0).margin(1e-9));
     CHECK(prior.compute(20.0, 0.0) == Approx(0.0).margin(1e-9));
@@ -176,7 +170,7 @@ TEST_CASE("pi_controller: back-calculation feeds kt*(u_sat - u) back into the in
   SECTION("with ki = 0 there is no integrator: the P law") {
     host.set("ki", 0.0);
     host.set("tracking_gain", 0.25);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(0.0, 20.0) == 22.0);
     CHECK(prior.compute(0.0, 20.0) == 22.0);
@@ -185,12 +179,11 @@ TEST_CASE("pi_controller: back-calculation feeds kt*(u_sat - u) back into the in
 }
 
 TEST_CASE("pi_controller: clamp limits the output, anti-windup or not", "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, GENERATE("none", "conditional", "back_calculation"));
   host.set("clamp", 1.0);
-  PriorInstance prior(lib, host, plant.info);
+  PriorInstance prior(host, plant.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   CHECK(prior.compute(0.0, 20.0) == 10.0);
   CHECK(prior.compute(20.0, 0.0) == 0.0);
@@ -200,14 +193,13 @@ TEST_CASE("pi_controller: clamp limits the output, anti-windup or not", "[pi_con
 
 TEST_CASE("pi_controller: start_input gives a bumpless start after each reset",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "conditional");
 
   SECTION("with start_input = 3 V") {
     host.set("start_input", 3.0);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     // First output is the start input; q = 3 - kp*e - u0 = 3 - 3 - 2 = -2.
     CHECK(prior.compute(2.0, 5.0) == 3.0);
@@ -217,18 +209,17 @@ TEST_CASE("pi_controller: start_input gives a bumpless start after each reset",
     CHECK(prior.compute(8.0, 5.0) == 3.0);  // whatever the error
   }
   SECTION("without it the first output is the plain law") {
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.compute(2.0, 5.0) == near(3.0 + 0.6 + 2.0));
   }
 }
 
 TEST_CASE("pi_controller: channels have their own integrators", "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant(4, 2);
   set_hand_gains(host, "conditional");
-  PriorInstance prior(lib, host, plant.info);
+  PriorInstance prior(host, plant.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   const double x[4] = {0, 0, 0, 0};
   const double y[2] = {3.0, 0.0}, r[2] = {5.0, 20.0};
@@ -242,11 +233,10 @@ TEST_CASE("pi_controller: channels have their own integrators", "[pi_controller]
 }
 
 TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   SECTION("defaults") {
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.param("kp") == 1.7);
     CHECK(prior.param("ki") == 0.012);
@@ -256,7 +246,7 @@ TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][la
   SECTION("manifest values, and unknown names") {
     set_hand_gains(host, "back_calculation");
     host.set("tracking_gain", 0.25);
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.param("kp") == 1.0);
     CHECK(prior.param("ki") == 0.1);
@@ -264,8 +254,10 @@ TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][la
     CHECK(prior.param("tracking_gain") == 0.25);
     double v = 0.0;
     CHECK(prior.api().get_param(prior.get(), "anti_windup", &v) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.last_error(), Catch::Contains("no real parameter 'anti_windup'"));
+    CHECK(prior.last_error() ==
+          "no real parameter 'anti_windup' to read; get_param knows kp, ki, u0 and tracking_gain");
     CHECK(prior.api().get_param(prior.get(), nullptr, &v) == AIDRL_E_INVALID_ARG);
+    CHECK(prior.last_error() == "name is NULL");
     CHECK(prior.api().get_param(prior.get(), "kp", &v) == AIDRL_OK);
     CHECK(prior.last_error().empty());  // a good call clears the message
   }
@@ -273,26 +265,28 @@ TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][la
 
 TEST_CASE("pi_controller: a rejected compute() leaves the integrator unchanged",
           "[pi_controller][law]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "conditional");
-  PriorInstance prior(lib, host, plant.info);
+  PriorInstance prior(host, plant.info);
   REQUIRE(prior.create_status() == AIDRL_OK);
   CHECK(prior.compute(3.0, 5.0) == near(4.4));  // q = 0.4
 
   prior.compute(std::nan(""), 5.0);
   CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(prior.last_error(), Catch::Contains("finite"));
+  CHECK(prior.last_error() == "channel 0: y = nan, r = 5 must be finite");
   prior.compute(3.0, std::numeric_limits<double>::infinity());
   CHECK(prior.last_status() == AIDRL_E_INVALID_ARG);
+  CHECK(prior.last_error() == "channel 0: y = 3, r = inf must be finite");
 
   const double x[2] = {0, 0}, y[1] = {3.0}, r[1] = {5.0};
   double u[2];
   CHECK(prior.api().compute(prior.get(), x, 2, y, 1, r, 1, u, 2) == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(prior.last_error(), Catch::Contains("compute: u: length 2, expected 1"));
+  CHECK(prior.last_error() == "u: length 2, expected 1");
   CHECK(prior.api().compute(prior.get(), x, 1, y, 1, r, 1, u, 1) == AIDRL_E_INVALID_ARG);
+  CHECK(prior.last_error() == "x: length 1, expected 2");
   CHECK(prior.api().compute(prior.get(), x, 2, nullptr, 1, r, 1, u, 1) == AIDRL_E_INVALID_ARG);
+  CHECK(prior.last_error() == "y is NULL");
 
   // e = 2 again: q = 0.4 + 0.4, as if the bad calls had not happened.
   CHECK(prior.compute(3.0, 5.0) == near(2.0 + 0.8 + 2.0));

@@ -1,6 +1,5 @@
 // The pi_controller descriptor and parameter schema, and the manifest
 // values create() refuses, with the message it gives.
-#include "pi_test_host.hpp"
 #include "prior_instance.hpp"
 
 #include <aidrl/plugin.h>
@@ -14,12 +13,12 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using pi_test::FakePlantInfo;
-using pi_test::PluginLibrary;
 using pi_test::PriorInstance;
-using pi_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -47,8 +46,8 @@ bool is_manifest_key(const char *s) {
 }  // namespace
 
 TEST_CASE("pi_controller: descriptor and C table", "[pi_controller][schema]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = lib.descriptor();
+  const PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = host.descriptor();
   CHECK(d.struct_size == sizeof(aidrl_plugin_descriptor));
   CHECK(d.abi_major == AIDRL_ABI_MAJOR);
   CHECK(d.abi_minor == AIDRL_ABI_MINOR);
@@ -56,7 +55,7 @@ TEST_CASE("pi_controller: descriptor and C table", "[pi_controller][schema]") {
   CHECK(std::string(d.name) == "pi_controller");
   CHECK(std::strlen(d.version) >= 5);
   CHECK(std::strlen(d.description) > 10);
-  const aidrl_prior_api &api = lib.prior_api();
+  const aidrl_prior_api &api = host.prior_api();
   CHECK(api.struct_size == sizeof(aidrl_prior_api));
   CHECK(api.create != nullptr);
   CHECK(api.destroy != nullptr);
@@ -69,8 +68,8 @@ TEST_CASE("pi_controller: descriptor and C table", "[pi_controller][schema]") {
 
 TEST_CASE("pi_controller: every parameter is documented, with unit and a default in range",
           "[pi_controller][schema]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = lib.descriptor();
+  const PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = host.descriptor();
   REQUIRE(d.n_params > 0);
   std::set<std::string> names;
   for (uint32_t i = 0; i < d.n_params; ++i) {
@@ -137,142 +136,180 @@ TEST_CASE("pi_controller: every parameter is documented, with unit and a default
 }
 
 TEST_CASE("pi_controller: every listed choice is accepted by create()", "[pi_controller][schema]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = lib.descriptor();
+  const PluginHost plugin(AIDRL_PI_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = plugin.descriptor();
   const FakePlantInfo plant;
   for (const char *key : {"anti_windup", "tune_algorithm", "tune_polish_algorithm"}) {
     const aidrl_param_info *p = find_param(d, key);
     REQUIRE(p != nullptr);
     for (const std::string &choice : split_choices(p->choices)) {
       INFO(key << " = " << choice);
-      TestHost host(d);
-      host.set_text(key, choice);
-      PriorInstance prior(lib, host, plant.info);
+      PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+      host.set(key, choice);
+      PriorInstance prior(host, plant.info);
       CHECK(prior.create_status() == AIDRL_OK);
       CHECK(prior.create_error().empty());
     }
   }
 }
 
-TEST_CASE("pi_controller: bad manifest values are refused with a message naming the key",
+TEST_CASE("pi_controller: the schema bounds every value, so the host refuses what the law cannot use",
           "[pi_controller][schema]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = lib.descriptor();
+  // The plugin reads these values without checking them again: the host's
+  // range and choice checks must refuse +-inf, negative weights and gains
+  // of the back-calculation, a polish fraction above 1, an empty budget and
+  // a global algorithm as the polish.
+  const PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  const aidrl_plugin_descriptor &d = host.descriptor();
+  for (uint32_t i = 0; i < d.n_params; ++i) {
+    const aidrl_param_info &p = *d.params[i];
+    if (p.type == AIDRL_PARAM_STRING) continue;
+    INFO("parameter " << p.name);
+    CHECK(std::isfinite(p.min_value));
+    CHECK(std::isfinite(p.max_value));
+  }
+  const auto range_of = [&](const char *name) {
+    const aidrl_param_info *p = find_param(d, name);
+    REQUIRE(p != nullptr);
+    return std::make_pair(p->min_value, p->max_value);
+  };
+  CHECK(range_of("tracking_gain").first == 0.0);
+  CHECK(range_of("tune_tv_weight").first == 0.0);
+  CHECK(range_of("tune_overshoot_weight").first == 0.0);
+  CHECK(range_of("tune_polish_fraction") == std::make_pair(0.0, 1.0));
+  CHECK(range_of("tune_xtol_rel") == std::make_pair(0.0, 1.0));
+  CHECK(range_of("tune_ftol_rel") == std::make_pair(0.0, 1.0));
+  CHECK(range_of("tune_max_evaluations").first == 1.0);
+  CHECK(range_of("tune_log_every").first == 0.0);
+  CHECK(find_param(d, "tune_max_evaluations")->type == AIDRL_PARAM_INT);
+  CHECK(find_param(d, "tune_log_every")->type == AIDRL_PARAM_INT);
+  CHECK(std::string(find_param(d, "tune_polish_algorithm")->choices) ==
+        "sbplx|neldermead|bobyqa|cobyla|none");
+}
+
+TEST_CASE("pi_controller: the host refuses, before create(), the values the plugin does not check",
+          "[pi_controller][schema]") {
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  const auto refused = [&](const char *name, const char *text, const std::string &why) {
+    INFO(name << " = " << text);
+    CHECK_THROWS_WITH(host.set(name, text),
+                      Catch::Contains(std::string("[prior] ") + name + ": " + why));
+  };
+  refused("kp_max", "inf", "value inf is out of range [-1e+12, 1e+12] V/cm");
+  refused("ki", "-inf", "value -inf is out of range [-1e+12, 1e+12] V/(cm*s)");
+  refused("u0", "nan", "value is NaN");
+  refused("tracking_gain", "-1.0", "value -1.0 is out of range [0, 1e+12] 1/s");
+  refused("tune_tv_weight", "-0.5", "value -0.5 is out of range");
+  refused("tune_polish_fraction", "1.5", "value 1.5 is out of range [0, 1]");
+  refused("tune_max_evaluations", "0", "value 0 is out of range [1, 1e+07]");
+  refused("tune_max_evaluations", "2.5", "wrong type: expected an integer");
+  refused("tune_u0", "0.5", "wrong type: expected true or false");
+  refused("anti_windup", "clamping", "'clamping' is not one of conditional|back_calculation|none");
+  refused("tune_algorithm", "lbfgs", "'lbfgs' is not one of sbplx|");
+  refused("tune_polish_algorithm", "direct",
+          "'direct' is not one of sbplx|neldermead|bobyqa|cobyla|none");
+}
+
+TEST_CASE("pi_controller: an empty or reversed search range is refused, naming both ends",
+          "[pi_controller][schema]") {
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
-  TestHost host(d);
-  const auto refused = [&](const std::string &needle1, const std::string &needle2 = "") {
-    PriorInstance prior(lib, host, plant.info);
+  const auto refused = [&]() {
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
     CHECK(prior.get() == nullptr);
-    CHECK_THAT(prior.create_error(), Catch::StartsWith("pi_controller: "));
-    CHECK_THAT(prior.create_error(), Catch::Contains(needle1) && Catch::Contains(needle2));
     return prior.create_error();
   };
 
   SECTION("kp_min > kp_max") {
     host.set("kp_min", 5.0);
     host.set("kp_max", 1.0);
-    CHECK(refused("kp_min (5)", "kp_max (1)") ==
-          "pi_controller: kp_min (5) must be below kp_max (1)");
+    // No "pi_controller:" in front: the host names the plugin once.
+    CHECK(refused() ==
+          "kp_min (5) must be below kp_max (1): the tuner searches in [kp_min, kp_max]");
   }
   SECTION("an empty search range for ki") {
     host.set("ki_min", 0.1);
     host.set("ki_max", 0.1);
-    refused("ki_min", "ki_max");
+    CHECK(refused() ==
+          "ki_min (0.1) must be below ki_max (0.1): the tuner searches in [ki_min, ki_max]");
   }
   SECTION("u0_min > u0_max") {
     host.set("u0_min", 3.0);
-    host.set("u0_max", 2.0);
-    refused("u0_min", "u0_max");
-  }
-  SECTION("an infinite bound") {
-    host.set("kp_max", std::numeric_limits<double>::infinity());
-    refused("'kp_max'", "finite");
-  }
-  SECTION("an unknown algorithm") {
-    host.set_text("tune_algorithm", "lbfgs");
-    refused("tune_algorithm", "unknown algorithm 'lbfgs' (one of sbplx|neldermead|");
-  }
-  SECTION("a global algorithm as polish") {
-    host.set_text("tune_polish_algorithm", "direct");
-    refused("tune_polish_algorithm", "unknown algorithm 'direct'");
-  }
-  SECTION("an unknown anti-windup scheme") {
-    host.set_text("anti_windup", "clamping");
-    refused("anti_windup", "conditional|back_calculation|none");
-  }
-  SECTION("a negative tracking gain") {
-    host.set("tracking_gain", -1.0);
-    refused("'tracking_gain'", ">= 0");
-  }
-  SECTION("a polish fraction above 1") {
-    host.set("tune_polish_fraction", 1.5);
-    refused("'tune_polish_fraction'", "<= 1");
-  }
-  SECTION("no evaluation budget") {
-    host.set("tune_max_evaluations", 0.0);
-    refused("'tune_max_evaluations'", ">= 1");
-  }
-  SECTION("a non-finite gain") {
-    host.set("ki", std::nan(""));
-    refused("'ki'", "finite");
-  }
-  SECTION("a boolean that is neither 0 nor 1") {
-    host.set("tune_u0", 0.5);
-    refused("'tune_u0'", "0 or 1");
-  }
-  SECTION("a missing parameter") {
-    host.erase("kp");
-    refused("'kp'");
+    host.set("u0_max", 2.5);
+    CHECK(refused() ==
+          "u0_min (3) must be below u0_max (2.5): the tuner searches in [u0_min, u0_max]");
   }
 }
 
+TEST_CASE("pi_controller: a value the host cannot give fails create() with the host's status",
+          "[pi_controller][schema]") {
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  const FakePlantInfo plant;
+  host.erase("kp");
+  PriorInstance prior(host, plant.info);
+  CHECK(prior.create_status() == AIDRL_E_DISCARD);
+  CHECK(prior.get() == nullptr);
+  CHECK(prior.create_error() == "parameter 'kp' could not be read");
+}
+
 TEST_CASE("pi_controller: plants it cannot control are refused", "[pi_controller][schema]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  const aidrl_plugin_descriptor &d = lib.descriptor();
-  TestHost host(d);
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
 
   SECTION("n_output != n_input") {
     FakePlantInfo plant(2, 1);
     plant.info.n_input = 2;
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(),
-               Catch::Contains("n_output = 1") && Catch::Contains("n_input = 2"));
+    CHECK(prior.create_error() ==
+          "the plant has n_output = 1 and n_input = 2; this prior needs as many outputs as "
+          "inputs, at least one (one PI loop per channel)");
   }
   SECTION("no sample time") {
     FakePlantInfo plant;
     plant.info.sample_time_s = 0.0;
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(), Catch::Contains("sample_time_s"));
+    CHECK(prior.create_error() == "the plant's sample_time_s must be finite and > 0, got 0");
   }
   SECTION("anti-windup without input bounds") {
     FakePlantInfo plant;
     plant.info.input_min = nullptr;
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(),
-               Catch::Contains("anti_windup = conditional") && Catch::Contains("input bounds"));
+    CHECK(prior.create_error() ==
+          "the plant gives no input bounds, and these settings need them: anti_windup = "
+          "\"conditional\"; set anti_windup = \"none\" and clamp = false for such a plant");
     // A plain PI needs no bounds.
-    host.set_text("anti_windup", "none");
-    PriorInstance plain(lib, host, plant.info);
+    host.set("anti_windup", "none");
+    PriorInstance plain(host, plant.info);
     CHECK(plain.create_status() == AIDRL_OK);
+    // Clamping does.
+    host.set("clamp", 1.0);
+    PriorInstance clamped(host, plant.info);
+    CHECK(clamped.create_status() == AIDRL_E_INVALID_ARG);
+    CHECK(clamped.create_error() ==
+          "the plant gives no input bounds, and these settings need them: clamp = true; set "
+          "anti_windup = \"none\" and clamp = false for such a plant");
   }
   SECTION("bounds the wrong way round") {
     FakePlantInfo plant;
     plant.u_min[0] = 10.0;
     plant.u_max[0] = 0.0;
-    PriorInstance prior(lib, host, plant.info);
+    PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.create_error(), Catch::Contains("input_min < input_max"));
+    CHECK(prior.create_error() ==
+          "the plant's input 0 has bounds [10, 0]; need input_min < input_max");
   }
   SECTION("no plant info") {
+    const FakePlantInfo plant;
+    const PriorInstance lender(host, plant.info);  // lends its host services to a raw create()
+    REQUIRE(lender.create_status() == AIDRL_OK);
     char err[256] = "";
     aidrl_prior *p = nullptr;
-    CHECK(lib.prior_api().create(host.services(), nullptr, &p, err, sizeof err) ==
+    CHECK(host.prior_api().create(lender.host(), nullptr, &p, err, sizeof err) ==
           AIDRL_E_INVALID_ARG);
     CHECK(p == nullptr);
-    CHECK_THAT(std::string(err), Catch::Contains("plant info is NULL"));
+    CHECK(std::string(err) == "plant info is NULL");
   }
 }

@@ -12,7 +12,6 @@
 
 #include "closed_loop_eval.hpp"
 #include "episodes.hpp"
-#include "pi_test_host.hpp"
 #include "prior_instance.hpp"
 #include "tank_tuning_plant.hpp"
 
@@ -28,10 +27,9 @@
 #include <vector>
 
 using pi_test::Episode;
-using pi_test::PluginLibrary;
 using pi_test::PriorInstance;
 using pi_test::TankTuningPlant;
-using pi_test::TestHost;
+using aidrl::PluginHost;
 
 namespace {
 
@@ -49,7 +47,7 @@ std::vector<Episode> first_episodes(std::size_t n) {
 
 /** Starts from the P prior's gains (kp 2, ki 0, u0 5) with a coarse local
  *  budget, so that tuning has something to do. */
-void start_from_p_prior(TestHost &host) {
+void start_from_p_prior(PluginHost &host) {
   host.set("kp", 2.0);
   host.set("ki", 0.0);
   host.set("u0", 5.0);
@@ -67,8 +65,8 @@ TunedGains gains_of(const PriorInstance &prior) {
 
 /** The number after the last "mean |e| " in the summary line: the tuner's
  *  own figure for the gains it returns. */
-double logged_mean_abs_error(const TestHost &host) {
-  const std::string text = host.log_text();
+double logged_mean_abs_error(const PluginHost &host) {
+  const std::string text = host.log().text();
   const std::size_t at = text.rfind("mean |e| ");
   if (at == std::string::npos) return std::nan("");
   return std::strtod(text.c_str() + at + 9, nullptr);
@@ -86,10 +84,9 @@ TEST_CASE("pi_controller: the evaluation CSV holds the 100 episodes of docs/cano
 
 TEST_CASE("pi_controller: the default gains score the figure their doc gives",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   TankTuningPlant plant(first_episodes(1), kSteps, 1);  // only for its plant info
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   // schema.cpp: 0.444 cm per step on the evaluation set (P prior 1.858).
   CHECK(pi_test::mean_abs_error(prior, eval_episodes()) == Approx(0.444).margin(5e-4));
@@ -98,12 +95,11 @@ TEST_CASE("pi_controller: the default gains score the figure their doc gives",
 TEST_CASE(
     "pi_controller: tune() lowers the cost and the tuned PI beats 0.55 cm on the evaluation set",
     "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   const std::vector<Episode> tuning_set = first_episodes(20);
   TankTuningPlant plant(tuning_set, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
 
   const double before_tuning_set = pi_test::mean_abs_error(prior, tuning_set);
@@ -111,7 +107,7 @@ TEST_CASE(
   CHECK(before_full == Approx(1.858258).margin(5e-7));  // the P prior's figure of docs/canonical-task.md
 
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-  INFO(host.log_text());
+  INFO(host.log().text());
   const TunedGains g = gains_of(prior);
   CHECK((g.kp >= 0.0 && g.kp <= 10.0));
   CHECK((g.ki > 0.0 && g.ki <= 0.2));  // integral action was found useful
@@ -136,8 +132,7 @@ TEST_CASE(
 
 TEST_CASE("pi_controller: without tune_u0 only kp and ki change, within their bounds",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   host.set("tune_u0", 0.0);
   host.set("u0", 1.0);
@@ -146,7 +141,7 @@ TEST_CASE("pi_controller: without tune_u0 only kp and ki change, within their bo
   host.set("ki_max", 0.05);
   host.set("tune_max_evaluations", 40.0);
   TankTuningPlant plant(first_episodes(10), kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   const TunedGains g = gains_of(prior);
@@ -158,35 +153,33 @@ TEST_CASE("pi_controller: without tune_u0 only kp and ki change, within their bo
 
 TEST_CASE("pi_controller: a global algorithm with a local polish improves on the start",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
-  host.set_text("tune_algorithm", "direct_l");
+  host.set("tune_algorithm", "direct_l");
   host.set("tune_max_evaluations", 80.0);
   const std::vector<Episode> tuning_set = first_episodes(10);
   TankTuningPlant plant(tuning_set, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   const double before = pi_test::mean_abs_error(prior, tuning_set);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-  INFO(host.log_text());
+  INFO(host.log().text());
   CHECK(pi_test::mean_abs_error(prior, tuning_set) < 0.6 * before);
-  CHECK_THAT(host.log_text(), Catch::Contains("direct_l + sbplx") &&
+  CHECK_THAT(host.log().text(), Catch::Contains("direct_l + sbplx") &&
                                   Catch::Contains("direct_l: ") && Catch::Contains("; sbplx: "));
 }
 
 TEST_CASE("pi_controller: every algorithm runs and never returns worse gains than it started from",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
   const char *algorithm =
       GENERATE("sbplx", "neldermead", "bobyqa", "cobyla", "direct", "direct_l", "crs2", "isres");
   INFO("tune_algorithm = " << algorithm);
-  TestHost host(lib.descriptor());
-  host.set_text("tune_algorithm", algorithm);
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
+  host.set("tune_algorithm", algorithm);
   host.set("tune_max_evaluations", 12.0);
   const std::vector<Episode> tuning_set = first_episodes(3);
   TankTuningPlant plant(tuning_set, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   const double before = pi_test::mean_abs_error(prior, tuning_set);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
@@ -195,14 +188,13 @@ TEST_CASE("pi_controller: every algorithm runs and never returns worse gains tha
 }
 
 TEST_CASE("pi_controller: the same seed gives the same gains", "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
   const auto tune_once = [&](const char *algorithm, uint64_t seed) {
-    TestHost host(lib.descriptor());
+    PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
     start_from_p_prior(host);
-    host.set_text("tune_algorithm", algorithm);
+    host.set("tune_algorithm", algorithm);
     host.set("tune_max_evaluations", 40.0);
     TankTuningPlant plant(first_episodes(5), kSteps, seed);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
     return gains_of(prior);
@@ -224,8 +216,7 @@ TEST_CASE("pi_controller: the same seed gives the same gains", "[pi_controller][
 
 TEST_CASE("pi_controller: a stop request ends tuning early with the best gains so far",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   host.set("tune_max_evaluations", 1000.0);
   const std::vector<Episode> tuning_set = first_episodes(4);
@@ -235,16 +226,16 @@ TEST_CASE("pi_controller: a stop request ends tuning early with the best gains s
     // stop_requested() is polled before every episode: 4 polls measure the
     // gains before tuning, then 4 per evaluation; stop inside the 7th.
     host.stop_after_polls(4 + 6 * 4 + 2);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     const double before = pi_test::mean_abs_error(prior, tuning_set);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-    INFO(host.log_text());
-    CHECK(host.polls() == 4 + 6 * 4 + 2);  // nothing ran after the request
+    INFO(host.log().text());
+    CHECK(host.stop_polls() == 4 + 6 * 4 + 2);  // nothing ran after the request
     CHECK(plant.resets() == 4 + 6 * 4 + 1);
-    CHECK_THAT(host.log_text(), Catch::Contains("stopped by request after 6 evaluations"));
+    CHECK_THAT(host.log().text(), Catch::Contains("stopped by request after 6 evaluations"));
     bool warned = false;
-    for (const pi_test::LogLine &line : host.log())
+    for (const aidrl::LogLine &line : host.log().lines())
       warned = warned || (line.level == AIDRL_LOG_WARNING &&
                           line.text.find("keeping the best gains so far") != std::string::npos);
     CHECK(warned);
@@ -255,61 +246,64 @@ TEST_CASE("pi_controller: a stop request ends tuning early with the best gains s
   }
   SECTION("before the first evaluation: the gains stay") {
     host.stop_after_polls(1);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
     CHECK(prior.param("kp") == 2.0);
     CHECK(prior.param("ki") == 0.0);
     CHECK(prior.param("u0") == 5.0);
     CHECK(plant.resets() == 0);
-    CHECK_THAT(host.log_text(), Catch::Contains("stopped by request before the first evaluation"));
+    CHECK_THAT(host.log().text(), Catch::Contains("stopped by request before the first evaluation"));
   }
   SECTION("during a global search: no polish follows") {
-    host.set_text("tune_algorithm", "direct_l");
+    host.set("tune_algorithm", "direct_l");
     host.stop_after_polls(4 + 10 * 4 + 1);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-    CHECK(host.polls() == 4 + 10 * 4 + 1);
-    CHECK_THAT(host.log_text(),
+    CHECK(host.stop_polls() == 4 + 10 * 4 + 1);
+    CHECK_THAT(host.log().text(),
                Catch::Contains("direct_l: stopped by request") && !Catch::Contains("; sbplx: "));
   }
 }
 
 TEST_CASE("pi_controller: progress is logged every tune_log_every evaluations",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   host.set("tune_max_evaluations", 30.0);
   host.set("tune_xtol_rel", 0.0);  // use the whole budget
   host.set("tune_ftol_rel", 0.0);
   host.set("tune_log_every", 10.0);
   TankTuningPlant plant(first_episodes(2), kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-  const std::string log = host.log_text();
+  const std::string log = host.log().text();
   INFO(log);
   CHECK_THAT(log, Catch::Contains("10/30 evaluations, best cost") &&
                       Catch::Contains("20/30 evaluations") && Catch::Contains("30/30 evaluations"));
-  CHECK_THAT(log, Catch::Contains("start kp 2 V/cm, ki 0 V/(cm*s), u0 5 V, cost "));
+  CHECK_THAT(log, Catch::Contains("tuning starts from kp 2 V/cm, ki 0 V/(cm*s), u0 5 V, cost "));
   CHECK_THAT(log, Catch::Contains("done (sbplx: evaluation budget used, 30 evaluations"));
   CHECK_THAT(log, Catch::Contains("kp 2 V/cm, ki 0 V/(cm*s), u0 5 V -> kp "));
-  for (const pi_test::LogLine &line : host.log()) CHECK(line.level == AIDRL_LOG_INFO);
+  for (const aidrl::LogLine &line : host.log().lines()) CHECK(line.level == AIDRL_LOG_INFO);
+  // The host names the plugin in front of each line; the plugin does not.
+  for (const aidrl::LogLine &line : host.log().lines())
+    CHECK_THAT(line.text, !Catch::StartsWith("pi_controller") && !Catch::StartsWith("tune:"));
+  CHECK_THAT(log, Catch::StartsWith("tuning with sbplx: kp in [0, 10], ki in [0, 0.2], u0 in [0, 10], "
+                                    "budget 30 evaluations of 2 episodes x 200 steps\n"));
 }
 
 TEST_CASE("pi_controller: the penalties trade tracking for a calmer input and less overshoot",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
   const std::vector<Episode> tuning_set = first_episodes(10);
   const auto tuned = [&](double tv_weight, double overshoot_weight) {
-    TestHost host(lib.descriptor());
+    PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
     start_from_p_prior(host);
     host.set("tune_tv_weight", tv_weight);
     host.set("tune_overshoot_weight", overshoot_weight);
     TankTuningPlant plant(tuning_set, kSteps, 1);
-    PriorInstance prior(lib, host, plant.info());
+    PriorInstance prior(host, plant.info());
     REQUIRE(prior.create_status() == AIDRL_OK);
     REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
     return pi_test::evaluate(prior, tuning_set);
@@ -331,74 +325,73 @@ TEST_CASE("pi_controller: the penalties trade tracking for a calmer input and le
 
 TEST_CASE("pi_controller: a broken tuning plant is refused and the gains stay",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   TankTuningPlant plant(first_episodes(2), kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   aidrl_tuning_plant &raw = plant.raw();
   aidrl_plant_info other = plant.info();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> bad_setpoints = {3.0, nan};
 
-  const auto refused = [&](const std::string &needle) {
+  const auto refused = [&](const std::string &message) {
     CHECK(prior.tune(&raw) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.last_error(),
-               Catch::StartsWith("pi_controller: tune: ") && Catch::Contains(needle));
+    CHECK(prior.last_error() == message);
     CHECK(prior.param("kp") == 1.7);
     CHECK(prior.param("ki") == 0.012);
     CHECK(plant.resets() == 0);
   };
   SECTION("NULL") {
     CHECK(prior.tune(nullptr) == AIDRL_E_INVALID_ARG);
-    CHECK_THAT(prior.last_error(), Catch::Contains("NULL"));
+    CHECK(prior.last_error() == "tuning plant is NULL");
   }
   SECTION("no episodes") {
     raw.n_episodes = 0;
-    refused("at least one episode");
+    refused("tuning needs at least one episode of at least one step, got 0 episodes of 200 steps");
   }
   SECTION("no steps") {
     raw.episode_steps = 0;
-    refused("at least one step");
+    refused("tuning needs at least one episode of at least one step, got 2 episodes of 0 steps");
   }
   SECTION("sizes of another plant") {
     other.n_state = 3;
     raw.info = &other;
-    refused("n_state is 3, but the prior was created for 2");
+    refused("the tuning plant's n_state is 3, but the prior was created for 2");
   }
   SECTION("an older, shorter struct") {
     raw.struct_size = 16;
-    refused("struct_size 16");
+    refused("aidrl_tuning_plant has struct_size 16, below the " +
+            std::to_string(AIDRL_TUNING_PLANT_SIZE_V1_0) +
+            " bytes of ABI 1.0 (a host sets it to its own sizeof)");
   }
   SECTION("missing callbacks") {
     raw.step = nullptr;
-    refused("lacks info, reset or step");
+    refused("the tuning plant lacks info, reset or step");
   }
   SECTION("a non-finite set point") {
     raw.setpoints = bad_setpoints.data();
-    refused("setpoints[1] = nan is not finite");
+    refused("the tuning plant's setpoints[1] = nan is not finite");
   }
 }
 
 TEST_CASE("pi_controller: a failing plant fails tune() with its status and keeps the gains",
           "[pi_controller][tune]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   TankTuningPlant plant(first_episodes(4), kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
 
   SECTION("while measuring the start") {
     plant.fail_at_step(2 * kSteps + 100);  // episode 2, step 99 of the first evaluation
     CHECK(prior.tune(plant.get()) == AIDRL_E_IO);
-    CHECK_THAT(prior.last_error(),
-               Catch::Contains("step failed with status -6 in episode 2, step 99"));
+    CHECK(prior.last_error() ==
+          "the tuning plant's step failed with status -6 in episode 2, step 99");
   }
   SECTION("during the search") {
     plant.fail_at_step(4 * kSteps * 5 + 1);  // first step of the 5th search evaluation
     CHECK(prior.tune(plant.get()) == AIDRL_E_IO);
-    CHECK_THAT(prior.last_error(),
-               Catch::Contains("step failed with status -6 in episode 0, step 0"));
+    CHECK(prior.last_error() ==
+          "the tuning plant's step failed with status -6 in episode 0, step 0");
   }
   CHECK(prior.param("kp") == 1.7);
   CHECK(prior.param("ki") == 0.012);
@@ -411,22 +404,21 @@ TEST_CASE("pi_controller: a failing plant fails tune() with its status and keeps
 // Not run by ctest (hidden tag): the full tuning with the default budget,
 // from the P prior's gains, and the figures of the report.
 TEST_CASE("pi_controller: full tuning run with the default budget", "[.full]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   host.set("kp", 2.0);
   host.set("ki", 0.0);
   host.set("u0", 5.0);
   host.set("tune_u0", 1.0);
   const std::vector<Episode> tuning_set = first_episodes(20);
   TankTuningPlant plant(tuning_set, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   const auto t0 = std::chrono::steady_clock::now();
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const pi_test::ClosedLoopFigures full = pi_test::evaluate(prior, eval_episodes());
-  for (const pi_test::LogLine &line : host.log()) WARN(line.text);
+  for (const aidrl::LogLine &line : host.log().lines()) WARN(line.text);
   WARN("tune took " << seconds << " s; kp " << prior.param("kp") << " V/cm, ki "
                     << prior.param("ki") << " V/(cm*s), u0 " << prior.param("u0")
                     << " V; evaluation set: mean |e| " << full.mean_abs_error
@@ -439,17 +431,16 @@ TEST_CASE("pi_controller: full tuning run with the default budget", "[.full]") {
 // gains come from, kept off the evaluation set: direct_l + sbplx over 100
 // episodes drawn like the training task, from the P prior's gains.
 TEST_CASE("pi_controller: the tuning run behind the default gains", "[.defaults]") {
-  PluginLibrary lib(AIDRL_PI_CONTROLLER_PLUGIN);
-  TestHost host(lib.descriptor());
+  PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   host.set("kp", 2.0);
   host.set("ki", 0.0);
   host.set("u0", 5.0);
   host.set("tune_u0", 1.0);
-  host.set_text("tune_algorithm", "direct_l");
+  host.set("tune_algorithm", "direct_l");
   host.set("tune_max_evaluations", 800.0);
   const std::vector<Episode> training_like = pi_test::draw_episodes(100, 12345);
   TankTuningPlant plant(training_like, kSteps, 1);
-  PriorInstance prior(lib, host, plant.info());
+  PriorInstance prior(host, plant.info());
   REQUIRE(prior.create_status() == AIDRL_OK);
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   WARN("kp " << prior.param("kp") << " V/cm, ki " << prior.param("ki") << " V/(cm*s), u0 "

@@ -6,12 +6,16 @@ add_executable(ppo_tests
   test_nn_parts.cpp
   test_gae.cpp
   test_loss.cpp
-  test_learner.cpp
-  test_plugin_abi.cpp)
-target_link_libraries(ppo_tests PRIVATE aidrl_ppo_core Catch2::Catch2WithMain ${CMAKE_DL_LIBS})
+  test_learner.cpp)
+target_link_libraries(ppo_tests PRIVATE aidrl_ppo_core Catch2::Catch2WithMain)
 target_compile_options(ppo_tests PRIVATE ${AIDRL_EIGEN_WARNINGS})
-target_compile_definitions(ppo_tests PRIVATE AIDRL_PPO_PLUGIN_PATH="$<TARGET_FILE:aidrl_ppo>")
-add_dependencies(ppo_tests aidrl_ppo)
+# The plugin's C table, through the one plugin host (aidrl::PluginHost, in the core).
+if(TARGET aidrl_core)
+  target_sources(ppo_tests PRIVATE test_plugin_abi.cpp test_plugin_messages.cpp)
+  target_link_libraries(ppo_tests PRIVATE aidrl_core)
+  target_compile_definitions(ppo_tests PRIVATE AIDRL_PPO_PLUGIN_PATH="$<TARGET_FILE:aidrl_ppo>")
+  add_dependencies(ppo_tests aidrl_ppo)
+endif()
 catch_discover_tests(ppo_tests TEST_PREFIX "ppo: ")
 
 # Its own binary: it replaces malloc to count allocations.

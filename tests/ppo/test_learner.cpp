@@ -2,7 +2,7 @@
 // save/load of the complete state (bit-identical continuation, corrupt,
 // truncated and foreign blobs rejected with the instance unchanged), critic
 // warm-up, statistics, input validation, and a small learning task.
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/error.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -79,7 +79,7 @@ aidrl_status load_code(PpoLearner& l, const std::vector<uint8_t>& blob, std::str
   try {
     l.load_state(blob.data(), blob.size());
     return AIDRL_OK;
-  } catch (const aidrl::plugin::Error& e) {
+  } catch (const aidrl::sdk::Error& e) {
     if (message) *message = e.what();
     return e.code();
   }
@@ -201,13 +201,15 @@ TEST_CASE("load_state rejects corrupt, truncated and foreign blobs, unchanged",
   std::vector<uint8_t> version = good;
   version[8] = 2;  // format version 2
   CHECK(load_code(l, version, &msg) == AIDRL_E_VERSION);
-  CHECK(msg.find("version 2") != std::string::npos);
+  CHECK(msg == "the state has format version 2, this build reads version 1; load it with the build "
+               "that saved it");
 
   PpoConfig other = c;
   other.epochs = 5;
   PpoLearner foreign(other, setup(12));
   CHECK(load_code(foreign, good, &msg) == AIDRL_E_INVALID_ARG);
-  CHECK(msg.find("epochs=4") != std::string::npos);
+  CHECK(msg == "the state was saved with other hyperparameters (saved epochs=4, this learner "
+               "epochs=5); load it into a learner with the same settings");
 
   // After all the failures the instance is exactly as it was.
   CHECK(save(l) == before);
@@ -270,26 +272,54 @@ TEST_CASE("input validation: lengths are checked by the plugin, values here", "[
   try {
     l.act(nan_obs, true, &a);
     FAIL("no error for a NaN observation");
-  } catch (const aidrl::plugin::Error& e) {
+  } catch (const aidrl::sdk::Error& e) {
     CHECK(e.code() == AIDRL_E_INVALID_ARG);
-    CHECK(std::string(e.what()).find("obs[1]") != std::string::npos);
+    CHECK(std::string(e.what()) == "obs[1] = nan is not finite; observations must be finite numbers");
   }
   const double obs[3] = {0, 0, 0};
   try {
     l.observe(0.0, obs, false, false);
     FAIL("observe without act");
-  } catch (const aidrl::plugin::Error& e) {
+  } catch (const aidrl::sdk::Error& e) {
     CHECK(e.code() == AIDRL_E_BAD_STATE);
+    CHECK(std::string(e.what()) ==
+          "no transition to complete: call act with explore before each observe");
   }
   try {
     l.update();
     FAIL("update without data");
-  } catch (const aidrl::plugin::Error& e) {
+  } catch (const aidrl::sdk::Error& e) {
     CHECK(e.code() == AIDRL_E_BAD_STATE);
+    CHECK(std::string(e.what()) ==
+          "no transitions collected since the last update: call act with explore and observe "
+          "before update");
   }
   l.act(obs, true, &a);
-  CHECK_THROWS_AS(l.observe(INFINITY, obs, false, false), aidrl::plugin::Error);
-  CHECK_THROWS_AS(PpoLearner(PpoConfig{}, setup(1, false, 0)).update(), aidrl::plugin::Error);
+  const double inf_obs[3] = {0.0, 0.0, -INFINITY};
+  CHECK_THROWS_WITH(l.observe(0.0, inf_obs, false, false),
+                    "next_obs[2] = -inf is not finite; observations must be finite numbers");
+  CHECK_THROWS_WITH(l.observe(INFINITY, obs, false, false),
+                    "reward = inf is not finite; rewards must be finite numbers");
+  CHECK_THROWS_AS(PpoLearner(PpoConfig{}, setup(1, false, 0)).update(), aidrl::sdk::Error);
+}
+
+TEST_CASE("setup: the host's sizes need one observation and one action", "[learner]") {
+  const auto create_error = [](LearnerSetup s) -> std::string {
+    try {
+      PpoLearner l(small_config(), s);
+      return "";
+    } catch (const aidrl::sdk::Error& e) {
+      CHECK(e.code() == AIDRL_E_INVALID_ARG);
+      return e.what();
+    }
+  };
+  LearnerSetup no_obs = setup(1);
+  no_obs.n_obs = 0;
+  CHECK(create_error(no_obs) == "observation size 0: a learner needs at least one observation");
+  LearnerSetup no_action = setup(1);
+  no_action.n_action = 0;
+  CHECK(create_error(no_action) == "action size 0: a learner needs at least one action");
+  CHECK(create_error(setup(1)).empty());
 }
 
 TEST_CASE("more steps than announced: the buffer and workspaces grow", "[learner]") {

@@ -1,13 +1,11 @@
-// aidrl-rig-emulator as a child process of a test: started with
-// posix_spawn and --control, its device path read from the first line of
-// its stdout, then driven through its control channel (state, fault, quit).
-// Closing its stdin ends it, so a failing test cannot leave it behind.
+// aidrl-rig-emulator as a child process of a test: started with --control,
+// its device path read from the first line of its stdout, then driven
+// through its control channel (state, fault, quit). Closing its stdin ends
+// it, so a failing test cannot leave it behind.
 #ifndef AIDRL_TESTS_SERIAL_RIG_EMULATOR_PROCESS_HPP
 #define AIDRL_TESTS_SERIAL_RIG_EMULATOR_PROCESS_HPP
 
-#include "line_assembler.hpp"
-
-#include <sys/types.h>
+#include "support/child_process.hpp"
 
 #include <map>
 #include <string>
@@ -18,10 +16,10 @@ namespace rig_test {
 /** A running emulator. */
 class EmulatorProcess {
  public:
-  /** Starts AIDRL_RIG_EMULATOR with args (plus --control). Throws
-   *  std::runtime_error if it does not print a device within 5 s. */
-  explicit EmulatorProcess(const std::vector<std::string> &args);
-  ~EmulatorProcess();
+  /** Starts AIDRL_RIG_EMULATOR with args (plus --control); its stderr goes
+   *  to stderr_path ("" = this process's stderr). Throws std::runtime_error
+   *  if it does not print a device within 5 s. */
+  explicit EmulatorProcess(const std::vector<std::string> &args, const std::string &stderr_path = "");
   EmulatorProcess(const EmulatorProcess &) = delete;
   EmulatorProcess &operator=(const EmulatorProcess &) = delete;
 
@@ -46,34 +44,12 @@ class EmulatorProcess {
   std::string wait_exit(int timeout_ms);
 
  private:
-  std::string read_line(int timeout_ms);
-  void reap(int timeout_ms);
-
-  pid_t pid_ = -1;
-  int to_child_ = -1;
-  int from_child_ = -1;
-  aidrl::serial_rig::LineAssembler rx_{4096};
+  aidrl_test::ChildProcess child_;
   std::string device_;
 };
 
 /** Parses "key=value key=value" words into numbers (non-numbers skipped). */
 std::map<std::string, double> parse_key_values(const std::string &line);
-
-/** A fresh directory under TMPDIR, removed with its files at the end. */
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir &) = delete;
-  TempDir &operator=(const TempDir &) = delete;
-  /** The directory's path. */
-  const std::string &path() const { return path_; }
-  /** path()/name. */
-  std::string file(const std::string &name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
 
 }  // namespace rig_test
 

@@ -1,13 +1,13 @@
 // A driver connected to a lock-step emulator, set up as a manifest would
-// (parameters by name through the test host), with short timeouts so that
-// fault tests take milliseconds.
+// (parameters by name through the one plugin host), with short timeouts so
+// that fault tests take milliseconds.
 #ifndef AIDRL_TESTS_SERIAL_RIG_RIG_FIXTURE_HPP
 #define AIDRL_TESTS_SERIAL_RIG_RIG_FIXTURE_HPP
 
+#include "driver_host.hpp"
 #include "emulator_process.hpp"
 #include "rig_config.hpp"
 #include "rig_plant.hpp"
-#include "rig_test_host.hpp"
 
 #include <aidrl/plugin_support.hpp>
 
@@ -40,7 +40,7 @@ inline std::vector<std::string> lockstep_args(std::vector<std::string> extra = {
 /** An emulator and a host whose parameters point the driver at it. */
 struct RigFixture {
   explicit RigFixture(const std::vector<std::string> &emulator_args = lockstep_args())
-      : emu(emulator_args), host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size()) {
+      : emu(emulator_args) {
     host.set("device", emu.device());
     host.set("lockstep", 1.0);
     host.set("reply_timeout", 0.05);
@@ -54,7 +54,7 @@ struct RigFixture {
   }
 
   EmulatorProcess emu;
-  RigTestHost host;
+  DriverHost host;
 };
 
 /** The aidrl::plugin::Error that body throws; fails the test if none. */

@@ -1,10 +1,10 @@
 // The request/reply engine against a rig the test plays by hand on a bare
 // pseudo-terminal, for timings the emulator's faults cannot arrange: a
 // reply that is still arriving when the driver resends.
+#include "driver_host.hpp"
 #include "rig_client.hpp"
 #include "rig_config.hpp"
 #include "rig_protocol.hpp"
-#include "rig_test_host.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -78,7 +78,7 @@ class HandRig {
 
 TEST_CASE("serial_rig client: the reply behind noise answers the resent request", "[serial_rig][client][noise]") {
   HandRig rig;
-  rig_test::RigTestHost host(rig_schema(), rig_schema_size());
+  rig_test::DriverHost host;
   PortSettings port_settings;
   port_settings.path = rig.path();
   SerialPort port(port_settings, now_ns);

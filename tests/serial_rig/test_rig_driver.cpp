@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <climits>
 #include <thread>
 
@@ -34,7 +35,7 @@ TEST_CASE("serial_rig driver: identifies the rig at connect and stops its pump",
   CHECK(plant->identity().id == "AIDRL-TANK-RIG");
   CHECK(plant->identity().firmware == "1.0.0");
   CHECK(plant->identity().channels == 2);
-  CHECK(f.host.logged("connected to AIDRL-TANK-RIG firmware 1.0.0 (2 channels)"));
+  CHECK(f.host.log().contains("connected to AIDRL-TANK-RIG firmware 1.0.0 (2 channels)"));
   const auto s = f.emu.state();
   CHECK(s.at("commands") == 3);        // ID, WDT, STOP
   CHECK(s.at("wdt_ms") == 5000);       // watchdog_timeout's default
@@ -84,7 +85,7 @@ TEST_CASE("serial_rig driver: 20 steps follow the emulator within the sensor noi
   }
   CHECK(plant->counters().steps == 20);
   CHECK(plant->counters().overflow_samples > 0);  // the upper tank reached its rim
-  CHECK(f.host.logged("upper tank at its rim"));
+  CHECK(f.host.log().contains("upper tank at its rim"));
   CHECK(plant->link_counters().retries == 0);
   plant.reset();
   check_pump_off(f.emu);
@@ -100,7 +101,7 @@ TEST_CASE("serial_rig driver: destroying the plant stops the pump", "[serial_rig
   const auto s = f.emu.state();
   CHECK(s.at("pump") == 0.0);
   CHECK(s.at("cmd") == 0.0);
-  CHECK(f.host.logged("1 steps, 1 resets, 0 overruns"));
+  CHECK(f.host.log().contains("1 steps, 1 resets, 0 overruns"));
   CHECK_THAT(f.emu.quit(), Catch::Contains("pump=0.0000"));
 }
 
@@ -142,7 +143,7 @@ TEST_CASE("serial_rig driver: a device that is not the rig is refused at connect
 }
 
 TEST_CASE("serial_rig driver: a missing device fails with an I/O error naming it", "[serial_rig][driver]") {
-  rig_test::RigTestHost host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size());
+  rig_test::DriverHost host;
   host.set("device", "/dev/aidrl-missing-rig");
   const auto e = error_of([&] {
     RigPlant plant(aidrl::serial_rig::read_config(host.services()), aidrl::serial_rig::HostHooks(host.services()));
@@ -159,7 +160,7 @@ TEST_CASE("serial_rig driver: a silent device times out at connect", "[serial_ri
   int slave = -1;
   char name[PATH_MAX] = "";
   REQUIRE(openpty(&master, &slave, name, &raw, nullptr) == 0);
-  rig_test::RigTestHost host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size());
+  rig_test::DriverHost host;
   host.set("device", name).set("reply_timeout", 0.03).set("max_retries", 1.0);
   const auto e = error_of([&] {
     RigPlant plant(aidrl::serial_rig::read_config(host.services()), aidrl::serial_rig::HostHooks(host.services()));
@@ -215,7 +216,7 @@ TEST_CASE("serial_rig driver: reset drains the tanks when asked", "[serial_rig][
   CHECK(s.at("x2") < 1.0 + rig_test::kLevelTolerance);
   CHECK(s.at("samples") > 10);
   CHECK(s.at("pump") == 0.0);
-  CHECK(f.host.logged("drained after"));
+  CHECK(f.host.log().contains("drained after"));
   plant.reset();
   check_pump_off(f.emu);
 }
@@ -226,7 +227,7 @@ TEST_CASE("serial_rig driver: draining is bounded in time and by the stop flag",
   auto plant = f.connect();
   const auto e = error_of([&] { plant->reset(); });
   CHECK(e.code() == AIDRL_E_TIMEOUT);
-  CHECK_THAT(e.what(), Catch::Contains("did not drain below 1.00 cm within drain_timeout = 4.0 s"));
+  CHECK_THAT(e.what(), Catch::Contains("did not drain below 1 cm within drain_timeout = 4 s"));
   CHECK(f.emu.state().at("samples") == 2);
   f.host.request_stop();
   const auto s = error_of([&] { plant->reset(); });
@@ -252,7 +253,7 @@ TEST_CASE("serial_rig driver: the rig's watchdog stops the pump when the driver 
   // The next sample reports the trip; the driver counts and warns.
   plant->step(5.0);
   CHECK(plant->counters().watchdog_trips == 1);
-  CHECK(f.host.logged("watchdog stopped the pump during the last sample"));
+  CHECK(f.host.log().contains("watchdog stopped the pump during the last sample"));
   plant.reset();
   check_pump_off(f.emu);
 }
@@ -273,7 +274,7 @@ TEST_CASE("serial_rig driver: real-time pacing and overruns", "[serial_rig][driv
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the controller is late
   plant->step(3.0);
   CHECK(plant->counters().overruns == 1);
-  CHECK(f.host.logged("overrun: step() came"));
+  CHECK(f.host.log().contains("overrun: step() came"));
   plant.reset();
   check_pump_off(f.emu);
 }
@@ -282,13 +283,13 @@ TEST_CASE("serial_rig driver: a lock-step setting against a real-time rig is rep
   RigFixture f({"--x1", "1", "--x2", "1"});  // real time, the driver in lock-step
   auto plant = f.connect();
   plant->reset();
-  CHECK(f.host.logged("lockstep = true but the rig runs in real time"));
+  CHECK(f.host.log().contains("lockstep = true but the rig runs in real time"));
   plant.reset();
   check_pump_off(f.emu);
 }
 
 TEST_CASE("serial_rig driver: inconsistent parameters are refused before connecting", "[serial_rig][driver][config]") {
-  rig_test::RigTestHost host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size());
+  rig_test::DriverHost host;
   auto code_and_text = [&](const char *needle) {
     const auto e = error_of([&] { aidrl::serial_rig::read_config(host.services()); });
     CHECK(e.code() == AIDRL_E_INVALID_ARG);
@@ -307,7 +308,7 @@ TEST_CASE("serial_rig driver: inconsistent parameters are refused before connect
 }
 
 TEST_CASE("serial_rig driver: physical level ranges are checked before connecting", "[serial_rig][driver][config]") {
-  rig_test::RigTestHost host(aidrl::serial_rig::rig_schema(), aidrl::serial_rig::rig_schema_size());
+  rig_test::DriverHost host;
   auto code_and_text = [&](const char *needle) {
     const auto e = error_of([&] { aidrl::serial_rig::read_config(host.services()); });
     CHECK(e.code() == AIDRL_E_INVALID_ARG);
@@ -329,10 +330,14 @@ TEST_CASE("serial_rig driver: physical level ranges are checked before connectin
     host.set("level_max_nominal", 12.0).set("x1_level_max", 15.0);
     code_and_text("level_max_nominal (12 cm) exceeds x2_level_max (10 cm)");
   }
-  SECTION("a negative or non-finite tolerance") {
-    host.set("level_tolerance", -0.5);
-    code_and_text("'level_tolerance' = -0.5 is outside [0, inf] cm");
-    host.set("level_tolerance", std::nan(""));
-    code_and_text("'level_tolerance' must be finite");
+  SECTION("an infinite tolerance, which the schema's range [0, inf] admits") {
+    host.set("level_tolerance", HUGE_VAL);
+    code_and_text("parameter 'level_tolerance' must be finite, not inf");
+  }
+  SECTION("an infinite calibration or input limit") {
+    host.set("x2_offset", -HUGE_VAL);
+    code_and_text("parameter 'x2_offset' must be finite, not -inf");
+    host.set("x2_offset", -1.25).set("u_max", HUGE_VAL);
+    code_and_text("parameter 'u_max' must be finite, not inf");
   }
 }

@@ -3,6 +3,7 @@
 // with the right status code and a message, and the pump is off at the end
 // either way. Reply timeout 50 ms, 3 retries (fixture).
 #include "rig_fixture.hpp"
+#include "support/files.hpp"
 
 #include <chrono>
 #include <thread>
@@ -149,7 +150,7 @@ TEST_CASE("serial_rig faults: a late reply is not taken for the next one", "[ser
 }
 
 TEST_CASE("serial_rig faults: the device goes away and comes back", "[serial_rig][faults][reconnect]") {
-  rig_test::TempDir dir;
+  aidrl_test::TempDir dir("rig");
   RigFixture f(rig_test::lockstep_args({"--link", dir.file("rig")}));
   REQUIRE(f.emu.device() == dir.file("rig"));
   auto plant = f.connect();
@@ -169,7 +170,7 @@ TEST_CASE("serial_rig faults: the device goes away and comes back", "[serial_rig
 }
 
 TEST_CASE("serial_rig faults: the device goes away for good", "[serial_rig][faults][reconnect]") {
-  rig_test::TempDir dir;
+  aidrl_test::TempDir dir("rig");
   RigFixture f(rig_test::lockstep_args({"--link", dir.file("rig")}));
   f.host.set("watchdog_timeout", 0.04).set("reopen_timeout", 0.1);
   auto plant = f.connect();
@@ -198,7 +199,7 @@ TEST_CASE("serial_rig faults: the rig powers off", "[serial_rig][faults][reconne
   // Through a link that goes with the emulator: reopening its /dev/pts/N
   // by number could reach another test's emulator that got the number
   // (TIOCEXCL does not stop root), and drive that one.
-  rig_test::TempDir dir;
+  aidrl_test::TempDir dir("rig");
   RigFixture f(rig_test::lockstep_args({"--link", dir.file("rig")}));
   f.host.set("reopen_timeout", 0.05);
   auto plant = f.connect();
@@ -292,7 +293,7 @@ TEST_CASE("serial_rig faults: reset refuses an implausible initial state", "[ser
   f.emu.fault("forge GET 1 2.3039 1e9 0000");
   const auto e = error_of([&] { plant->reset(); });
   CHECK(e.code() == AIDRL_E_IO);
-  CHECK_THAT(e.what(), Catch::Contains("that is x2 = 2.5e+09 cm") && Catch::Contains("pump was set to the safe input"));
+  CHECK_THAT(e.what(), Catch::Contains("that is x2 = 2499999998.75 cm") && Catch::Contains("pump was set to the safe input"));
   check_pump_off(f.emu);
   check_matches(plant->reset(), f.emu);
 }
@@ -377,6 +378,28 @@ TEST_CASE("serial_rig faults: a reply still arriving behind noise is taken by th
   const auto &c = plant->link_counters();
   CHECK(c.corrupt_replies == 1);  // the noise, nothing else
   CHECK(c.retries == 1);
+  CHECK(c.timeouts == 0);
+  plant.reset();
+  check_pump_off(f.emu);
+}
+
+TEST_CASE("serial_rig faults: a reply a few ms behind noise is waited for rather than resent",
+          "[serial_rig][faults][noise]") {
+  // The reply arrives in fragments 2 ms apart right behind the noise, as
+  // from a USB adapter that passes data on every few ms. With a 0.5 s reply
+  // timeout the driver waits up to 50 ms behind an unreadable line, so the
+  // reply is taken without a resend.
+  RigFixture f(rig_test::lockstep_args({"--split-gap-ms", "2"}));
+  f.host.set("reply_timeout", 0.5);
+  auto plant = f.connect();
+  plant->reset();
+  f.emu.fault("garbage 1");
+  f.emu.fault("split 1");
+  const auto r = plant->step(3.0);
+  check_matches(r.measurement, f.emu);
+  const auto &c = plant->link_counters();
+  CHECK(c.corrupt_replies == 1);  // the noise
+  CHECK(c.retries == 0);
   CHECK(c.timeouts == 0);
   plant.reset();
   check_pump_off(f.emu);

@@ -235,6 +235,10 @@ TEST_CASE("serial_rig dialect: bad templates are refused naming the key", "[seri
   CHECK_THROWS_WITH(with(Op::set_pump, {"SET {u", ""}), Catch::Contains("without"));
   CHECK_THROWS_WITH(with(Op::read_sensors, {"-", ""}), Catch::Contains("cmd_get"));
   CHECK_THROWS_WITH(make_dialect("modbus"), Catch::Contains("dialect") && Catch::Contains("aidrl, plain"));
+  // No "serial_rig:" of its own: the host prefixes where a message came from.
+  CHECK_THROWS_WITH(make_dialect("modbus"), "parameter 'dialect' = \"modbus\" is not a known dialect (aidrl, plain)");
+  CHECK_THROWS_WITH(with(Op::set_pump, {"SET", ""}),
+                    "parameter 'cmd_set' = \"SET\": must send the voltage as {u} or {u_mv}");
 }
 
 TEST_CASE("serial_rig protocol: partial lines are reassembled", "[serial_rig][protocol]") {
@@ -282,15 +286,4 @@ TEST_CASE("serial_rig physical range: finite values within the tolerance only", 
   const PhysicalRange exact{0.0, 10.0, 0.0};
   CHECK(exact.admits(10.0));
   CHECK_FALSE(exact.admits(std::nextafter(10.0, 11.0)));
-}
-
-TEST_CASE("serial_rig physical range: absurd values are quoted short", "[serial_rig][protocol][range]") {
-  CHECK(short_number(2.5) == "2.5");
-  CHECK(short_number(-1.25) == "-1.25");
-  CHECK(short_number(11.05) == "11.05");
-  CHECK(short_number(10.0) == "10");
-  CHECK(short_number(2.5e300) == "2.5e+300");
-  CHECK(short_number(-1e300) == "-1e+300");
-  CHECK(short_number(std::numeric_limits<double>::quiet_NaN()) == "nan");
-  CHECK(short_number(-std::numeric_limits<double>::infinity()) == "-inf");
 }

@@ -1,51 +1,60 @@
-// The serial_rig plugin through its C table, loaded with dlopen the way the
-// core loads it, against a lock-step emulator: descriptor and schema, info
+// The serial_rig plugin through its C table, loaded by the one plugin host
+// (aidrl::PluginHost) the way the core loads it, against a lock-step emulator: descriptor and schema, info
 // flags, reset without a state, step, safe_stop, destroy, and the status
 // codes and messages of the failures a manifest user meets first.
-#include "descriptor_checks.hpp"
 #include "emulator_process.hpp"
-#include "plugin_test_host.hpp"
-#include "rig_test_host.hpp"
+#include "support/descriptor_checks.hpp"
 
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
 #include <string>
 
-using aidrl_test::PluginLibrary;
+using aidrl::PluginHost;
 using rig_test::EmulatorProcess;
-using rig_test::RigTestHost;
 
 namespace {
 
 const aidrl_plant_api &api_of(const aidrl_plugin_descriptor &d) { return *static_cast<const aidrl_plant_api *>(d.api); }
 
-/** The plugin, its schema defaults in a host, pointed at an emulator. */
+/** The plugin in a host, its parameters at the schema's defaults but for
+ *  short timeouts, and the instance create() made. */
 struct AbiFixture {
-  AbiFixture() : lib(AIDRL_SERIAL_RIG_PLUGIN), d(*lib.descriptor()), api(api_of(d)), host(d.params, d.n_params) {
-    host.set("lockstep", 1.0).set("reply_timeout", 0.05).set("reopen_timeout", 0.2);
+  AbiFixture() : host(AIDRL_SERIAL_RIG_PLUGIN), api(host.plant_api()) {
+    host.set("lockstep", 1.0);
+    host.set("reply_timeout", 0.05);
+    host.set("reopen_timeout", 0.2);
   }
+  /** create() with the host's parameters; plant and err hold the outcome. */
   aidrl_status create() {
-    err[0] = '\0';
-    return api.create(host.services(), &plant, err, sizeof err);
+    instance.emplace(host.create_plant());
+    plant = instance->get();
+    err = instance->error();
+    return instance->status();
   }
-  ~AbiFixture() { api.destroy(plant); }
+  /** destroy() now, as the core does at the end of a session. */
+  void destroy() {
+    instance->destroy();
+    plant = nullptr;
+  }
 
-  PluginLibrary lib;
-  const aidrl_plugin_descriptor &d;
+  PluginHost host;
   const aidrl_plant_api &api;
-  RigTestHost host;
+  std::optional<aidrl::PlantInstance> instance;
   aidrl_plant *plant = nullptr;
-  char err[1024] = "";
+  std::string err;
 };
 
 }  // namespace
 
 TEST_CASE("serial_rig abi: descriptor and parameter schema", "[serial_rig][abi]") {
-  PluginLibrary lib(AIDRL_SERIAL_RIG_PLUGIN);
-  const aidrl_plugin_descriptor *d = lib.descriptor();
+  PluginHost host(AIDRL_SERIAL_RIG_PLUGIN);
+  const aidrl_plugin_descriptor *d = &host.descriptor();
   aidrl_test::check_descriptor(d, AIDRL_KIND_PLANT, "serial_rig");
   const aidrl_plant_api &api = api_of(*d);
   CHECK(api.struct_size == sizeof(aidrl_plant_api));
@@ -105,8 +114,7 @@ TEST_CASE("serial_rig abi: a session against the emulator", "[serial_rig][abi]")
   const double u2[1] = {3.0};
   REQUIRE(f.api.step(f.plant, u2, 1, x, y, ua) == AIDRL_OK);
   CHECK(emu.state().at("pump") == 3.0);
-  f.api.destroy(f.plant);
-  f.plant = nullptr;
+  f.destroy();
   const auto s = emu.state();
   CHECK(s.at("pump") == 0.0);
   CHECK(s.at("cmd") == 0.0);
@@ -134,7 +142,8 @@ TEST_CASE("serial_rig abi: a wrong identity is refused", "[serial_rig][abi]") {
 TEST_CASE("serial_rig abi: a timeout mid-episode, then recovery after reset", "[serial_rig][abi]") {
   EmulatorProcess emu({"--lockstep"});
   AbiFixture f;
-  f.host.set("device", emu.device()).set("max_retries", 1.0);
+  f.host.set("device", emu.device());
+  f.host.set("max_retries", 1.0);
   REQUIRE(f.create() == AIDRL_OK);
   double x[2], y[1], ua[1];
   REQUIRE(f.api.reset(f.plant, 0, nullptr, 0, x, y) == AIDRL_OK);
@@ -148,17 +157,77 @@ TEST_CASE("serial_rig abi: a timeout mid-episode, then recovery after reset", "[
   CHECK(f.api.reset(f.plant, 0, nullptr, 0, x, y) == AIDRL_OK);
   CHECK(f.api.step(f.plant, u, 1, x, y, ua) == AIDRL_OK);
   CHECK(emu.state().at("pump") == 5.0);
-  f.api.destroy(f.plant);
-  f.plant = nullptr;
+  f.destroy();
   CHECK(emu.state().at("pump") == 0.0);
 }
 
 TEST_CASE("serial_rig abi: parameter errors name the key", "[serial_rig][abi]") {
   AbiFixture f;
-  f.host.set("device", "/dev/null").set("dialect", "modbus");
-  CHECK(f.create() == AIDRL_E_INVALID_ARG);
-  CHECK_THAT(std::string(f.err), Catch::Contains("'dialect'") && Catch::Contains("modbus"));
-  f.host.set("dialect", "aidrl").set("u_min", 5.0).set("u_max", 1.0);
+  f.host.set("device", "/dev/null");
+  // A value outside the schema's choices: the host refuses it, as a manifest's.
+  CHECK_THROWS_AS(f.host.set("dialect", "modbus"), aidrl::ManifestError);
+  CHECK_THROWS_WITH(f.host.set("dialect", "modbus"), Catch::Contains("dialect") && Catch::Contains("modbus"));
+  // A relation the schema cannot express: the plugin refuses it.
+  f.host.set("u_min", 5.0);
+  f.host.set("u_max", 1.0);
   CHECK(f.create() == AIDRL_E_INVALID_ARG);
   CHECK_THAT(std::string(f.err), Catch::Contains("u_min"));
+}
+
+// The SDK's function table around the driver: the wrapper refuses what the
+// call order or the arguments' shape make wrong, before the rig hears of
+// it, and messages carry no prefix of their own (the host adds one).
+
+TEST_CASE("serial_rig abi: step before the first reset is refused and sends nothing", "[serial_rig][abi]") {
+  EmulatorProcess emu({"--lockstep"});
+  AbiFixture f;
+  f.host.set("device", emu.device());
+  REQUIRE(f.create() == AIDRL_OK);
+  const double commands = emu.state().at("commands");  // ID, WDT, STOP
+  double x[2], y[1], ua[1];
+  const double u[1] = {5.0};
+  CHECK(f.api.step(f.plant, u, 1, x, y, ua) == AIDRL_E_BAD_STATE);
+  CHECK_THAT(f.api.last_error(f.plant), Catch::StartsWith("step before the first reset"));
+  CHECK(emu.state().at("commands") == commands);
+  CHECK(emu.state().at("pump") == 0.0);
+  REQUIRE(f.api.reset(f.plant, 0, nullptr, 0, x, y) == AIDRL_OK);
+  CHECK(f.api.step(f.plant, u, 1, x, y, ua) == AIDRL_OK);
+  CHECK(emu.state().at("pump") == 5.0);
+}
+
+TEST_CASE("serial_rig abi: bad arguments are refused by the wrapper with the pump left alone", "[serial_rig][abi]") {
+  EmulatorProcess emu({"--lockstep"});
+  AbiFixture f;
+  f.host.set("device", emu.device());
+  REQUIRE(f.create() == AIDRL_OK);
+  double x[2], y[1], ua[1];
+  REQUIRE(f.api.reset(f.plant, 0, nullptr, 0, x, y) == AIDRL_OK);
+  const double u[1] = {4.0};
+  REQUIRE(f.api.step(f.plant, u, 1, x, y, ua) == AIDRL_OK);
+  const double commands = emu.state().at("commands");
+  CHECK(f.api.step(f.plant, nullptr, 1, x, y, ua) == AIDRL_E_INVALID_ARG);
+  CHECK(std::string(f.api.last_error(f.plant)) == "u is NULL");
+  CHECK(f.api.step(f.plant, u, 1, x, y, nullptr) == AIDRL_E_INVALID_ARG);
+  CHECK(std::string(f.api.last_error(f.plant)) == "u_applied is NULL");
+  CHECK(f.api.reset(f.plant, 0, nullptr, 0, nullptr, y) == AIDRL_E_INVALID_ARG);
+  CHECK(std::string(f.api.last_error(f.plant)) == "x is NULL");
+  const double x0[2] = {1.0, 1.0};
+  CHECK(f.api.reset(f.plant, 0, x0, 2, x, y) == AIDRL_E_INVALID_ARG);
+  CHECK_THAT(f.api.last_error(f.plant), Catch::StartsWith("a real rig cannot be put into a given state"));
+  CHECK(emu.state().at("commands") == commands);  // none of them reached the rig
+  CHECK(emu.state().at("pump") == 4.0);
+  f.destroy();  // destroy still stops the pump
+  CHECK(emu.state().at("pump") == 0.0);
+}
+
+TEST_CASE("serial_rig abi: messages carry no prefix of the plugin's own", "[serial_rig][abi]") {
+  AbiFixture f;
+  f.host.set("device", "/dev/aidrl-missing-rig");
+  CHECK(f.create() == AIDRL_E_IO);
+  CHECK_THAT(std::string(f.err), Catch::StartsWith("cannot open serial device '/dev/aidrl-missing-rig'"));
+  f.host.set("device", "/dev/null");
+  f.host.set("u_min", 5.0);
+  f.host.set("u_max", 1.0);
+  CHECK(f.create() == AIDRL_E_INVALID_ARG);
+  CHECK(std::string(f.err) == "u_min (5 V) must be below u_max (1 V)");
 }

@@ -22,8 +22,9 @@ target_compile_definitions(aidrl_closing_simulator PRIVATE CLOSING_PLANT_NAME="c
 target_compile_definitions(aidrl_closing_bad_info PRIVATE CLOSING_PLANT_NAME="closing_bad_info"
   CLOSING_PLANT_FLAGS=AIDRL_PLANT_FLAG_REALTIME CLOSING_PLANT_BAD_INFO=1)
 
-add_executable(test_signals test_signals.cpp child_process.cpp test_plant_closing.cpp test_output_files.cpp)
-target_link_libraries(test_signals PRIVATE aidrl_core aidrl_rig_test_support Catch2::Catch2WithMain)
+add_executable(test_signals test_signals.cpp test_plant_closing.cpp test_output_files.cpp)
+target_link_libraries(test_signals PRIVATE aidrl_core aidrl_rig_test_support aidrl_test_support
+                      Catch2::Catch2WithMain)
 target_compile_options(test_signals PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_signals PRIVATE
   AIDRL_TEST_CLI="$<TARGET_FILE:aidrl>"

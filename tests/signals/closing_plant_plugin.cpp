@@ -10,14 +10,11 @@
  *                           host refuses after create() succeeded
  * It has no parameters; x follows u with a one-sample lag.
  */
-#include <aidrl/plugin.h>
-#include <aidrl/plugin_support.hpp>
+#include <aidrl/sdk/sdk.hpp>
 
 #include <string>
 
 namespace {
-
-using aidrl::plugin::Error;
 
 const char *const kStateNames[] = {"x1", "x2"};
 const char *const kStateUnits[] = {"cm", "cm"};
@@ -26,97 +23,61 @@ const char *const kOutputUnits[] = {"cm"};
 const char *const kInputNames[] = {"u"};
 const char *const kInputUnits[] = {"V"};
 
-}  // namespace
-
-struct aidrl_plant {
-  explicit aidrl_plant(const aidrl_host *h) : host(h) {
-    shape.input_max[0] = 10.0;
-    shape.state_max[0] = shape.state_max[1] = shape.output_max[0] = 10.0;
-    shape.link(CLOSING_PLANT_FLAGS, CLOSING_PLANT_BAD_INFO ? 0.0 : 1.0,
-               {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
+class ClosingPlant {
+ public:
+  explicit ClosingPlant(const aidrl_host *host) : host_(host) {
+    shape_.input_max[0] = 10.0;
+    shape_.state_max[0] = shape_.state_max[1] = shape_.output_max[0] = 10.0;
+    shape_.link(CLOSING_PLANT_FLAGS, CLOSING_PLANT_BAD_INFO ? 0.0 : 1.0,
+                {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
   }
+  ~ClosingPlant() { note("destroy"); }
+  ClosingPlant(const ClosingPlant &) = delete;
+  ClosingPlant &operator=(const ClosingPlant &) = delete;
 
-  void note(const std::string &what) const {
-    if (host->log != nullptr) host->log(host->ctx, AIDRL_LOG_INFO, what.c_str());
-  }
+  const aidrl_plant_info &info() const { return shape_.info; }
 
-  const aidrl_host *host;
-  double x[2] = {0.0, 0.0};
-  unsigned long steps = 0;
-  std::string last_error;
-  aidrl::plugin::PlantInfoStore<2, 1, 1> shape;
-};
-
-namespace {
-
-aidrl_status plant_create(const aidrl_host *host, aidrl_plant **out, char *err, uint32_t err_cap) {
-  return aidrl::plugin::guarded_create(out, err, err_cap, [&] { return new aidrl_plant(host); });
-}
-
-void plant_destroy(aidrl_plant *p) {
-  p->note("destroy");
-  delete p;
-}
-
-const char *plant_last_error(aidrl_plant *p) { return p->last_error.c_str(); }
-
-const aidrl_plant_info *plant_info(aidrl_plant *p) { return &p->shape.info; }
-
-aidrl_status plant_reset(aidrl_plant *p, uint64_t, const double *x0, uint32_t nx, double *x, double *y) {
-  return aidrl::plugin::guarded(p->last_error, [&] {
+  void reset(uint64_t /*seed*/, const double *x0, double *x, double *y) {
     if (x0 != nullptr) {
-      aidrl::plugin::check_length("closing_plant: reset: x0", nx, 2);
-      p->x[0] = x0[0];
-      p->x[1] = x0[1];
+      x_[0] = x0[0];
+      x_[1] = x0[1];
     }
-    x[0] = p->x[0];
-    x[1] = p->x[1];
-    y[0] = p->x[1];
-    return AIDRL_OK;
-  });
-}
+    write_state(x, y);
+  }
 
-aidrl_status plant_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y, double *u_applied) {
-  return aidrl::plugin::guarded(p->last_error, [&] {
-    aidrl::plugin::check_length("closing_plant: step: u", nu, 1);
-    ++p->steps;
-    p->note("step " + std::to_string(p->steps));
-    p->x[1] = p->x[0];
-    p->x[0] = u[0];
-    x[0] = p->x[0];
-    x[1] = p->x[1];
-    y[0] = p->x[1];
+  void step(const double *u, double *x, double *y, double *u_applied) {
+    ++steps_;
+    note("step " + std::to_string(steps_));
+    x_[1] = x_[0];
+    x_[0] = u[0];
+    write_state(x, y);
     u_applied[0] = u[0];
-    return AIDRL_OK;
-  });
-}
+  }
 
-aidrl_status plant_safe_stop(aidrl_plant *p) {
-  p->note("safe_stop");
-  return AIDRL_OK;
-}
+  void safe_stop() { note("safe_stop"); }
 
-const aidrl_plant_api kApi = {
-    sizeof(aidrl_plant_api), plant_create, plant_destroy, plant_last_error, plant_info, plant_reset, plant_step,
-    plant_safe_stop,         nullptr,
+ private:
+  void note(const std::string &what) const {
+    if (host_->log != nullptr) host_->log(host_->ctx, AIDRL_LOG_INFO, what.c_str());
+  }
+  void write_state(double *x, double *y) const {
+    x[0] = x_[0];
+    x[1] = x_[1];
+    y[0] = x_[1];
+  }
+
+  const aidrl_host *host_;
+  double x_[2] = {0.0, 0.0};
+  unsigned long steps_ = 0;
+  aidrl::sdk::PlantInfoStore<2, 1, 1> shape_;
 };
 
-const aidrl_plugin_descriptor kDescriptor = {
-    sizeof(aidrl_plugin_descriptor),
-    AIDRL_ABI_MAJOR,
-    AIDRL_ABI_MINOR,
-    AIDRL_KIND_PLANT,
-    CLOSING_PLANT_NAME,
-    "0.1.0",
-    "Test fixture: logs every step, safe_stop and destroy the host calls",
-    0,
-    nullptr,
-    &kApi,
-};
+constexpr aidrl_plant_api kApi = aidrl::sdk::plant_api<ClosingPlant>();
+
+constexpr aidrl_plugin_descriptor kDescriptor = aidrl::sdk::make_descriptor(
+    AIDRL_KIND_PLANT, CLOSING_PLANT_NAME, "0.1.0",
+    "Test fixture: logs every step, safe_stop and destroy the host calls", &kApi);
 
 }  // namespace
 
-const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) {
-  (void)host_abi_minor;
-  return &kDescriptor;
-}
+AIDRL_SDK_ENTRY(kDescriptor)

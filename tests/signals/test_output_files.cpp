@@ -5,16 +5,16 @@
 // replaced with a note in the summary.
 #include <catch2/catch.hpp>
 
-#include "child_process.hpp"
-#include "emulator_process.hpp"
+#include "support/child_process.hpp"
+#include "support/files.hpp"
 
 #include <fstream>
 #include <string>
 #include <vector>
 
-using rig_test::TempDir;
-using signals_test::ChildProcess;
-using signals_test::read_text;
+using aidrl_test::ChildProcess;
+using aidrl_test::read_text;
+using aidrl_test::TempDir;
 
 namespace {
 

@@ -8,16 +8,14 @@
 // during the shutdown must not cut it short.
 #include <catch2/catch.hpp>
 
-#include "child_process.hpp"
 #include "emulator_process.hpp"
+#include "support/child_process.hpp"
+#include "support/files.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <signal.h>
-#include <unistd.h>
+#include <sys/stat.h>
 
 #include <chrono>
-#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -26,51 +24,20 @@
 #include <thread>
 #include <vector>
 
+using aidrl_test::ChildProcess;
+using aidrl_test::ExitStatus;
+using aidrl_test::now_s;
+using aidrl_test::read_text;
+using aidrl_test::TempDir;
 using rig_test::EmulatorProcess;
-using rig_test::TempDir;
-using signals_test::ChildProcess;
-using signals_test::ExitStatus;
-using signals_test::now_s;
-using signals_test::read_text;
 
 namespace {
 
 constexpr double kSampleTime = 0.05;  // s, the rig's sample period in these tests
 
-// A TempDir whose subfolders (run folders, reports) go with it.
-class Scratch : public TempDir {
- public:
-  Scratch() = default;
-  ~Scratch() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path(), ignored);
-  }
-};
-
 void write_file(const std::string &path, const std::string &text) { std::ofstream(path, std::ios::binary) << text; }
 
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
-
-// The emulator's stderr (its -v log of every request) goes to a file: the
-// child inherits this process's stderr while it is pointed there.
-class StderrTo {
- public:
-  explicit StderrTo(const std::string &path)
-      : saved_(::dup(STDERR_FILENO)), file_(::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644)) {
-    if (saved_ < 0 || file_ < 0) throw std::runtime_error("cannot redirect stderr to " + path);
-    ::dup2(file_, STDERR_FILENO);
-  }
-  ~StderrTo() {
-    ::dup2(saved_, STDERR_FILENO);
-    ::close(saved_);
-    ::close(file_);
-  }
-  StderrTo(const StderrTo &) = delete;
-  StderrTo &operator=(const StderrTo &) = delete;
-
- private:
-  int saved_, file_;
-};
 
 // A real-time emulated rig with its watchdog off and its request log in a file.
 class Rig {
@@ -88,10 +55,10 @@ class Rig {
   }
 
  private:
+  // Its stderr, the -v log of every request, goes to log_path.
   static std::unique_ptr<EmulatorProcess> start(const std::string &log_path) {
-    StderrTo to(log_path);
     return std::make_unique<EmulatorProcess>(
-        std::vector<std::string>{"-v", "--watchdog-ms", "0", "--x1", "3", "--x2", "2"});
+        std::vector<std::string>{"-v", "--watchdog-ms", "0", "--x1", "3", "--x2", "2"}, log_path);
   }
   std::string log_path_;
   std::unique_ptr<EmulatorProcess> emulator_;
@@ -214,7 +181,7 @@ void wait_until_running(ChildProcess &cli, Rig &rig, bool drives_pump, const std
 
 // Runs a command, signals it `delay_s` after it began, checks how it ended.
 void check_signal_stops(const CommandFactory &make, int sig, double delay_s) {
-  Scratch dir;
+  TempDir dir("signals");
   Rig rig(dir.file("emulator.log"));
   const Command c = make(dir, rig);
   const std::string err = dir.file("stderr.txt");
@@ -288,7 +255,7 @@ TEST_CASE("SIGHUP (the terminal closed) stops simulate like Ctrl-C", "[signals][
 }
 
 TEST_CASE("a second and a third signal during the shutdown do not cut it short", "[signals][process]") {
-  Scratch dir;
+  TempDir dir("signals");
   Rig rig(dir.file("emulator.log"));
   const Command c = evaluate_command(dir, rig);
   const std::string err = dir.file("stderr.txt");

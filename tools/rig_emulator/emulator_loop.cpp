@@ -48,7 +48,7 @@ class EmulatorLoop {
       : options_(o), line_(o.link), physics_(o.physics), firmware_(o.firmware, physics_, monotonic_ns()) {
     for (const std::string &spec : o.faults) {
       const std::string err = faults_.apply(spec);
-      if (!err.empty()) throw std::invalid_argument("aidrl-rig-emulator: --fault '" + spec + "': " + err);
+      if (!err.empty()) throw std::invalid_argument("--fault '" + spec + "': " + err);
     }
   }
 
@@ -65,6 +65,10 @@ class EmulatorLoop {
   std::string state_line(std::int64_t now);
   void read_line_input(std::int64_t now);
   void read_control_input(std::int64_t now);
+  void advance(std::int64_t now);
+  int poll_timeout_ms(std::int64_t now) const;
+  void wait_and_serve(int sigfd, int timeout_ms);
+  std::string exit_line(std::int64_t now);
 
   const EmulatorOptions &options_;
   PtyLine line_;
@@ -244,17 +248,82 @@ void EmulatorLoop::read_control_input(std::int64_t now) {
   while (!done_ && control_rx_.next(line)) on_control(line, now);
 }
 
-int EmulatorLoop::run() {
+/** Blocks SIGINT, SIGTERM and SIGHUP and returns a signalfd that reads
+ *  them: no global flag, and no race between checking a flag and entering
+ *  poll(). */
+int open_signal_fd() {
   sigset_t mask;
   sigemptyset(&mask);
   sigaddset(&mask, SIGINT);
   sigaddset(&mask, SIGTERM);
   sigaddset(&mask, SIGHUP);
   sigprocmask(SIG_BLOCK, &mask, nullptr);
-  // A signalfd instead of a handler: no global flag, and no race between
-  // checking a flag and entering poll().
   const int sigfd = signalfd(-1, &mask, SFD_CLOEXEC | SFD_NONBLOCK);
-  if (sigfd < 0) throw std::runtime_error("aidrl-rig-emulator: signalfd: " + std::generic_category().message(errno));
+  if (sigfd < 0) throw std::runtime_error("signalfd: " + std::generic_category().message(errno));
+  return sigfd;
+}
+
+void EmulatorLoop::advance(std::int64_t now) {
+  if (firmware_.poll(now)) note("watchdog tripped: pump stopped");
+  if (!line_.is_up() && reopen_at_ && now >= *reopen_at_) {
+    reopen_at_.reset();
+    line_.open();
+    note("line back on " + line_.pts_path());
+  }
+  flush_output(now);
+}
+
+int EmulatorLoop::poll_timeout_ms(std::int64_t now) const {
+  std::int64_t wake = std::numeric_limits<std::int64_t>::max();
+  if (!out_.empty() && pending_.empty()) wake = std::min(wake, out_.front().due_ns);
+  if (const auto d = firmware_.watchdog_deadline()) wake = std::min(wake, *d);
+  if (reopen_at_) wake = std::min(wake, *reopen_at_);
+  if (wake == std::numeric_limits<std::int64_t>::max()) return -1;
+  return static_cast<int>(std::clamp<std::int64_t>((wake - now + kMs - 1) / kMs, 0, INT_MAX));
+}
+
+void EmulatorLoop::wait_and_serve(int sigfd, int timeout_ms) {
+  pollfd fds[3];
+  nfds_t n = 0;
+  fds[n++] = {sigfd, POLLIN, 0};
+  const int control_index = options_.control && stdin_open_ ? static_cast<int>(n) : -1;
+  if (control_index >= 0) fds[n++] = {STDIN_FILENO, POLLIN, 0};
+  const int line_index = line_.is_up() ? static_cast<int>(n) : -1;
+  if (line_index >= 0)
+    fds[n++] = {line_.master_fd(), static_cast<short>(POLLIN | (pending_.empty() ? 0 : POLLOUT)), 0};
+  if (::poll(fds, n, timeout_ms) < 0) {
+    if (errno == EINTR) return;
+    throw std::runtime_error("poll: " + std::generic_category().message(errno));
+  }
+  const std::int64_t now = monotonic_ns();
+  if ((fds[0].revents & POLLIN) != 0) {
+    signalfd_siginfo info{};
+    if (::read(sigfd, &info, sizeof info) > 0) {
+      exit_reason_ = "signal";
+      done_ = true;
+    }
+  }
+  if (!done_ && control_index >= 0 && (fds[control_index].revents & (POLLIN | POLLHUP)) != 0)
+    read_control_input(now);
+  if (!done_ && line_index >= 0 && line_.is_up()) {
+    if ((fds[line_index].revents & POLLIN) != 0) read_line_input(now);
+    if ((fds[line_index].revents & POLLOUT) != 0) flush_output(now);
+  }
+}
+
+std::string EmulatorLoop::exit_line(std::int64_t now) {
+  firmware_.poll(now);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "exit reason=%s pump=%.4f cmd=%.4f x1=%.9f x2=%.9f wdt_trips=%llu commands=%llu",
+                exit_reason_.c_str(), firmware_.pump_v(), firmware_.commanded_v(), physics_.levels().x1,
+                physics_.levels().x2, static_cast<unsigned long long>(firmware_.watchdog_trips()),
+                static_cast<unsigned long long>(firmware_.commands()));
+  return buf;
+}
+
+int EmulatorLoop::run() {
+  const int sigfd = open_signal_fd();
   signal(SIGPIPE, SIG_IGN);
 
   line_.open();
@@ -263,60 +332,12 @@ int EmulatorLoop::run() {
        (options_.link.empty() ? "" : " via " + options_.link));
 
   while (!done_) {
-    std::int64_t now = monotonic_ns();
-    if (firmware_.poll(now)) note("watchdog tripped: pump stopped");
-    if (!line_.is_up() && reopen_at_ && now >= *reopen_at_) {
-      reopen_at_.reset();
-      line_.open();
-      note("line back on " + line_.pts_path());
-    }
-    flush_output(now);
-
-    std::int64_t wake = std::numeric_limits<std::int64_t>::max();
-    if (!out_.empty() && pending_.empty()) wake = std::min(wake, out_.front().due_ns);
-    if (const auto d = firmware_.watchdog_deadline()) wake = std::min(wake, *d);
-    if (reopen_at_) wake = std::min(wake, *reopen_at_);
-    int timeout_ms = -1;
-    if (wake != std::numeric_limits<std::int64_t>::max())
-      timeout_ms = static_cast<int>(std::clamp<std::int64_t>((wake - now + kMs - 1) / kMs, 0, INT_MAX));
-
-    pollfd fds[3];
-    nfds_t n = 0;
-    fds[n++] = {sigfd, POLLIN, 0};
-    const int control_index = options_.control && stdin_open_ ? static_cast<int>(n) : -1;
-    if (control_index >= 0) fds[n++] = {STDIN_FILENO, POLLIN, 0};
-    const int line_index = line_.is_up() ? static_cast<int>(n) : -1;
-    if (line_index >= 0)
-      fds[n++] = {line_.master_fd(), static_cast<short>(POLLIN | (pending_.empty() ? 0 : POLLOUT)), 0};
-    if (::poll(fds, n, timeout_ms) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error("aidrl-rig-emulator: poll: " + std::generic_category().message(errno));
-    }
-    now = monotonic_ns();
-    if ((fds[0].revents & POLLIN) != 0) {
-      signalfd_siginfo info{};
-      if (::read(sigfd, &info, sizeof info) > 0) {
-        exit_reason_ = "signal";
-        done_ = true;
-      }
-    }
-    if (!done_ && control_index >= 0 && (fds[control_index].revents & (POLLIN | POLLHUP)) != 0)
-      read_control_input(now);
-    if (!done_ && line_index >= 0 && line_.is_up()) {
-      if ((fds[line_index].revents & POLLIN) != 0) read_line_input(now);
-      if ((fds[line_index].revents & POLLOUT) != 0) flush_output(now);
-    }
+    const std::int64_t now = monotonic_ns();
+    advance(now);
+    wait_and_serve(sigfd, poll_timeout_ms(now));
   }
 
-  const std::int64_t now = monotonic_ns();
-  firmware_.poll(now);
-  char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "exit reason=%s pump=%.4f cmd=%.4f x1=%.9f x2=%.9f wdt_trips=%llu commands=%llu",
-                exit_reason_.c_str(), firmware_.pump_v(), firmware_.commanded_v(), physics_.levels().x1,
-                physics_.levels().x2, static_cast<unsigned long long>(firmware_.watchdog_trips()),
-                static_cast<unsigned long long>(firmware_.commands()));
-  say(buf);
+  say(exit_line(monotonic_ns()));
   line_.remove_link();
   ::close(sigfd);
   return 0;

@@ -14,16 +14,13 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 
-int main(int argc, char **argv) {
-  using namespace aidrl::serial_rig;
-  emulator::EmulatorOptions o;
-  auto &m = o.physics.model;
-  auto &s = o.physics.sensors;
-  std::string dialect = "aidrl";
+namespace {
 
-  CLI::App app{"aidrl-rig-emulator: an emulated double-tank rig on a pseudo-terminal. Prints the device path on "
-               "its first line of output, then answers the rig protocol (docs/rig-protocol.md)."};
+using aidrl::serial_rig::emulator::EmulatorOptions;
+
+void add_line_options(CLI::App &app, EmulatorOptions &o, std::string &dialect) {
   app.add_flag("--lockstep", o.firmware.lockstep,
                "Time advances one sample period per SET/GET cycle instead of with the wall clock "
                "(the driver needs lockstep = true)");
@@ -37,7 +34,10 @@ int main(int argc, char **argv) {
                                       "wrongseq N | stale N | garbage N | badcrc N | forge CMD N BODY | hangup N MS | "
                                       "exit N");
   app.add_option("--split-gap-ms", o.split_gap_ms, "Gap between the fragments of a split reply")->capture_default_str();
+}
 
+void add_process_options(CLI::App &app, EmulatorOptions &o) {
+  auto &m = o.physics.model;
   auto *process = "Process (docs/canonical-task.md, may differ from the simulator's)";
   app.add_option("--x1", o.physics.initial.x1, "Initial level of the upper tank (cm)")->group(process)->capture_default_str();
   app.add_option("--x2", o.physics.initial.x2, "Initial level of the lower tank (cm)")->group(process)->capture_default_str();
@@ -55,7 +55,10 @@ int main(int argc, char **argv) {
   app.add_option("--process-noise", m.process_noise_std, "Std of the level noise added per sample (cm)")
       ->group(process)->capture_default_str();
   app.add_option("--tick", o.physics.tick_s, "Integration step in real-time mode (s)")->group(process)->capture_default_str();
+}
 
+void add_sensor_options(CLI::App &app, EmulatorOptions &o) {
+  auto &s = o.physics.sensors;
   auto *sensors = "Sensors: volts = offset + gain * level + noise, clipped to [0, sensor-max]";
   app.add_option("--sensor-gain1", s.gain_v_per_cm[0], "Sensor 1 gain (V/cm)")->group(sensors)->capture_default_str();
   app.add_option("--sensor-offset1", s.offset_v[0], "Sensor 1 offset (V)")->group(sensors)->capture_default_str();
@@ -64,20 +67,36 @@ int main(int argc, char **argv) {
   app.add_option("--sensor-noise", s.noise_v, "Sensor noise standard deviation (V)")->group(sensors)->capture_default_str();
   app.add_option("--sensor-max", s.max_v, "Top of the sensor range (V)")->group(sensors)->capture_default_str();
   app.add_option("--seed", o.physics.seed, "Seed of all noise")->group(sensors)->capture_default_str();
+}
 
+void add_firmware_options(CLI::App &app, EmulatorOptions &o) {
   auto *firmware = "Firmware";
   app.add_option("--identity", o.firmware.identity, "Product name reported by ID")->group(firmware)->capture_default_str();
   app.add_option("--firmware", o.firmware.firmware, "Firmware version reported by ID")->group(firmware)->capture_default_str();
   app.add_option("--channels", o.firmware.channels, "Sensor channels reported by ID")->group(firmware)->capture_default_str();
   app.add_option("--watchdog-ms", o.firmware.watchdog_ms, "Watchdog timeout at power-on (0 = off until WDT)")
       ->group(firmware)->capture_default_str();
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  EmulatorOptions o;
+  std::string dialect = "aidrl";
+  CLI::App app{"aidrl-rig-emulator: an emulated double-tank rig on a pseudo-terminal. Prints the device path on "
+               "its first line of output, then answers the rig protocol (docs/rig-protocol.md)."};
+  add_line_options(app, o, dialect);
+  add_process_options(app, o);
+  add_sensor_options(app, o);
+  add_firmware_options(app, o);
 
   CLI11_PARSE(app, argc, argv);
-  o.firmware.framing = dialect == "plain" ? Framing::plain : Framing::sequenced;
+  o.firmware.framing = dialect == "plain" ? aidrl::serial_rig::Framing::plain : aidrl::serial_rig::Framing::sequenced;
   try {
-    return emulator::run_emulator(o);
+    return aidrl::serial_rig::emulator::run_emulator(o);
   } catch (const std::exception &e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    // The one place the program's name goes in front of a setup failure.
+    std::fprintf(stderr, "aidrl-rig-emulator: %s\n", e.what());
     return 2;
   }
 }

@@ -33,7 +33,7 @@ void PtyLine::open() {
   int master = -1;
   int slave = -1;
   if (openpty(&master, &slave, name, &raw, nullptr) != 0)
-    throw std::runtime_error("aidrl-rig-emulator: openpty: " + std::generic_category().message(errno));
+    throw std::runtime_error("openpty: " + std::generic_category().message(errno));
   // The master never blocks the emulator: replies wait in its own queue.
   fcntl(master, F_SETFL, fcntl(master, F_GETFL) | O_NONBLOCK);
   fcntl(master, F_SETFD, FD_CLOEXEC);
@@ -52,7 +52,7 @@ void PtyLine::open() {
     if (::symlink(pts_.c_str(), tmp.c_str()) != 0 || ::rename(tmp.c_str(), link_.c_str()) != 0) {
       const int e = errno;
       hang_up();
-      throw std::runtime_error("aidrl-rig-emulator: cannot link '" + link_ + "' to " + name + ": " +
+      throw std::runtime_error("cannot link '" + link_ + "' to " + name + ": " +
                                std::generic_category().message(e));
     }
   }

@@ -34,17 +34,8 @@ Parameters for_tick(const Parameters &sample, double tick_s) {
   return p;
 }
 
-/** An independent second stream from the same seed (SplitMix64 step), so
- *  that sensor noise does not shift when process noise is switched on. */
-std::uint64_t derived_seed(std::uint64_t seed) noexcept {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
 void require(bool ok, const std::string &message) {
-  if (!ok) throw std::invalid_argument("aidrl-rig-emulator: " + message);
+  if (!ok) throw std::invalid_argument(message);
 }
 
 }  // namespace
@@ -55,7 +46,9 @@ RigPhysics::RigPhysics(const PhysicsSettings &s)
       sensors_(s.sensors),
       tick_s_(s.tick_s),
       process_noise_(s.seed),
-      sensor_noise_(derived_seed(s.seed)),
+      // An independent second stream from the same seed, so that sensor
+      // noise does not shift when process noise is switched on.
+      sensor_noise_(sdk::splitmix64(s.seed)),
       x_(sample_model_.constrain(s.initial)) {
   require(s.tick_s > 0.0 && std::isfinite(s.tick_s), "--tick must be > 0 s");
   require(std::isfinite(s.initial.x1) && std::isfinite(s.initial.x2) && s.initial.x1 >= 0.0 && s.initial.x2 >= 0.0,

@@ -32,13 +32,29 @@
  *    lengths and UTF-8 strings cross the boundary. Nothing allocated on one
  *    side is freed on the other. No exception may leave a plugin.
  *
- * Threading: the descriptor and schema may be read from any thread. Distinct
- * instances may be used from different threads at once; one instance is used
- * by one thread at a time. Plugins keep no global mutable state.
- *
- * Call order, enforced by the host (a plugin never has to defend against a
- * wrong order): create -> (info) -> reset -> step/compute/act ... -> destroy.
- * reset may be called again at any time after create.
+ * Thread and state tags (after CLAP): every function below carries two, the
+ * thread it may be called from and the state its instance must be in.
+ *  - [any thread]: from any thread, also at the same time as any other call
+ *    (the entry, create; reading the descriptor and schema).
+ *  - [one call at a time per instance, from any thread]: the host may move an
+ *    instance between threads but never calls it concurrently; distinct
+ *    instances may run on different threads at once. Plugins keep no global
+ *    mutable state.
+ *  - [any time while loaded]: between dlopen and dlclose of the plugin.
+ *  - [after create]: on an instance create() returned; reset may be called
+ *    again at any time.
+ *  - [after reset]: on an instance that has had a successful reset; before
+ *    it, the call returns AIDRL_E_BAD_STATE with a message.
+ *  - [after an exploring act]: only to complete the transition an act() with
+ *    explore nonzero began; otherwise AIDRL_E_BAD_STATE with a message.
+ *  - [between episodes; takes effect at next reset], [any time after create,
+ *    repeatable] and [after create; NULL is a no-op] say what they say.
+ * The usual order is create -> (info) -> reset -> step/compute/act ... ->
+ * destroy. A host keeps to the tags; a plugin still answers a call out of
+ * its state with AIDRL_E_BAD_STATE where a tag says so (the C++ SDK's table
+ * wrapper does it for every plugin built on it), and `aidrl check` tests it.
+ * What the host lends (aidrl_host, aidrl_tuning_plant) is called by the
+ * plugin from within a call into it, on that call's thread.
  */
 #ifndef AIDRL_PLUGIN_H
 #define AIDRL_PLUGIN_H
@@ -220,7 +236,7 @@ typedef int32_t aidrl_status;
 #define AIDRL_PARAM_FLAG_OPTIONAL 2u
 
 /** One parameter of a plugin's schema. Static; valid while the plugin is
- *  loaded. */
+ *  loaded. [any thread] [any time while loaded] */
 typedef struct aidrl_param_info {
   /** sizeof(aidrl_param_info) as the plugin was compiled. */
   uint32_t struct_size;
@@ -364,20 +380,23 @@ typedef struct aidrl_plant_info {
 typedef struct aidrl_plant_api {
   /** sizeof(aidrl_plant_api) as the plugin was compiled. */
   uint32_t struct_size;
-  /** Creates an instance from the resolved parameters read through host.
-   *  On failure returns an error, leaves *out NULL and writes a message of at
-   *  most err_cap bytes (NUL included) into err. On success err is left as
-   *  it was: a host reads it only after a failure. */
+  /** [any thread] Creates an instance from the resolved parameters read
+   *  through host. On failure returns an error, leaves *out NULL and writes a
+   *  message of at most err_cap bytes (NUL included) into err. On success err
+   *  is left as it was: a host reads it only after a failure. */
   aidrl_status (*create)(const aidrl_host *host, aidrl_plant **out, char *err, uint32_t err_cap);
-  /** Destroys an instance; a real-time plant first applies the safe input.
-   *  NULL is a no-op. */
+  /** [one call at a time per instance, from any thread] [after create; NULL is a no-op]
+   *  Destroys an instance; a real-time plant first applies the safe input. */
   void (*destroy)(aidrl_plant *plant);
-  /** The message of the last failed call on this instance, or "". Valid
+  /** [one call at a time per instance, from any thread] [after create]
+   *  The message of the last failed call on this instance, or "". Valid
    *  until the next call on the instance. */
   const char *(*last_error)(aidrl_plant *plant);
-  /** The instance's sizes, ranges and names (never NULL after create). */
+  /** [one call at a time per instance, from any thread] [after create]
+   *  The instance's sizes, ranges and names (never NULL after create). */
   const aidrl_plant_info *(*info)(aidrl_plant *plant);
-  /** Starts an episode. seed drives every random draw of the episode
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Starts an episode. seed drives every random draw of the episode
    *  (process noise, a random initial state). x0 (length nx = n_state) is the
    *  initial state, or NULL (nx is then ignored; pass 0): a simulator then
    *  draws one uniformly in its nominal state range; a real-time device
@@ -386,16 +405,18 @@ typedef struct aidrl_plant_api {
    *  (n_output). A real-time plant returns AIDRL_E_INVALID_ARG for x0 != NULL. */
   aidrl_status (*reset)(aidrl_plant *plant, uint64_t seed, const double *x0, uint32_t nx,
                         double *x, double *y);
-  /** Applies u (nu = n_input) for one sample period. Writes the next state x
+  /** [one call at a time per instance, from any thread] [after reset]
+   *  Applies u (nu = n_input) for one sample period. Writes the next state x
    *  (n_state), the output y (n_output) and the input actually applied after
    *  saturation u_applied (n_input). */
   aidrl_status (*step)(aidrl_plant *plant, const double *u, uint32_t nu, double *x, double *y,
                        double *u_applied);
-  /** Optional (NULL): puts a real device into its safe state now (pump off).
+  /** [one call at a time per instance, from any thread] [any time after create, repeatable]
+   *  Optional (NULL): puts a real device into its safe state now (pump off).
    *  Called by the host on every exit path; must be safe to call repeatedly. */
   aidrl_status (*safe_stop)(aidrl_plant *plant);
-  /** Optional (NULL): sets a REAL parameter flagged AIDRL_PARAM_FLAG_VARIES
-   *  between episodes (takes effect at the next reset). */
+  /** [one call at a time per instance, from any thread] [between episodes; takes effect at next reset]
+   *  Optional (NULL): sets a REAL parameter flagged AIDRL_PARAM_FLAG_VARIES. */
   aidrl_status (*set_param)(aidrl_plant *plant, const char *name, double value);
 } aidrl_plant_api;
 /** The smallest struct_size of an ABI 1.0 aidrl_plant_api (up to set_param). */
@@ -448,25 +469,31 @@ typedef struct aidrl_tuning_plant {
 typedef struct aidrl_prior_api {
   /** sizeof(aidrl_prior_api) as the plugin was compiled. */
   uint32_t struct_size;
-  /** Creates an instance for a plant with the given info (valid until the
-   *  prior is destroyed). Errors as for aidrl_plant_api::create. */
+  /** [any thread] Creates an instance for a plant with the given info (valid
+   *  until the prior is destroyed). Errors as for aidrl_plant_api::create. */
   aidrl_status (*create)(const aidrl_host *host, const aidrl_plant_info *plant, aidrl_prior **out,
                          char *err, uint32_t err_cap);
-  /** Destroys an instance. NULL is a no-op. */
+  /** [one call at a time per instance, from any thread] [after create; NULL is a no-op]
+   *  Destroys an instance. */
   void (*destroy)(aidrl_prior *prior);
-  /** The message of the last failed call, or "". Valid until the next call. */
+  /** [one call at a time per instance, from any thread] [after create]
+   *  The message of the last failed call, or "". Valid until the next call. */
   const char *(*last_error)(aidrl_prior *prior);
-  /** Starts an episode: clears internal state (integrators, filters). */
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Starts an episode: clears internal state (integrators, filters). */
   aidrl_status (*reset)(aidrl_prior *prior);
-  /** Computes the input u (nu = n_input) from state x (nx = n_state), output
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Computes the input u (nu = n_input) from state x (nx = n_state), output
    *  y (ny = n_output) and set point r (nr = n_output). u is not saturated
    *  by the prior unless its own logic needs it (anti-windup). */
   aidrl_status (*compute)(aidrl_prior *prior, const double *x, uint32_t nx, const double *y,
                           uint32_t ny, const double *r, uint32_t nr, double *u, uint32_t nu);
-  /** Optional (NULL): tunes the prior's gains on the lent simulation plant.
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Optional (NULL): tunes the prior's gains on the lent simulation plant.
    *  Logs its progress through the host; the new gains replace the old. */
   aidrl_status (*tune)(aidrl_prior *prior, const aidrl_tuning_plant *plant);
-  /** Optional (NULL): reads the current value of a REAL parameter (e.g. a
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Optional (NULL): reads the current value of a REAL parameter (e.g. a
    *  gain after tune()), so the host can write it back into a manifest. */
   aidrl_status (*get_param)(aidrl_prior *prior, const char *name, double *value);
 } aidrl_prior_api;
@@ -531,14 +558,18 @@ typedef struct aidrl_learner_stats {
 typedef struct aidrl_learner_api {
   /** sizeof(aidrl_learner_api) as the plugin was compiled. */
   uint32_t struct_size;
-  /** Creates an instance. Errors as for aidrl_plant_api::create. */
+  /** [any thread] Creates an instance. Errors as for
+   *  aidrl_plant_api::create. */
   aidrl_status (*create)(const aidrl_host *host, const aidrl_learner_config *config,
                          aidrl_learner **out, char *err, uint32_t err_cap);
-  /** Destroys an instance. NULL is a no-op. */
+  /** [one call at a time per instance, from any thread] [after create; NULL is a no-op]
+   *  Destroys an instance. */
   void (*destroy)(aidrl_learner *learner);
-  /** The message of the last failed call, or "". Valid until the next call. */
+  /** [one call at a time per instance, from any thread] [after create]
+   *  The message of the last failed call, or "". Valid until the next call. */
   const char *(*last_error)(aidrl_learner *learner);
-  /** Computes an action (na = n_action) for observation obs (no = n_obs).
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Computes an action (na = n_action) for observation obs (no = n_obs).
    *  With explore nonzero the action is sampled and the learner remembers
    *  whatever it needs of the transition's start (obs, action, its
    *  log-probability) until the matching observe(); with explore zero it is
@@ -547,24 +578,29 @@ typedef struct aidrl_learner_api {
    *  exploring act() or by update(). */
   aidrl_status (*act)(aidrl_learner *learner, const double *obs, uint32_t no, int32_t explore,
                       double *action, uint32_t na);
-  /** Completes the transition begun by the last exploring act(): the reward,
+  /** [one call at a time per instance, from any thread] [after an exploring act]
+   *  Completes the transition begun by the last exploring act(): the reward,
    *  the next observation (no = n_obs), whether the episode ended by reaching
    *  a terminal state (terminated: no bootstrap) or by a time limit
    *  (truncated: bootstrap from next_obs). */
   aidrl_status (*observe)(aidrl_learner *learner, double reward, const double *next_obs,
                           uint32_t no, int32_t terminated, int32_t truncated);
-  /** Improves the learner from the transitions collected since the last
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Improves the learner from the transitions collected since the last
    *  update and forgets them. Fills *stats (may be NULL). */
   aidrl_status (*update)(aidrl_learner *learner, aidrl_learner_stats *stats);
-  /** Size in bytes of the complete learner state as save_state() writes it. */
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Size in bytes of the complete learner state as save_state() writes it. */
   aidrl_status (*state_size)(aidrl_learner *learner, uint64_t *bytes);
-  /** Writes the complete state (weights, optimiser moments, generator state)
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Writes the complete state (weights, optimiser moments, generator state)
    *  into buf of capacity cap; *written receives the bytes written. The blob
    *  carries its own format version (and may carry its own checksum); the
    *  host adds the file header, a checksum of the whole file and the atomic
    *  write. */
   aidrl_status (*save_state)(aidrl_learner *learner, void *buf, uint64_t cap, uint64_t *written);
-  /** Replaces the complete state with one written by save_state(). A blob of
+  /** [one call at a time per instance, from any thread] [after create]
+   *  Replaces the complete state with one written by save_state(). A blob of
    *  another format version gives AIDRL_E_VERSION, a malformed one
    *  AIDRL_E_FORMAT; the instance is then unchanged. */
   aidrl_status (*load_state)(aidrl_learner *learner, const void *buf, uint64_t len);
@@ -577,7 +613,8 @@ typedef struct aidrl_learner_api {
 /** @name Entry point
  *  @{ */
 
-/** What a plugin's entry returns. Static; valid while the plugin is loaded. */
+/** What a plugin's entry returns. Static; valid while the plugin is loaded.
+ *  [any thread] [any time while loaded] */
 typedef struct aidrl_plugin_descriptor {
   /** sizeof(aidrl_plugin_descriptor) as the plugin was compiled. */
   uint32_t struct_size;
@@ -628,7 +665,8 @@ typedef const aidrl_plugin_descriptor *(*aidrl_plugin_entry_fn)(uint32_t host_ab
 
 /** The one symbol a plugin exports. host_abi_minor is the host's
  *  AIDRL_ABI_MINOR; a plugin may use it to leave out what an older host
- *  cannot read. Returns NULL if the plugin cannot serve that host. */
+ *  cannot read. Returns NULL if the plugin cannot serve that host.
+ *  [any thread] [any time while loaded] */
 AIDRL_PLUGIN_EXPORT const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor);
 
 /** @} */

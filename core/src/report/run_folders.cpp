@@ -1,5 +1,6 @@
 // Reading run and baseline folders, and finding them under some folders:
-// the report's only view of what training wrote (trainer.cpp, experiment.cpp).
+// the report's only view of what training wrote (training_log.cpp: the CSV
+// logs; run_folder.cpp: run.json and baseline.json).
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/io.hpp>
 #include <aidrl/core/manifest.hpp>

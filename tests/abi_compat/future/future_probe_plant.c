@@ -1,9 +1,13 @@
 /* A plant plugin built against the generated future 1.1 header, in which
- * aidrl_host has a member future_member appended: what a plugin compiled
- * after 1.1 is released looks like to a 1.0 host. It reads future_member
- * only under AIDRL_STRUCT_HAS() and logs what it found, so a test can see
- * that a 1.0 host's struct (struct_size 64 on LP64) is accepted and the
- * member treated as absent. The plant is a fixed first-order lag,
+ * aidrl_host and aidrl_plant_info have a member future_member appended and
+ * aidrl_plant_api a function future_function: what a plugin compiled after
+ * 1.1 is released looks like to a 1.0 host. It reads the host's
+ * future_member only under AIDRL_STRUCT_HAS() and logs what it found, so a
+ * test can see that a 1.0 host's struct (struct_size 64 on LP64) is
+ * accepted and the member treated as absent; in the other direction it
+ * hands the host an info struct and a function table 8 bytes larger than
+ * the host's own sizeof, as a 1.1 plugin would. The plant is a fixed
+ * first-order lag,
  *
  *     x+ = 0.5 x + 0.5 u,   y = x,   u in [0, 10] V. */
 #include <aidrl/plugin.h>
@@ -70,6 +74,7 @@ static aidrl_status probe_create(const aidrl_host *host, aidrl_plant **out, char
   p->info.input_names = u_names;
   p->info.state_units = p->info.output_units = cm;
   p->info.input_units = volt;
+  p->info.future_member = 11u; /* a 1.0 host does not know it and never reads it */
   log_what_the_host_offers(host);
   *out = p;
   return AIDRL_OK;
@@ -90,6 +95,12 @@ static aidrl_status probe_reset(aidrl_plant *p, uint64_t seed, const double *x0,
   return AIDRL_OK;
 }
 
+/* The appended 1.1 function: a 1.0 host never calls it. */
+static aidrl_status probe_future_function(aidrl_plant *p) {
+  snprintf(p->error, sizeof p->error, "future_probe: future_function called by a host that cannot know it");
+  return AIDRL_E_INTERNAL;
+}
+
 static aidrl_status probe_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y, double *u_applied) {
   double v;
   if (nu != 1) {
@@ -103,8 +114,9 @@ static aidrl_status probe_step(aidrl_plant *p, const double *u, uint32_t nu, dou
   return AIDRL_OK;
 }
 
-static const aidrl_plant_api api = {sizeof(aidrl_plant_api), probe_create, probe_destroy, probe_last_error, probe_info,
-                                    probe_reset, probe_step, NULL, NULL};
+static const aidrl_plant_api api = {sizeof(aidrl_plant_api), probe_create,   probe_destroy, probe_last_error,
+                                    probe_info,              probe_reset,    probe_step,    NULL,
+                                    NULL,                    probe_future_function};
 
 static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor), AIDRL_ABI_MAJOR, AIDRL_ABI_MINOR,
                                                    AIDRL_KIND_PLANT, "future_probe", "1.1.0",

@@ -94,6 +94,10 @@ class Session {
   std::string resolved_manifest_with_prior(const std::map<std::string, double> &values) const;
 
  private:
+  struct Sections;  // every section validated, nothing created yet (session.cpp)
+  Sections validate_sections(const SessionOptions &options);
+  void create_instances(const Sections &sections);
+
   Manifest manifest_;
   Logger *logger_;
   const StopFlag *stop_;

@@ -93,6 +93,9 @@ class Trainer {
   UpdateBoundary update_boundary() const;
   void abandon_rollout(const UpdateBoundary &boundary);
   bool finish_update(TrainObserver *observer, TrainOutcome &outcome);  // false: its evaluation was stopped
+  void train_updates(TrainObserver *observer, uint64_t max_updates, TrainOutcome &outcome);
+  void evaluate_at_end();  // the figures of a run that made no evaluation in this call
+  void write_end_checkpoints(TrainObserver *observer, TrainOutcome &outcome);  // final.ckpt or interrupted.ckpt
   void log_update(const LearnerStats &stats);
   void write_checkpoint(const std::string &path, TrainObserver *observer, TrainOutcome &outcome) const;
   bool evaluation_owed() const;

@@ -1,0 +1,56 @@
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/io.hpp>
+
+#include "training_log.hpp"
+
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace aidrl::detail {
+
+void append_update_row(std::string &log, uint64_t updates, uint64_t steps, const LearnerStats &stats) {
+  if (log.empty()) {
+    log = "update,steps";
+    for (const std::string &n : stats.names) log += "," + n;
+    log += "\n";
+  }
+  log += std::to_string(updates) + "," + std::to_string(steps);
+  for (double v : stats.values) log += "," + csv_number(v);
+  log += "\n";
+}
+
+void append_evaluation_row(std::string &log, const TrainProgress &p, const EvalResult &e) {
+  log += std::to_string(p.steps) + "," + std::to_string(p.updates) + "," + csv_number(e.return_spread.mean) + "," +
+         csv_number(e.return_spread.std) + "," + csv_number(e.abs_error_spread.mean) + "," +
+         csv_number(e.abs_error_spread.std) + "\n";
+}
+
+bool last_evaluation_is_at(const std::string &log, uint64_t steps) {
+  // The header alone has no row: npos + 1 compares the header's start.
+  const std::size_t last_row = log.rfind('\n', log.size() - 2);
+  const std::string row_start = std::to_string(steps) + ",";
+  return log.compare(last_row + 1, row_start.size(), row_start) == 0;
+}
+
+void write_training_logs(const std::string &out_dir, const std::string &training_log, const std::string &eval_log) {
+  write_file_atomic((fs::path(out_dir) / "evaluations.csv").string(), eval_log);
+  if (!training_log.empty()) write_file_atomic((fs::path(out_dir) / "training.csv").string(), training_log);
+}
+
+namespace {
+
+void expect_log_shape(const std::string &log, const std::string &header_start, const char *what,
+                      const std::string &path) {
+  if (log.compare(0, header_start.size(), header_start) != 0 || (!log.empty() && log.back() != '\n'))
+    throw DataError("checkpoint '" + path + "' is corrupt (" + what + "); use another checkpoint or retrain");
+}
+
+}  // namespace
+
+void check_log_shapes(const std::string &training_log, const std::string &eval_log, const std::string &path) {
+  if (!training_log.empty()) expect_log_shape(training_log, "update,steps", "training log", path);
+  expect_log_shape(eval_log, kEvaluationLogHeader, "evaluation log", path);
+}
+
+}  // namespace aidrl::detail

@@ -1,0 +1,36 @@
+// The two CSV logs of a training run: training.csv (one row per learner
+// update: its statistics) and evaluations.csv (one row per evaluation). The
+// trainer keeps them as text, stores them in its checkpoints and rewrites
+// the files after every update, so a resumed run's files equal those of an
+// uninterrupted one.
+#pragma once
+
+#include <aidrl/core/trainer.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace aidrl::detail {
+
+/// The first line of evaluations.csv.
+inline constexpr const char *kEvaluationLogHeader =
+    "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n";
+
+/// Appends the row of one update to training.csv's text (and the header,
+/// named by the learner's statistics, to an empty one).
+void append_update_row(std::string &training_log, uint64_t updates, uint64_t steps, const LearnerStats &stats);
+
+/// Appends the row of one evaluation to evaluations.csv's text.
+void append_evaluation_row(std::string &eval_log, const TrainProgress &progress, const EvalResult &result);
+
+/// Whether the last row of evaluations.csv's text is the evaluation at `steps`.
+bool last_evaluation_is_at(const std::string &eval_log, uint64_t steps);
+
+/// Writes evaluations.csv and (once an update is logged) training.csv into out_dir.
+void write_training_logs(const std::string &out_dir, const std::string &training_log, const std::string &eval_log);
+
+/// Throws DataError naming the checkpoint at path unless both logs have the
+/// shape this trainer writes (header first, whole lines).
+void check_log_shapes(const std::string &training_log, const std::string &eval_log, const std::string &path);
+
+}  // namespace aidrl::detail
