@@ -79,11 +79,19 @@ static void fill_info(aidrl_plant *p) {
   i->input_units = kInputUnits;
 }
 
+#ifdef CHECK_FIXTURE_CRASH_IN_CREATE
+/* A store through NULL: SIGSEGV. Not instrumented, so that a sanitizer
+ * build crashes by the signal too instead of reporting the store. */
+__attribute__((no_sanitize("address", "undefined"))) static void crash(void) {
+  volatile int *volatile nowhere = NULL;
+  *nowhere = 1;
+}
+#endif
+
 static aidrl_status create(const aidrl_host *host, aidrl_plant **out, char *err, uint32_t err_cap) {
   double refuse = 0.0;
 #ifdef CHECK_FIXTURE_CRASH_IN_CREATE
-  volatile int *volatile nowhere = NULL;
-  *nowhere = 1; /* SIGSEGV */
+  crash();
 #endif
   if (host == NULL || out == NULL) return AIDRL_E_INVALID_ARG;
   *out = NULL;

@@ -310,15 +310,13 @@ TEST_CASE("plant functions tolerate a NULL instance; destroy destroys the plant"
   CHECK(calls.destroyed == 1);
 }
 
-TEST_CASE("a real-time plant's reset refuses an initial state before the plant is called",
+TEST_CASE("a real-time plant's x0 reaches the plant, which alone knows how to refuse it",
           "[sdk][table][plant]") {
   calls = PlantCalls{};
   calls.flags = AIDRL_PLANT_FLAG_REALTIME;
   Created t;
   const double x0[2] = {1.0, 2.0};
-  CHECK(kApi.reset(t.plant, 1, x0, 2, t.x, t.y) == AIDRL_E_INVALID_ARG);
-  CHECK(t.last_error() == "a real-time plant starts from the state it measures: pass x0 = NULL");
-  CHECK(calls.resets == 0);
-  CHECK(t.reset() == AIDRL_OK);  // x0 = NULL: the device measures
+  CHECK(kApi.reset(t.plant, 1, x0, 2, t.x, t.y) == AIDRL_OK);  // the probe accepts it
   CHECK(calls.resets == 1);
+  CHECK(kApi.info(t.plant)->flags == AIDRL_PLANT_FLAG_REALTIME);
 }

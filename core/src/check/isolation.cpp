@@ -2,12 +2,14 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -73,14 +75,30 @@ std::string signal_text(int signo) {
   }
 }
 
+// A crash must end the child by its signal, for the parent to name it, so
+// a handler inherited from the checker goes back to the default. A
+// sanitizer's handler (which would report and exit with status 1) survives
+// signal(): its interceptor keeps it. On Linux the kernel's rt_sigaction is
+// called directly; its struct is {handler, flags, restorer, 64-bit mask}
+// on x86-64 and AArch64.
+void restore_default(int signo) {
+  std::signal(signo, SIG_DFL);
+#if defined(__linux__) && (defined(__x86_64__) || defined(__aarch64__))
+  struct {
+    void (*handler)(int);
+    unsigned long flags;
+    void (*restorer)();
+    unsigned long mask;
+  } action{SIG_DFL, 0, nullptr, 0};
+  ::syscall(SYS_rt_sigaction, signo, &action, nullptr, sizeof action.mask);
+#endif
+}
+
 // The child: runs the body, reports its row, and ends without running this
 // process's atexit handlers or static destructors (they belong to the parent).
 [[noreturn]] void run_child(int fd, const CheckBody &body) {
   ::dup2(STDERR_FILENO, STDOUT_FILENO);
-  // A crash must end the child by its signal, for the parent to name it:
-  // handlers inherited from the checker (a sanitizer's, which would report
-  // and exit with a status instead) go back to the default.
-  for (const int signo : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP}) ::signal(signo, SIG_DFL);
+  for (const int signo : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP}) restore_default(signo);
   Row row;
   try {
     Probe probe(fd);

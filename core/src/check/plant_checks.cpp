@@ -289,10 +289,10 @@ std::string plant_nominal_start(const Subject &subject, Probe &probe) {
   for (double v : p.y)
     if (!std::isfinite(v)) fail("reset wrote an output that is not finite: y = " + numbers(p.y));
   p.must_step(safe_input(info));
+  const bool realtime = p.realtime();  // read before destroy(): the info belongs to the instance
   p.destroy();
-  return p.realtime()
-             ? "reset (measured start) and a step at the safe input"
-             : "reset from x0 = the middle of the state ranges starts there; a step at the safe input";
+  return realtime ? "reset (measured start) and a step at the safe input"
+                  : "reset from x0 = the middle of the state ranges starts there; a step at the safe input";
 }
 
 std::string plant_step_budget(const Subject &subject, Probe &probe) {
@@ -402,11 +402,11 @@ std::string plant_bounds(const Subject &subject, Probe &probe) {
   const uint32_t steps = steps_within(p, subject, 100);
   const uint32_t episodes = check_safe_episodes(p, subject, steps / 2);
   check_random_inputs(p, subject, steps);
-  p.destroy();
   const std::string starts = p.realtime() ? counted(episodes, "measured start")
                                           : counted(episodes, "random start") + " inside the state range";
+  p.destroy();  // after the last read of its info, which belongs to the instance
   return starts + " and " + counted(steps / 2, "step") +
-         " at the safe input inside the ranges widened by their " + "width; " + counted(steps, "step") +
+         " at the safe input inside the ranges widened by their width; " + counted(steps, "step") +
          " with inputs up to a range width outside [input_min, input_max]: " + "saturated, all finite";
 }
 

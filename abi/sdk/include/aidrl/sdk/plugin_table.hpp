@@ -11,8 +11,6 @@
  *    ("u is NULL", "x0: length 3, expected 2") before the class is called,
  *    checked against the instance's sizes (the plant's info, the prior's
  *    plant info, the learner's n_obs()/n_action()),
- *  - refuses an initial state x0 for a real-time plant (it measures its
- *    own), as plugin.h requires,
  *  - enforces the state tags of plugin.h: a plant's step before its first
  *    successful reset, and a learner's observe without an open transition
  *    (an exploring act since the last observe, update or load_state),
@@ -143,12 +141,10 @@ struct PlantTable {
         : plant(host),
           n_state(plant.info().n_state),
           n_output(plant.info().n_output),
-          n_input(plant.info().n_input),
-          realtime((plant.info().flags & AIDRL_PLANT_FLAG_REALTIME) != 0) {}
+          n_input(plant.info().n_input) {}
     Plant plant;
     std::string last_error;
     uint32_t n_state, n_output, n_input;
-    bool realtime;         ///< a device: reset measures the state, never takes one
     bool started = false;  ///< a reset has succeeded: step is allowed
   };
 
@@ -178,8 +174,6 @@ struct PlantTable {
   static aidrl_status reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x,
                             double *y) noexcept {
     return run(p, [&](Instance &i) {
-      if (x0 != nullptr && i.realtime)
-        throw Error(AIDRL_E_INVALID_ARG, "a real-time plant starts from the state it measures: pass x0 = NULL");
       if (x0 != nullptr) check_length("x0", nx, i.n_state);
       check_output("x", x, i.n_state);
       check_output("y", y, i.n_output);

@@ -1,0 +1,8 @@
+# The layering of the source tree, checked from its #include lines and CMake
+# files (check_layering.cmake says which layer may use which), and a self-test
+# on a miniature tree that breaks every rule once.
+add_test(NAME layout/the_source_tree_keeps_its_layers
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+add_test(NAME layout/the_layering_check_reports_every_break
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake
+                 -DTREE=${CMAKE_CURRENT_SOURCE_DIR}/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_selftest.cmake)

@@ -1,0 +1,2 @@
+/* The contract reaching into the host: not allowed. */
+#include <aidrl/core/session.hpp>
