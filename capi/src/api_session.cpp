@@ -9,8 +9,8 @@ namespace aidrl::capi {
 
 namespace {
 
-int32_t open_session(const char *fn, Manifest (*make)(const char *, const char *), const char *a, const char *b,
-                     uint64_t *out_handle) noexcept {
+int32_t open_session(const char *fn, Manifest (*make)(const char *, const char *), const char *a,
+                     const char *b, uint64_t *out_handle) noexcept {
   if (out_handle == nullptr) return record_thread_error(AIDRL_E_INVALID_ARG, fn, "out_handle is NULL");
   *out_handle = 0;
   try {

@@ -7,8 +7,9 @@ namespace {
 
 Trainer &trainer_of(Handle &h, const char *what) {
   if (!h.trainer)
-    throw ApiError(AIDRL_E_UNSUPPORTED, std::string("the manifest has no [learner] section, so there is nothing to ") +
-                                            what + " (add one, e.g. plugin = \"ppo\")");
+    throw ApiError(AIDRL_E_UNSUPPORTED,
+                   std::string("the manifest has no [learner] section, so there is nothing to ") + what +
+                       " (add one, e.g. plugin = \"ppo\")");
   return *h.trainer;
 }
 

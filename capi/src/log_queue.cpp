@@ -28,8 +28,9 @@ bool LogQueue::pop(int32_t &level, std::string &text) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (dropped_ > 0) {
     level = AIDRL_LOG_WARNING;
-    text = "libaidrl: " + std::to_string(dropped_) + " older log message(s) dropped (the queue keeps the latest " +
-           std::to_string(kCapacity) + "; poll aidrl_log_pop more often)";
+    text = "libaidrl: " + std::to_string(dropped_) +
+           " older log message(s) dropped (the queue keeps the latest " + std::to_string(kCapacity) +
+           "; poll aidrl_log_pop more often)";
     dropped_ = 0;
     return true;
   }

@@ -7,10 +7,10 @@
 #include <cstdint>
 
 namespace {
-constexpr int32_t kHost[] = {AIDRL_OK,          AIDRL_INCOMPLETE, AIDRL_E_DISCARD,  AIDRL_E_INVALID_ARG,
+constexpr int32_t kHost[] = {AIDRL_OK,          AIDRL_INCOMPLETE,    AIDRL_E_DISCARD, AIDRL_E_INVALID_ARG,
                              AIDRL_E_BAD_STATE, AIDRL_E_UNSUPPORTED, AIDRL_E_VERSION, AIDRL_E_IO,
-                             AIDRL_E_TIMEOUT,   AIDRL_E_NOMEM,    AIDRL_E_FORMAT,   AIDRL_E_INTERNAL,
-                             AIDRL_E_FATAL,     AIDRL_LOG_DEBUG,  AIDRL_LOG_INFO,   AIDRL_LOG_WARNING,
+                             AIDRL_E_TIMEOUT,   AIDRL_E_NOMEM,       AIDRL_E_FORMAT,  AIDRL_E_INTERNAL,
+                             AIDRL_E_FATAL,     AIDRL_LOG_DEBUG,     AIDRL_LOG_INFO,  AIDRL_LOG_WARNING,
                              AIDRL_LOG_ERROR};
 constexpr int32_t kHostOnly[] = {AIDRL_E_INVALID_HANDLE, AIDRL_DONE, AIDRL_STOPPED, AIDRL_EMPTY};
 }  // namespace
@@ -40,10 +40,10 @@ constexpr int32_t kHostOnly[] = {AIDRL_E_INVALID_HANDLE, AIDRL_DONE, AIDRL_STOPP
 #endif
 
 namespace {
-constexpr int32_t kPlugin[] = {AIDRL_OK,          AIDRL_INCOMPLETE, AIDRL_E_DISCARD,  AIDRL_E_INVALID_ARG,
+constexpr int32_t kPlugin[] = {AIDRL_OK,          AIDRL_INCOMPLETE,    AIDRL_E_DISCARD, AIDRL_E_INVALID_ARG,
                                AIDRL_E_BAD_STATE, AIDRL_E_UNSUPPORTED, AIDRL_E_VERSION, AIDRL_E_IO,
-                               AIDRL_E_TIMEOUT,   AIDRL_E_NOMEM,    AIDRL_E_FORMAT,   AIDRL_E_INTERNAL,
-                               AIDRL_E_FATAL,     AIDRL_LOG_DEBUG,  AIDRL_LOG_INFO,   AIDRL_LOG_WARNING,
+                               AIDRL_E_TIMEOUT,   AIDRL_E_NOMEM,       AIDRL_E_FORMAT,  AIDRL_E_INTERNAL,
+                               AIDRL_E_FATAL,     AIDRL_LOG_DEBUG,     AIDRL_LOG_INFO,  AIDRL_LOG_WARNING,
                                AIDRL_LOG_ERROR};
 
 constexpr bool same_values() {

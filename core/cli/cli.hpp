@@ -16,11 +16,11 @@ namespace aidrl::cli {
 
 /// Options common to the commands that open a manifest.
 struct ManifestOptions {
-  std::string manifest;                 ///< path
-  std::vector<std::string> overrides;   ///< "section.key=value"
-  std::vector<std::string> plugin_dirs; ///< --plugin-path
-  bool json = false;                    ///< one JSON object on stdout
-  bool verbose = false;                 ///< info-level log lines
+  std::string manifest;                  ///< path
+  std::vector<std::string> overrides;    ///< "section.key=value"
+  std::vector<std::string> plugin_dirs;  ///< --plugin-path
+  bool json = false;                     ///< one JSON object on stdout
+  bool verbose = false;                  ///< info-level log lines
 };
 
 /// Adds MANIFEST, --set, --plugin-path, --json and --verbose to a command.

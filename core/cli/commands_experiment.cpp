@@ -33,7 +33,8 @@ void parse_shard(const std::string &text, unsigned &index, unsigned &count) {
     index = static_cast<unsigned>(std::stoul(text.substr(0, slash)));
     count = static_cast<unsigned>(std::stoul(text.substr(slash + 1)));
   } catch (const std::exception &) {
-    throw ManifestError("--shard '" + text + "': expected I/N with 0 <= I < N, e.g. --shard 0/4 (a Slurm array "
+    throw ManifestError("--shard '" + text +
+                        "': expected I/N with 0 <= I < N, e.g. --shard 0/4 (a Slurm array "
                         "task passes --shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
   }
   if (count == 0 || index >= count)
@@ -60,12 +61,15 @@ void run(ExperimentCliOptions o) {
     if (!tty && !last && now - last_line < std::chrono::seconds(10)) return;
     last_line = now;
     const double rate = p.elapsed_s > 0 ? static_cast<double>(p.steps) / p.elapsed_s : 0;
-    const double frac = p.total_steps ? static_cast<double>(p.steps) / static_cast<double>(p.total_steps) : 1.0;
+    const double frac =
+        p.total_steps ? static_cast<double>(p.steps) / static_cast<double>(p.total_steps) : 1.0;
     const double left = frac > 0 ? p.elapsed_s * (1 - frac) / frac : 0;
     char line[256];
-    std::snprintf(line, sizeof line, "runs %zu/%zu done (%zu skipped, %zu failed, %zu running)  %llu/%llu steps  %.0f steps/s  %.0fs left",
-                  p.finished + p.skipped, p.units, p.skipped, p.failed, p.running,
-                  static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps), rate, left);
+    std::snprintf(
+        line, sizeof line,
+        "runs %zu/%zu done (%zu skipped, %zu failed, %zu running)  %llu/%llu steps  %.0f steps/s  %.0fs left",
+        p.finished + p.skipped, p.units, p.skipped, p.failed, p.running,
+        static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps), rate, left);
     if (tty)
       std::fprintf(stderr, "\r%s   ", line);
     else
@@ -76,17 +80,26 @@ void run(ExperimentCliOptions o) {
   for (const std::string &f : r.failures) std::fprintf(stderr, "aidrl: error: run failed: %s\n", f.c_str());
   const ExperimentProgress &p = r.progress;
   if (o.json) {
-    print_json({{"experiment", spec.name}, {"out", o.out}, {"units", p.units}, {"finished", p.finished},
-                {"skipped", p.skipped}, {"failed", p.failed}, {"steps", p.steps}, {"seconds", p.elapsed_s},
+    print_json({{"experiment", spec.name},
+                {"out", o.out},
+                {"units", p.units},
+                {"finished", p.finished},
+                {"skipped", p.skipped},
+                {"failed", p.failed},
+                {"steps", p.steps},
+                {"seconds", p.elapsed_s},
                 {"steps_per_second", p.elapsed_s > 0 ? static_cast<double>(p.steps) / p.elapsed_s : 0.0},
-                {"failures", r.failures}, {"stopped", r.stopped}});
+                {"failures", r.failures},
+                {"stopped", r.stopped}});
   } else {
-    std::printf("%s: %zu runs (%zu trained, %zu already finished, %zu failed) of %zu methods x %zu seeds in %.1f s\n",
-                spec.name.c_str(), p.units, p.finished, p.skipped, p.failed, spec.methods.size(), spec.seeds.size(),
-                p.elapsed_s);
+    std::printf(
+        "%s: %zu runs (%zu trained, %zu already finished, %zu failed) of %zu methods x %zu seeds in %.1f s\n",
+        spec.name.c_str(), p.units, p.finished, p.skipped, p.failed, spec.methods.size(), spec.seeds.size(),
+        p.elapsed_s);
     std::printf("run folders: %s  (report: aidrl report %s)\n", o.out.c_str(), o.out.c_str());
   }
-  if (!r.failures.empty()) throw Error(std::to_string(r.failures.size()) + " run(s) failed; see the messages above");
+  if (!r.failures.empty())
+    throw Error(std::to_string(r.failures.size()) + " run(s) failed; see the messages above");
 }
 
 }  // namespace
@@ -94,8 +107,9 @@ void run(ExperimentCliOptions o) {
 void add_experiment_command(CLI::App &app) {
   auto o = std::make_shared<ExperimentCliOptions>();
   CLI::App *cmd = app.add_subcommand(
-      "experiment", "Train every (method, seed) of an experiment file in parallel; re-running skips finished runs "
-                    "and resumes interrupted ones");
+      "experiment",
+      "Train every (method, seed) of an experiment file in parallel; re-running skips finished runs "
+      "and resumes interrupted ones");
   cmd->add_option("file", o->file, "Experiment file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output folder (default: runs/<experiment name>)");
   cmd->add_option("-j,--jobs", o->jobs, "Parallel runs (default: the machine's cores)");

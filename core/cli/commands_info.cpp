@@ -41,11 +41,13 @@ std::string range_text(const aidrl_param_info &p) {
   if (!lo && !hi) return "";
   auto num = [&](double v) {
     ParamValue pv;
-    pv.type = p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_INT_LIST ? AIDRL_PARAM_INT : AIDRL_PARAM_REAL;
+    pv.type =
+        p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_INT_LIST ? AIDRL_PARAM_INT : AIDRL_PARAM_REAL;
     pv.number = v;
     return format_value(pv);
   };
-  return "[" + (lo ? num(p.min_value) : std::string("-inf")) + ", " + (hi ? num(p.max_value) : std::string("inf")) + "]";
+  return "[" + (lo ? num(p.min_value) : std::string("-inf")) + ", " +
+         (hi ? num(p.max_value) : std::string("inf")) + "]";
 }
 
 std::string default_text(const aidrl_param_info &p) {
@@ -71,47 +73,52 @@ void describe_schema(const std::string &title, const std::string &subtitle, cons
     return;
   }
   if (o.markdown) {
-    std::printf("### %s\n\n%s\n\n| key | type | default | range | unit | description |\n|---|---|---|---|---|---|\n",
-                title.c_str(), subtitle.c_str());
+    std::printf(
+        "### %s\n\n%s\n\n| key | type | default | range | unit | description |\n|---|---|---|---|---|---|\n",
+        title.c_str(), subtitle.c_str());
     // A '|' inside a cell would end it: escape it.
     auto cell = [](std::string text) {
-      for (std::size_t i = text.find('|'); i != std::string::npos; i = text.find('|', i + 2)) text.replace(i, 1, "\\|");
+      for (std::size_t i = text.find('|'); i != std::string::npos; i = text.find('|', i + 2))
+        text.replace(i, 1, "\\|");
       return text;
     };
     for (const aidrl_param_info *p : schema.params)
       std::printf("| `%s` | %s | `%s` | %s | %s | %s%s |\n", p->name, param_type_name(p->type),
                   cell(default_text(*p)).c_str(), cell(range_text(*p)).c_str(), cell(p->unit).c_str(),
-                  cell(p->doc).c_str(), (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " May vary per episode (ensembles)." : "");
+                  cell(p->doc).c_str(),
+                  (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " May vary per episode (ensembles)." : "");
     std::printf("\n");
     return;
   }
   std::printf("%s\n  %s\n\n", title.c_str(), subtitle.c_str());
   if (schema.params.empty()) std::printf("  (no parameters)\n");
   for (const aidrl_param_info *p : schema.params) {
-    std::printf("  %-22s %-16s default %-18s %s %s\n", p->name, param_type_name(p->type), default_text(*p).c_str(),
-                range_text(*p).c_str(), p->unit);
-    std::printf("      %s%s\n", p->doc, (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " (may vary per episode)" : "");
+    std::printf("  %-22s %-16s default %-18s %s %s\n", p->name, param_type_name(p->type),
+                default_text(*p).c_str(), range_text(*p).c_str(), p->unit);
+    std::printf("      %s%s\n", p->doc,
+                (p->flags & AIDRL_PARAM_FLAG_VARIES) ? " (may vary per episode)" : "");
   }
 }
 
 // One plugin found on the path: its descriptor (a line, or an entry of
 // list), or why it does not load.
 void list_plugin(const FoundPlugin &found, bool json, nlohmann::json &list) {
-  const nlohmann::json where = {{"path", found.path},
-                                {"folder", found.folder.dir},
-                                {"origin", origin_key(found.folder.origin)}};
+  const nlohmann::json where = {
+      {"path", found.path}, {"folder", found.folder.dir}, {"origin", origin_key(found.folder.origin)}};
   try {
     auto lib = PluginLibrary::open(found.path);
     const auto &d = lib->descriptor();
     if (json) {
       nlohmann::json entry = where;
-      entry.update({{"name", d.name}, {"kind", kind_name(d.kind)}, {"version", d.version},
+      entry.update({{"name", d.name},
+                    {"kind", kind_name(d.kind)},
+                    {"version", d.version},
                     {"description", d.description},
                     {"abi", std::to_string(d.abi_major) + "." + std::to_string(d.abi_minor)}});
       list.push_back(entry);
     } else {
-      std::printf("%-16s %-8s %-8s %s\n%35s%s\n%35s(%s)\n", d.name, kind_name(d.kind), d.version, d.description,
-                  "", found.path.c_str(), "", found_in(found).c_str());
+      std::printf("%-16s %-8s %-8s %s\n%35s%s\n%35s(%s)\n", d.name, kind_name(d.kind), d.version,
+                  d.description, "", found.path.c_str(), "", found_in(found).c_str());
     }
   } catch (const Error &e) {
     if (json) {
@@ -137,7 +144,8 @@ void list_plugins(const InfoOptions &o) {
     print_json({{"plugins", list}, {"search_path", path.dirs()}, {"search_folders", folders}});
   } else {
     std::printf("\nSearch path (first match wins; the current folder is searched only if named):\n");
-    for (const PluginFolder &f : path.folders()) std::printf("  %-50s %s\n", f.dir.c_str(), origin_name(f.origin));
+    for (const PluginFolder &f : path.folders())
+      std::printf("  %-50s %s\n", f.dir.c_str(), origin_name(f.origin));
     std::printf("Add folders with --plugin-path, AIDRL_PLUGIN_PATH or a manifest's [plugins] path.\n");
   }
 }
@@ -150,7 +158,8 @@ void describe_named(const InfoOptions &o) {
   if (o.name == "evaluation")
     return describe_schema("[evaluation]", "The fixed evaluation set (core).", evaluation_schema(), o);
   if (o.name == "safety")
-    return describe_schema("[safety]", "The safety supervisor between controller and plant (core).", safety_schema(), o);
+    return describe_schema("[safety]", "The safety supervisor between controller and plant (core).",
+                           safety_schema(), o);
   if (o.name == "tuning")
     return describe_schema("[tuning]", "Tuning a prior on a simulation plant (core).", tuning_schema(), o);
   auto lib = load_plugin(search_path(o), o.name, 0, "describe");
@@ -170,8 +179,10 @@ void add_info_commands(CLI::App &app) {
   plugins->callback([o] { list_plugins(*o); });
 
   CLI::App *describe = app.add_subcommand(
-      "describe", "Show the parameters of a plugin, or of a core section (task, training, evaluation, safety, tuning)");
-  describe->add_option("name", o->name, "Plugin name, or task / training / evaluation / safety / tuning")->required();
+      "describe",
+      "Show the parameters of a plugin, or of a core section (task, training, evaluation, safety, tuning)");
+  describe->add_option("name", o->name, "Plugin name, or task / training / evaluation / safety / tuning")
+      ->required();
   describe->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search first, repeatable");
   describe->add_flag("--json", o->json, "Print one JSON object instead of text");
   describe->add_flag("--markdown", o->markdown, "Print a Markdown table (for the manifest reference)");

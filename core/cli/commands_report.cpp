@@ -45,16 +45,17 @@ void print_text(const ReportResult &r) {
               d.methods.size());
   if (d.reference) {
     const BaselineFolder &b = d.baselines[*d.reference].folder;
-    std::printf("; prior level (%s): mean |e| %.6f cm per step, mean return %.4f", b.label.c_str(), b.mean_abs_error_cm,
-                b.mean_return);
+    std::printf("; prior level (%s): mean |e| %.6f cm per step, mean return %.4f", b.label.c_str(),
+                b.mean_abs_error_cm, b.mean_return);
   }
   std::printf("\n");
   for (const MethodReport &m : d.methods) {
-    std::printf("  %s: after %llu samples (%zu seeds): mean return %.4f (std %.4f), mean |e| %.6f cm per step (std %.6f) "
-                "across seeds\n",
-                m.runs.label.c_str(), static_cast<unsigned long long>(m.final.steps), m.final.seeds,
-                m.final.mean_return.mean, m.final.mean_return.std, m.final.mean_abs_error_cm.mean,
-                m.final.mean_abs_error_cm.std);
+    std::printf(
+        "  %s: after %llu samples (%zu seeds): mean return %.4f (std %.4f), mean |e| %.6f cm per step (std %.6f) "
+        "across seeds\n",
+        m.runs.label.c_str(), static_cast<unsigned long long>(m.final.steps), m.final.seeds,
+        m.final.mean_return.mean, m.final.mean_return.std, m.final.mean_abs_error_cm.mean,
+        m.final.mean_abs_error_cm.std);
     if (d.reference)
       std::printf("    reaches the prior's level: %s; beats it: %s\n", samples_text(m.to_prior_level).c_str(),
                   samples_text(m.to_beat_prior).c_str());
@@ -87,15 +88,19 @@ void run(const ReportCliOptions &o) {
 void add_report_command(CLI::App &app) {
   auto o = std::make_shared<ReportCliOptions>();
   CLI::App *cmd = app.add_subcommand(
-      "report", "Merge the run folders under DIR... into one report: learning curves across seeds, samples to the "
-                "prior's level, tracking plot, control metrics (summary CSV/JSON, gnuplot plots, report.md)");
-  cmd->add_option("dirs", o->sources, "Folders holding run folders, searched recursively (e.g. the shards of a job array)")
+      "report",
+      "Merge the run folders under DIR... into one report: learning curves across seeds, samples to the "
+      "prior's level, tracking plot, control metrics (summary CSV/JSON, gnuplot plots, report.md)");
+  cmd->add_option("dirs", o->sources,
+                  "Folders holding run folders, searched recursively (e.g. the shards of a job array)")
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o->out, "Report folder (default: the first DIR/report)");
-  cmd->add_option("--seed", o->seed, "Seed whose policy the tracking plot shows (default: each method's first)")
+  cmd->add_option("--seed", o->seed,
+                  "Seed whose policy the tracking plot shows (default: each method's first)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--baseline", o->baseline, "Baseline that sets the prior's level (label or id; default: the first)");
+  cmd->add_option("--baseline", o->baseline,
+                  "Baseline that sets the prior's level (label or id; default: the first)");
   cmd->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search for plugins first, repeatable");
   cmd->add_flag("--no-plots", o->no_plots, "Write no plots (no gnuplot needed)");
   cmd->add_flag("--no-closed-loop", o->no_closed_loop,

@@ -22,7 +22,8 @@ namespace {
 std::string evaluation_csv(const std::vector<EvalEpisode> &episodes, const EvalResult &r) {
   std::string csv = "episode,return,mean_abs_error_cm\n";
   for (std::size_t i = 0; i < episodes.size(); ++i)
-    csv += std::to_string(episodes[i].index) + "," + csv_number(r.returns[i]) + "," + csv_number(r.mean_abs_errors[i]) + "\n";
+    csv += std::to_string(episodes[i].index) + "," + csv_number(r.returns[i]) + "," +
+           csv_number(r.mean_abs_errors[i]) + "\n";
   return csv;
 }
 
@@ -61,11 +62,13 @@ void claim_output(OutputFile &f, bool force, const char *option) {
   f.existed = fs::symlink_status(f.path, ec).type() != fs::file_type::not_found;
   if (f.existed && !f.given && !force)
     throw Error("'" + f.path + "' already exists in " + fs::absolute(f.path).parent_path().string() +
-                " and would be replaced by the default " + option + "; pass --force to replace it, or " + option +
-                " PATH to write elsewhere");
+                " and would be replaced by the default " + option + "; pass --force to replace it, or " +
+                option + " PATH to write elsewhere");
 }
 
-std::string replaced_note(const OutputFile &f) { return f.existed ? " (replaced the file that was there)" : ""; }
+std::string replaced_note(const OutputFile &f) {
+  return f.existed ? " (replaced the file that was there)" : "";
+}
 
 // A finished evaluation of the prior alone, to put the learner in context;
 // like any evaluation on a real-time plant it ends at a stop request.
@@ -129,7 +132,8 @@ std::vector<double> initial_state(const SimulateOptions &o, const PlantInfo &inf
   x0 = parse_list(o.initial, "--initial");
   if (x0.size() != info.n_state)
     throw ManifestError("--initial: " + std::to_string(x0.size()) + " values, the plant has " +
-                        std::to_string(info.n_state) + " states (" + std::to_string(info.n_state) + " needed)");
+                        std::to_string(info.n_state) + " states (" + std::to_string(info.n_state) +
+                        " needed)");
   require_admissible_initial_state(info, x0, "--initial");
   return x0;
 }
@@ -143,7 +147,8 @@ std::string trajectory_header(const PlantInfo &info, bool with_z) {
   for (uint32_t k = 0; k < info.n_input; ++k)
     csv += info.input_names[k] + "_applied," + info.input_names[k] + "_prior,";
   if (with_z)
-    for (uint32_t j = 0; j < info.n_output; ++j) csv += "z_" + info.output_names[j] + ",z_observed_" + info.output_names[j] + ",";
+    for (uint32_t j = 0; j < info.n_output; ++j)
+      csv += "z_" + info.output_names[j] + ",z_observed_" + info.output_names[j] + ",";
   return csv + "reward\n";
 }
 
@@ -157,7 +162,8 @@ std::string trajectory_row(ClosedLoop &loop, const PlantInfo &info, bool with_z,
            (step == 0 ? std::string() : csv_number(loop.u_prior()[k])) + ",";
   if (with_z)
     for (uint32_t j = 0; j < info.n_output; ++j)
-      csv += csv_number(loop.z()[j]) + "," + csv_number(loop.observation()[info.n_state + info.n_output + j]) + ",";
+      csv += csv_number(loop.z()[j]) + "," +
+             csv_number(loop.observation()[info.n_state + info.n_output + j]) + ",";
   return csv + (step == 0 ? std::string() : csv_number(reward)) + "\n";
 }
 
@@ -185,8 +191,9 @@ TrackingTotals track(Session &session, const SimulateOptions &o, const std::vect
       loop.set_setpoint(r.data());
     }
     for (int t = 0; t < o.steps_each; ++t) {
-      throw_if_stop_requested(&stop_flag(), "during the tracking run at sample " + std::to_string(totals.steps) +
-                                                " of " + std::to_string(total_steps) + "; no trajectory written");
+      throw_if_stop_requested(&stop_flag(), "during the tracking run at sample " +
+                                                std::to_string(totals.steps) + " of " +
+                                                std::to_string(total_steps) + "; no trajectory written");
       const double reward = loop.step(false, false, false);
       ++totals.steps;
       totals.reward += reward;
@@ -214,8 +221,12 @@ void run_simulate(const SimulateOptions &o) {
   const double abs_error = totals.abs_error;
   const double mean_abs = step ? abs_error / step : 0.0;
   if (o.json) {
-    print_json({{"manifest", o.manifest}, {"csv", o.out}, {"steps", step}, {"total_return", totals.reward},
-                {"mean_abs_error_cm", mean_abs}, {"iae_cm_s", abs_error * info.sample_time_s}});
+    print_json({{"manifest", o.manifest},
+                {"csv", o.out},
+                {"steps", step},
+                {"total_return", totals.reward},
+                {"mean_abs_error_cm", mean_abs},
+                {"iae_cm_s", abs_error * info.sample_time_s}});
   } else {
     std::printf("%s: tracking run of %d steps over set points %s: mean |e| %.6f cm per step, IAE %.3f cm*s\n",
                 o.manifest.c_str(), step, o.setpoints.c_str(), mean_abs, abs_error * info.sample_time_s);
@@ -241,13 +252,16 @@ void run_train(TrainOptions o) {
   if (o.steps >= 0) manifest.set_override("training", "total_steps", std::to_string(o.steps));
   auto session = open_session(std::move(manifest), o);
   if (o.out.empty())
-    o.out = (fs::path("runs") / (fs::path(o.manifest).stem().string() + "-seed" + std::to_string(session->seed()))).string();
+    o.out = (fs::path("runs") /
+             (fs::path(o.manifest).stem().string() + "-seed" + std::to_string(session->seed())))
+                .string();
   const std::string previous = find_latest_checkpoint(o.out);
   if (!previous.empty() && !o.resume)
     throw Error("run folder '" + o.out + "' already holds checkpoints (" + previous +
                 "); add --resume to continue that run, or choose another --out");
   Trainer trainer(*session, o.out);
-  if (o.resume && !previous.empty()) trainer.resume(previous, o.force ? ResumeMode::Force : ResumeMode::Strict);
+  if (o.resume && !previous.empty())
+    trainer.resume(previous, o.force ? ResumeMode::Force : ResumeMode::Strict);
   ProgressDisplay progress(o.no_progress);
   TrainOutcome outcome = trainer.run(&progress);
   progress.finish();
@@ -275,8 +289,8 @@ void run_train(TrainOptions o) {
                 static_cast<unsigned long long>(session->seed()));
     std::printf("  learner:     %s\n", eval_text(p.last_eval).c_str());
     if (prior_eval) std::printf("  prior alone: %s\n", eval_text(*prior_eval).c_str());
-    std::printf("run folder: %s (manifest.toml, training.csv, evaluations.csv, checkpoints/, %s)\n", o.out.c_str(),
-                fs::path(outcome.final_checkpoint).filename().c_str());
+    std::printf("run folder: %s (manifest.toml, training.csv, evaluations.csv, checkpoints/, %s)\n",
+                o.out.c_str(), fs::path(outcome.final_checkpoint).filename().c_str());
   }
   if (outcome.stopped)
     std::fprintf(stderr, "aidrl: stopped at step %llu; continue with: aidrl train %s --out %s --resume\n",
@@ -287,13 +301,18 @@ void run_train(TrainOptions o) {
 
 void add_run_commands(CLI::App &app) {
   auto eo = std::make_shared<EvaluateOptions>();
-  CLI::App *evaluate_cmd = app.add_subcommand("evaluate", "Run the fixed evaluation set with the deterministic policy");
+  CLI::App *evaluate_cmd =
+      app.add_subcommand("evaluate", "Run the fixed evaluation set with the deterministic policy");
   add_manifest_options(*evaluate_cmd, *eo);
-  evaluate_cmd->add_option("--checkpoint", eo->checkpoint, "Load the learner from this checkpoint")->check(CLI::ExistingFile);
-  CLI::Option *csv_opt = evaluate_cmd->add_option(
-      "--csv", eo->csv,
-      "Per-episode CSV to write (\"\" for none); an existing file at the default path is not replaced without "
-      "--force, a path given here is")->capture_default_str();
+  evaluate_cmd->add_option("--checkpoint", eo->checkpoint, "Load the learner from this checkpoint")
+      ->check(CLI::ExistingFile);
+  CLI::Option *csv_opt =
+      evaluate_cmd
+          ->add_option(
+              "--csv", eo->csv,
+              "Per-episode CSV to write (\"\" for none); an existing file at the default path is not replaced without "
+              "--force, a path given here is")
+          ->capture_default_str();
   evaluate_cmd->add_flag("--force", eo->force, "Replace an existing file at the default --csv path");
   evaluate_cmd->callback([eo, csv_opt] {
     eo->csv_given = csv_opt->count() > 0;
@@ -301,16 +320,27 @@ void add_run_commands(CLI::App &app) {
   });
 
   auto so = std::make_shared<SimulateOptions>();
-  CLI::App *simulate_cmd = app.add_subcommand("simulate", "A tracking run over a list of set points, written as CSV");
+  CLI::App *simulate_cmd =
+      app.add_subcommand("simulate", "A tracking run over a list of set points, written as CSV");
   add_manifest_options(*simulate_cmd, *so);
-  simulate_cmd->add_option("--setpoints", so->setpoints, "Set points, comma-separated, each held --steps-each samples")->capture_default_str();
-  simulate_cmd->add_option("--steps-each", so->steps_each, "Samples per set point")->capture_default_str()->check(CLI::PositiveNumber);
-  simulate_cmd->add_option("--initial", so->initial, "Initial state, comma-separated (default: all zero, empty tanks)");
-  simulate_cmd->add_option("--checkpoint", so->checkpoint, "Load the learner from this checkpoint")->check(CLI::ExistingFile);
-  CLI::Option *out_opt = simulate_cmd->add_option(
-      "--out", so->out,
-      "CSV file to write; an existing file at the default path is not replaced without --force, a path given "
-      "here is")->capture_default_str();
+  simulate_cmd
+      ->add_option("--setpoints", so->setpoints,
+                   "Set points, comma-separated, each held --steps-each samples")
+      ->capture_default_str();
+  simulate_cmd->add_option("--steps-each", so->steps_each, "Samples per set point")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  simulate_cmd->add_option("--initial", so->initial,
+                           "Initial state, comma-separated (default: all zero, empty tanks)");
+  simulate_cmd->add_option("--checkpoint", so->checkpoint, "Load the learner from this checkpoint")
+      ->check(CLI::ExistingFile);
+  CLI::Option *out_opt =
+      simulate_cmd
+          ->add_option(
+              "--out", so->out,
+              "CSV file to write; an existing file at the default path is not replaced without --force, a path given "
+              "here is")
+          ->capture_default_str();
   simulate_cmd->add_flag("--force", so->force, "Replace an existing file at the default --out path");
   simulate_cmd->add_option("--seed", so->seed, "Seed of plant noise")->capture_default_str();
   simulate_cmd->callback([so, out_opt] {
@@ -319,14 +349,18 @@ void add_run_commands(CLI::App &app) {
   });
 
   auto to = std::make_shared<TrainOptions>();
-  CLI::App *train_cmd = app.add_subcommand("train", "Train the learner (Algorithm 1) and evaluate it on a schedule");
+  CLI::App *train_cmd =
+      app.add_subcommand("train", "Train the learner (Algorithm 1) and evaluate it on a schedule");
   add_manifest_options(*train_cmd, *to);
-  train_cmd->add_option("--seed", to->seed, "Training seed (overrides [training] seed)")->check(CLI::NonNegativeNumber);
-  train_cmd->add_option("--steps", to->steps, "Environment steps (overrides [training] total_steps)")->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--seed", to->seed, "Training seed (overrides [training] seed)")
+      ->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--steps", to->steps, "Environment steps (overrides [training] total_steps)")
+      ->check(CLI::NonNegativeNumber);
   train_cmd->add_option("--out", to->out, "Run folder (default: runs/<manifest>-seed<N>)");
   train_cmd->add_flag("--resume", to->resume, "Continue the run in --out from its latest checkpoint");
-  train_cmd->add_flag("--force", to->force,
-                      "With --resume: continue even if the checkpoint was written under other settings (warns)");
+  train_cmd->add_flag(
+      "--force", to->force,
+      "With --resume: continue even if the checkpoint was written under other settings (warns)");
   train_cmd->add_flag("--no-progress", to->no_progress, "No progress display");
   train_cmd->callback([to] { run_train(*to); });
 }

@@ -22,7 +22,7 @@ struct TuneOptions : ManifestOptions {
 
 void run_tune(TuneOptions o) {
   if (!o.json) default_logger().set_min_level(AIDRL_LOG_INFO);  // the tuner's progress lines
-  install_stop_handlers();  // before the plant is opened
+  install_stop_handlers();                                      // before the plant is opened
   auto session = open_session(load_manifest(o), o);
   const TuneReport r = tune_prior(*session);
   if (o.out.empty()) {
@@ -46,13 +46,15 @@ void run_tune(TuneOptions o) {
     print_json(j);
     return;
   }
-  std::printf("%s: tuned prior '%s' on plant '%s'\n", o.manifest.c_str(), session->prior()->library().name().c_str(),
-              r.plant_name.c_str());
+  std::printf("%s: tuned prior '%s' on plant '%s'\n", o.manifest.c_str(),
+              session->prior()->library().name().c_str(), r.plant_name.c_str());
   for (const auto &[name, after] : r.after) {
     auto it = r.before.find(name);
-    std::printf("  %-12s %12.6g -> %-12.6g\n", name.c_str(), it == r.before.end() ? after : it->second, after);
+    std::printf("  %-12s %12.6g -> %-12.6g\n", name.c_str(), it == r.before.end() ? after : it->second,
+                after);
   }
-  std::printf("  tuning cost (mean |e| per step on the tuning episodes): %.6f -> %.6f cm\n", r.cost_before, r.cost_after);
+  std::printf("  tuning cost (mean |e| per step on the tuning episodes): %.6f -> %.6f cm\n", r.cost_before,
+              r.cost_after);
   if (r.eval_after) {
     std::printf("  evaluation set before: %s\n", eval_text(*r.eval_before).c_str());
     std::printf("  evaluation set after:  %s\n", eval_text(*r.eval_after).c_str());
@@ -64,7 +66,8 @@ void run_tune(TuneOptions o) {
 
 void add_tune_command(CLI::App &app) {
   auto o = std::make_shared<TuneOptions>();
-  CLI::App *cmd = app.add_subcommand("tune", "Tune the prior on a simulation plant and write the tuned manifest");
+  CLI::App *cmd =
+      app.add_subcommand("tune", "Tune the prior on a simulation plant and write the tuned manifest");
   add_manifest_options(*cmd, *o);
   cmd->add_option("--out", o->out, "Tuned manifest to write (default: <manifest>.tuned.toml beside it)");
   cmd->callback([o] { run_tune(*o); });

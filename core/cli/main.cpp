@@ -41,12 +41,19 @@ extern "C" void aidrl_on_stop_signal(int signo) {
   if (!g_stop.exchange(true)) {
     g_stop_signal = signo;
     switch (signo) {
-      case SIGINT: write_stderr("\naidrl: SIGINT: stopping at the next sample; the plant is left in its safe state\n"); break;
-      case SIGTERM: write_stderr("\naidrl: SIGTERM: stopping at the next sample; the plant is left in its safe state\n"); break;
-      default: write_stderr("\naidrl: SIGHUP: stopping at the next sample; the plant is left in its safe state\n"); break;
+      case SIGINT:
+        write_stderr("\naidrl: SIGINT: stopping at the next sample; the plant is left in its safe state\n");
+        break;
+      case SIGTERM:
+        write_stderr("\naidrl: SIGTERM: stopping at the next sample; the plant is left in its safe state\n");
+        break;
+      default:
+        write_stderr("\naidrl: SIGHUP: stopping at the next sample; the plant is left in its safe state\n");
+        break;
     }
   } else {
-    write_stderr("aidrl: already stopping: waiting for the plant to reach its safe state (SIGKILL would skip that)\n");
+    write_stderr(
+        "aidrl: already stopping: waiting for the plant to reach its safe state (SIGKILL would skip that)\n");
   }
   errno = saved_errno;
 }
@@ -104,13 +111,15 @@ std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &
 }  // namespace aidrl::cli
 
 int main(int argc, char **argv) {
-  CLI::App app{"aidrl: reinforcement learning aided by a prior controller, for set-point control.\n"
-               "Train a residual learner on a plant, evaluate it on a fixed set, simulate tracking runs."};
+  CLI::App app{
+      "aidrl: reinforcement learning aided by a prior controller, for set-point control.\n"
+      "Train a residual learner on a plant, evaluate it on a fixed set, simulate tracking runs."};
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 the run failed, 2 the command line is wrong, 128 + N stopped by signal N "
-             "(130 Ctrl-C, 143 SIGTERM, 129 SIGHUP). A stop ends a run on a plant within one sample and leaves the "
-             "plant in its safe state; a stopped evaluate, simulate, tune or report writes no output, train and experiment "
-             "keep a checkpoint to --resume from.");
+  app.footer(
+      "Exit status: 0 success, 1 the run failed, 2 the command line is wrong, 128 + N stopped by signal N "
+      "(130 Ctrl-C, 143 SIGTERM, 129 SIGHUP). A stop ends a run on a plant within one sample and leaves the "
+      "plant in its safe state; a stopped evaluate, simulate, tune or report writes no output, train and experiment "
+      "keep a checkpoint to --resume from.");
   app.set_version_flag("--version", "aidrl " AIDRL_VERSION_STRING);
   aidrl::cli::add_info_commands(app);
   aidrl::cli::add_run_commands(app);

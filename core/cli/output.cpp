@@ -15,7 +15,8 @@ nlohmann::json eval_json(const EvalResult &e) {
 
 std::string eval_text(const EvalResult &e) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "mean return %.4f (std %.4f), mean |e| %.6f cm per step (std %.6f) over %zu episodes",
+  std::snprintf(buf, sizeof buf,
+                "mean return %.4f (std %.4f), mean |e| %.6f cm per step (std %.6f) over %zu episodes",
                 e.return_spread.mean, e.return_spread.std, e.abs_error_spread.mean, e.abs_error_spread.std,
                 e.returns.size());
   return buf;

@@ -39,8 +39,8 @@ void ProgressDisplay::draw(const TrainProgress &p) {
   char eval[64] = "";
   if (p.has_eval) std::snprintf(eval, sizeof eval, "  eval |e| %.3f cm", p.last_eval.abs_error_spread.mean);
   std::fprintf(stderr, "\r[%s] %llu/%llu steps  %.0f steps/s%s  %s left   ", bar.c_str(),
-               static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps), rate, eval,
-               duration_text(left).c_str());
+               static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps), rate,
+               eval, duration_text(left).c_str());
   std::fflush(stderr);
   drawn_ = true;
   last_draw_ = now;
@@ -49,7 +49,9 @@ void ProgressDisplay::draw(const TrainProgress &p) {
 void ProgressDisplay::on_update(const TrainProgress &p, const LearnerStats &) {
   if (quiet_ || !tty_) return;
   // Redraw at most ten times a second: drawing must not cost training time.
-  if (std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(100) || p.steps >= p.total_steps) draw(p);
+  if (std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(100) ||
+      p.steps >= p.total_steps)
+    draw(p);
 }
 
 void ProgressDisplay::on_evaluation(const TrainProgress &p, const EvalResult &e) {
@@ -59,9 +61,10 @@ void ProgressDisplay::on_evaluation(const TrainProgress &p, const EvalResult &e)
     return;
   }
   const double rate = p.train_seconds > 0 ? static_cast<double>(p.steps) / p.train_seconds : 0.0;
-  std::fprintf(stderr, "aidrl: train: step %llu/%llu  update %llu  %.0f steps/s  eval mean return %.3f  |e| %.4f cm\n",
-               static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps),
-               static_cast<unsigned long long>(p.updates), rate, e.return_spread.mean, e.abs_error_spread.mean);
+  std::fprintf(
+      stderr, "aidrl: train: step %llu/%llu  update %llu  %.0f steps/s  eval mean return %.3f  |e| %.4f cm\n",
+      static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps),
+      static_cast<unsigned long long>(p.updates), rate, e.return_spread.mean, e.abs_error_spread.mean);
 }
 
 }  // namespace aidrl::cli

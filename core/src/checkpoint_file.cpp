@@ -95,7 +95,8 @@ std::string find_latest_checkpoint(const std::string &dir) {
   std::error_code ec;
   if (fs::is_regular_file(latest, ec)) return latest.string();
   std::string best;
-  for (fs::directory_iterator it(fs::path(dir) / "checkpoints", ec), end; !ec && it != end; it.increment(ec)) {
+  for (fs::directory_iterator it(fs::path(dir) / "checkpoints", ec), end; !ec && it != end;
+       it.increment(ec)) {
     const std::string name = it->path().filename().string();
     // Step files carry zero-padded step counts, so the names sort by steps.
     if (name.rfind("step_", 0) == 0 && it->path().extension() == ".ckpt" &&
@@ -107,7 +108,8 @@ std::string find_latest_checkpoint(const std::string &dir) {
   if (!fs::is_regular_file(interrupted, ec)) return best;
   if (best.empty()) return interrupted.string();
   try {
-    return detail::read_checkpoint_file(interrupted.string()).steps >= detail::read_checkpoint_file(best).steps
+    return detail::read_checkpoint_file(interrupted.string()).steps >=
+                   detail::read_checkpoint_file(best).steps
                ? interrupted.string()
                : best;
   } catch (const Error &) {

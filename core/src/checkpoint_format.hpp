@@ -56,7 +56,8 @@ class ByteReader {
     if (pos_ != data_.size()) corrupt("trailing bytes");
   }
   [[noreturn]] void corrupt(const std::string &what) const {
-    throw DataError("checkpoint '" + path_ + "' is corrupt (" + what + "); use another checkpoint or retrain");
+    throw DataError("checkpoint '" + path_ + "' is corrupt (" + what +
+                    "); use another checkpoint or retrain");
   }
 
  private:
@@ -79,17 +80,20 @@ class ByteReader {
 // Checks magic, version and checksum; returns the payload after the version
 // without the checksum, and the version in *version_out.
 inline std::string checked_payload(const std::string &data, const std::string &path, uint32_t *version_out) {
-  if (data.size() < sizeof kCheckpointMagic + 8 || std::memcmp(data.data(), kCheckpointMagic, sizeof kCheckpointMagic) != 0)
+  if (data.size() < sizeof kCheckpointMagic + 8 ||
+      std::memcmp(data.data(), kCheckpointMagic, sizeof kCheckpointMagic) != 0)
     throw DataError("'" + path + "' is not an aidrl checkpoint (bad magic)");
   uint32_t version = 0;
   std::memcpy(&version, data.data() + sizeof kCheckpointMagic, sizeof version);
   if (version < kOldestCheckpointVersion || version > kCheckpointVersion)
-    throw DataError("checkpoint '" + path + "' has format version " + std::to_string(version) + ", this aidrl reads " +
-                    std::to_string(kOldestCheckpointVersion) + " to " + std::to_string(kCheckpointVersion));
+    throw DataError("checkpoint '" + path + "' has format version " + std::to_string(version) +
+                    ", this aidrl reads " + std::to_string(kOldestCheckpointVersion) + " to " +
+                    std::to_string(kCheckpointVersion));
   uint32_t stored = 0;
   std::memcpy(&stored, data.data() + data.size() - 4, 4);
   if (crc32(data.data(), data.size() - 4) != stored)
-    throw DataError("checkpoint '" + path + "' is corrupt (checksum mismatch); use another checkpoint or retrain");
+    throw DataError("checkpoint '" + path +
+                    "' is corrupt (checksum mismatch); use another checkpoint or retrain");
   *version_out = version;
   return data.substr(sizeof kCheckpointMagic + 4, data.size() - sizeof kCheckpointMagic - 8);
 }

@@ -58,7 +58,8 @@ std::vector<std::string> lines_of(const std::string &text) {
   return lines;
 }
 
-using Settings = std::vector<std::pair<std::string, std::string>>;  // (section, line without its unit comment)
+using Settings =
+    std::vector<std::pair<std::string, std::string>>;  // (section, line without its unit comment)
 
 // The setting lines of a resolved manifest. Comments are skipped: the header
 // names the manifest's path, which may be spelled another way in another
@@ -88,8 +89,9 @@ std::string shown(const Settings &v, std::size_t k) {
 }
 
 std::string learner_kind(const SetupRecord &r) {
-  return r.prior_plugin.empty() ? "a plain '" + r.learner_plugin + "' learner (no prior)"
-                                : "a residual '" + r.learner_plugin + "' learner on prior '" + r.prior_plugin + "'";
+  return r.prior_plugin.empty()
+             ? "a plain '" + r.learner_plugin + "' learner (no prior)"
+             : "a residual '" + r.learner_plugin + "' learner on prior '" + r.prior_plugin + "'";
 }
 
 // The checks a version-1 checkpoint allows: learner, prior, plant.
@@ -97,12 +99,12 @@ SetupCheck compare_setup_partially(const SetupRecord &was, const SetupRecord &no
   SetupCheck check;
   const std::string ckpt = "checkpoint '" + path + "'";
   if (was.learner_plugin != now.learner_plugin)
-    check.errors.push_back(ckpt + " holds a '" + was.learner_plugin + "' learner, but the manifest's learner is '" +
-                           now.learner_plugin + "'");
+    check.errors.push_back(ckpt + " holds a '" + was.learner_plugin +
+                           "' learner, but the manifest's learner is '" + now.learner_plugin + "'");
   if (was.prior_plugin != now.prior_plugin)
-    check.errors.push_back(ckpt + " was written for " + learner_kind(was) + "; this manifest has " +
-                           (now.prior_plugin.empty() ? "no prior (plain)"
-                                                     : "prior '" + now.prior_plugin + "' (residual)"));
+    check.errors.push_back(
+        ckpt + " was written for " + learner_kind(was) + "; this manifest has " +
+        (now.prior_plugin.empty() ? "no prior (plain)" : "prior '" + now.prior_plugin + "' (residual)"));
   // Training in simulation and deploying on the rig is the point: the
   // plant may differ, but it is worth a line in the log.
   if (!was.plant_plugin.empty() && was.plant_plugin != now.plant_plugin)
@@ -173,11 +175,12 @@ SetupCheck check_checkpoint_setup(Session &session, const CheckpointContents &c,
   was.prior_plugin = plugin_in_manifest(c.manifest, "prior");
   was.plant_plugin = plugin_in_manifest(c.manifest, "plant");
   SetupCheck check = compare_setup_partially(was, now, path);
-  check.notes.push_back({AIDRL_LOG_WARNING,
-                         "checkpoint '" + path + "' has format version " + std::to_string(c.version) +
-                             ", which records no learner setup: its observation and action sizes and the [task] and "
-                             "[learner] values it was trained with were not checked; make sure this manifest is the "
-                             "one it was trained with"});
+  check.notes.push_back(
+      {AIDRL_LOG_WARNING,
+       "checkpoint '" + path + "' has format version " + std::to_string(c.version) +
+           ", which records no learner setup: its observation and action sizes and the [task] and "
+           "[learner] values it was trained with were not checked; make sure this manifest is the "
+           "one it was trained with"});
   return check;
 }
 
@@ -202,7 +205,8 @@ void load_learner_from_checkpoint(Session &session, const std::string &path) {
   const detail::CheckpointContents c = detail::read_checkpoint_file(path);
   const detail::SetupCheck check = detail::check_checkpoint_setup(session, c, path);
   if (!check.errors.empty())
-    throw DataError(check.errors.front() + "; use the manifest it was trained with (its run folder's manifest.toml)");
+    throw DataError(check.errors.front() +
+                    "; use the manifest it was trained with (its run folder's manifest.toml)");
   detail::load_blob(learner, c.learner_blob, path);
   for (const auto &[level, note] : check.notes) session.logger()->log(level, "checkpoint", note);
 }

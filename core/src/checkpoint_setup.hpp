@@ -28,7 +28,8 @@ struct SetupCheck {
 /// Checks a checkpoint's learner against the session's. Version 1 files
 /// carry no setup record: only what their manifest text tells is checked,
 /// with a warning that says what was not.
-SetupCheck check_checkpoint_setup(Session &session, const CheckpointContents &contents, const std::string &path);
+SetupCheck check_checkpoint_setup(Session &session, const CheckpointContents &contents,
+                                  const std::string &path);
 
 /// The first line where two resolved manifests (or setup meanings) differ,
 /// as "[section] a there, b here" ("" when they agree), skipping comments

@@ -5,7 +5,8 @@
 
 namespace aidrl {
 
-ClosedLoop::ClosedLoop(Plant &plant, Prior *prior, Learner *learner, const Task &task, SafetySupervisor *safety)
+ClosedLoop::ClosedLoop(Plant &plant, Prior *prior, Learner *learner, const Task &task,
+                       SafetySupervisor *safety)
     : plant_(plant),
       prior_(prior),
       learner_(learner),
@@ -27,8 +28,9 @@ ClosedLoop::ClosedLoop(Plant &plant, Prior *prior, Learner *learner, const Task 
       next_obs_(task.n_obs(plant.info())) {
   if (learner_ != nullptr && (learner_->n_obs() != obs_.size() || learner_->n_action() != nu_))
     throw Error("learner sizes do not match the plant and task: it was created for " +
-                std::to_string(learner_->n_obs()) + " observations and " + std::to_string(learner_->n_action()) +
-                " actions, the loop has " + std::to_string(obs_.size()) + " and " + std::to_string(nu_));
+                std::to_string(learner_->n_obs()) + " observations and " +
+                std::to_string(learner_->n_action()) + " actions, the loop has " +
+                std::to_string(obs_.size()) + " and " + std::to_string(nu_));
 }
 
 void ClosedLoop::start(uint64_t plant_seed, const double *x0, const double *r) {

@@ -62,7 +62,8 @@ aidrl_status HostServices::text_cb(void *ctx, const char *name, char *buf, uint3
   return copy < n ? AIDRL_INCOMPLETE : AIDRL_OK;
 }
 
-aidrl_status HostServices::list_cb(void *ctx, const char *name, double *values, uint32_t cap, uint32_t *count) {
+aidrl_status HostServices::list_cb(void *ctx, const char *name, double *values, uint32_t cap,
+                                   uint32_t *count) {
   const ParamValue *v = lookup(ctx, name);
   if (v == nullptr) return AIDRL_E_DISCARD;
   if (v->type != AIDRL_PARAM_REAL_LIST && v->type != AIDRL_PARAM_INT_LIST) return AIDRL_E_INVALID_ARG;
@@ -75,7 +76,8 @@ aidrl_status HostServices::list_cb(void *ctx, const char *name, double *values, 
 }
 
 int64_t HostServices::clock_cb(void *) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -117,7 +119,8 @@ constexpr uint32_t kErrCap = 1024;
 // A create() that fails must not hand back an instance; one that succeeds
 // must. The instance is adopted before anything else can throw.
 template <class Owner, class Instance>
-void adopt_created(Owner &owner, const PluginLibrary &lib, aidrl_status s, Instance *created, const char *err) {
+void adopt_created(Owner &owner, const PluginLibrary &lib, aidrl_status s, Instance *created,
+                   const char *err) {
   if (!failed(s)) owner.adopt(created);
   if (failed(s) || created == nullptr) {
     const aidrl_status code = failed(s) ? s : AIDRL_E_INTERNAL;
@@ -129,15 +132,16 @@ void adopt_created(Owner &owner, const PluginLibrary &lib, aidrl_status s, Insta
 
 namespace detail {
 
-void close_instance(const aidrl_plant_api &api, const HostServices &services, aidrl_plant *instance) noexcept {
+void close_instance(const aidrl_plant_api &api, const HostServices &services,
+                    aidrl_plant *instance) noexcept {
   if (api.safe_stop != nullptr) {
     const aidrl_status s = api.safe_stop(instance);
     if (failed(s) && services.logger() != nullptr) {
       try {
         const char *why = api.last_error(instance);
         services.logger()->log(AIDRL_LOG_ERROR, services.source(),
-                               std::string("safe_stop failed while closing the plant (") + status_name(s) + ")" +
-                                   (why != nullptr && *why ? ": " + std::string(why) : std::string()));
+                               std::string("safe_stop failed while closing the plant (") + status_name(s) +
+                                   ")" + (why != nullptr && *why ? ": " + std::string(why) : std::string()));
       } catch (...) {  // closing never throws
       }
     }
@@ -169,7 +173,8 @@ Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger
   // From here on inst_ owns the instance: a throw below stops and destroys it.
   const aidrl_plant_info *raw = api_->info(inst_.get());
   if (raw == nullptr || raw->struct_size < offsetof(aidrl_plant_info, input_units) + sizeof(void *)) {
-    throw PluginError("plant '" + lib_->name() + "': info() returned NULL or a struct smaller than ABI 1.0's");
+    throw PluginError("plant '" + lib_->name() +
+                      "': info() returned NULL or a struct smaller than ABI 1.0's");
   }
   info_.raw = raw;
   info_.simulator = (raw->flags & AIDRL_PLANT_FLAG_SIMULATOR) != 0;
@@ -192,7 +197,8 @@ Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger
   info_.input_names = copy_names(raw->input_names, raw->n_input, "u");
   info_.input_units = copy_names(raw->input_units, raw->n_input, "");
   if (info_.n_state == 0 || info_.n_output == 0 || info_.n_input == 0 || !(info_.sample_time_s > 0.0)) {
-    throw PluginError("plant '" + lib_->name() + "': info() declares an empty state, output or input, or a sample time <= 0");
+    throw PluginError("plant '" + lib_->name() +
+                      "': info() declares an empty state, output or input, or a sample time <= 0");
   }
 }
 
@@ -202,9 +208,10 @@ void Plant::fail(const char *call, aidrl_status s) const {
 
 void Plant::reset(uint64_t seed, const double *x0, double *x, double *y) {
   if (x0 != nullptr && !info_.simulator)
-    throw PluginCallError(AIDRL_E_INVALID_ARG, "plant '" + lib_->name() +
-                                                   "' is not a simulator: it cannot start from a given state; "
-                                                   "it starts from whatever state the process is in");
+    throw PluginCallError(AIDRL_E_INVALID_ARG,
+                          "plant '" + lib_->name() +
+                              "' is not a simulator: it cannot start from a given state; "
+                              "it starts from whatever state the process is in");
   const aidrl_status s = api_->reset(inst_.get(), seed, x0, x0 ? info_.n_state : 0, x, y);
   if (failed(s)) fail("reset", s);
   started_ = true;
@@ -228,8 +235,8 @@ bool Plant::can_vary(const std::string &name) const {
 
 void Plant::set_param(const std::string &name, double value) {
   if (!can_vary(name))
-    throw PluginCallError(AIDRL_E_UNSUPPORTED, "plant '" + lib_->name() + "' does not let parameter '" + name +
-                                                   "' vary between episodes");
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "plant '" + lib_->name() + "' does not let parameter '" +
+                                                   name + "' vary between episodes");
   const aidrl_status s = api_->set_param(inst_.get(), name.c_str(), value);
   if (failed(s)) fail("set_param", s);
 }
@@ -267,7 +274,8 @@ void Prior::compute(const double *x, const double *y, const double *r, double *u
 
 void Prior::tune(const aidrl_tuning_plant &plant) {
   if (api_->tune == nullptr)
-    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() + "' cannot be tuned (it has no tune())");
+    throw PluginCallError(AIDRL_E_UNSUPPORTED,
+                          "prior '" + lib_->name() + "' cannot be tuned (it has no tune())");
   const aidrl_status s = api_->tune(inst_.get(), &plant);
   if (failed(s)) fail("tune", s);
 }
@@ -311,8 +319,10 @@ void Learner::act(const double *obs, bool explore, double *action) {
 
 void Learner::observe(double reward, const double *next_obs, bool terminated, bool truncated) {
   if (!pending_)
-    throw PluginCallError(AIDRL_E_BAD_STATE, "learner '" + lib_->name() + "': observe without an exploring act");
-  const aidrl_status s = api_->observe(inst_.get(), reward, next_obs, n_obs_, terminated ? 1 : 0, truncated ? 1 : 0);
+    throw PluginCallError(AIDRL_E_BAD_STATE,
+                          "learner '" + lib_->name() + "': observe without an exploring act");
+  const aidrl_status s =
+      api_->observe(inst_.get(), reward, next_obs, n_obs_, terminated ? 1 : 0, truncated ? 1 : 0);
   if (failed(s)) fail("observe", s);
   pending_ = false;
 }

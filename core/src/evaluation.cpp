@@ -16,9 +16,11 @@ namespace aidrl {
 const Schema &evaluation_schema() {
   static const Schema schema =
       detail::SchemaBuilder("[evaluation]")
-          .text("episodes", "data/double_tank_eval_episodes.csv", nullptr,
-                "CSV of the fixed evaluation episodes (set point and initial state), relative to the manifest.")
-          .integer("seed", 0, 0, 9.2e18, "", "Base seed of plant noise during evaluation (episode i uses seed + i).")
+          .text(
+              "episodes", "data/double_tank_eval_episodes.csv", nullptr,
+              "CSV of the fixed evaluation episodes (set point and initial state), relative to the manifest.")
+          .integer("seed", 0, 0, 9.2e18, "",
+                   "Base seed of plant noise during evaluation (episode i uses seed + i).")
           .build();
   return schema;
 }
@@ -39,14 +41,18 @@ namespace {
 class EvalSetReader {
  public:
   EvalSetReader(const std::string &path, uint32_t n_output, uint32_t n_state, const PlantInfo *plant)
-      : path_(path), file_(printable(path, kQuotePathMaxBytes)), n_output_(n_output), n_state_(n_state),
+      : path_(path),
+        file_(printable(path, kQuotePathMaxBytes)),
+        n_output_(n_output),
+        n_state_(n_state),
         plant_(plant) {}
 
   std::vector<EvalEpisode> read() const {
     const FileContents file = read_regular_file(path_, kMaxTextFileBytes);
     if (!file.ok)
-      throw DataError("evaluation set " + quoted(path_, kQuotePathMaxBytes) + " cannot be read: " + file.problem +
-                      "; set [evaluation] episodes to a CSV with columns episode, set point(s), initial state(s)");
+      throw DataError(
+          "evaluation set " + quoted(path_, kQuotePathMaxBytes) + " cannot be read: " + file.problem +
+          "; set [evaluation] episodes to a CSV with columns episode, set point(s), initial state(s)");
     reject_nul(file.data);
     std::istringstream in(file.data);
     std::string line;
@@ -91,9 +97,10 @@ class EvalSetReader {
     if (cells.empty() || cells[0] != "episode")
       throw DataError(at_line(1) + ": the header must start with 'episode' (got " + quoted(line) + ")");
     if (cells.size() != columns())
-      throw DataError(at_line(1) + ": the header has " + std::to_string(cells.size()) + " columns, the plant needs " +
-                      std::to_string(columns()) + " (episode, " + std::to_string(n_output_) + " set point(s), " +
-                      std::to_string(n_state_) + " initial state(s))");
+      throw DataError(at_line(1) + ": the header has " + std::to_string(cells.size()) +
+                      " columns, the plant needs " + std::to_string(columns()) + " (episode, " +
+                      std::to_string(n_output_) + " set point(s), " + std::to_string(n_state_) +
+                      " initial state(s))");
   }
 
   EvalEpisode episode(int line_no, const std::vector<std::string> &cells,
@@ -111,7 +118,8 @@ class EvalSetReader {
                         " is not a finite number");
     }
     if (!(v[0] >= 0.0 && v[0] <= 2147483647.0) || v[0] != std::floor(v[0]))
-      throw DataError(at_line(line_no) + ": episode number " + quoted(cells[0]) + " must be a non-negative integer");
+      throw DataError(at_line(line_no) + ": episode number " + quoted(cells[0]) +
+                      " must be a non-negative integer");
     if (plant_ != nullptr) check_ranges(line_no, v, header);
     EvalEpisode e;
     e.index = static_cast<int>(v[0]);
@@ -124,11 +132,12 @@ class EvalSetReader {
     for (std::size_t c = 1; c < v.size(); ++c) {
       const bool is_setpoint = c <= n_output_;
       const auto index = static_cast<uint32_t>(is_setpoint ? c - 1 : c - 1 - n_output_);
-      const std::string problem = is_setpoint ? setpoint_problem(*plant_, index, v[c])
-                                              : initial_state_problem(*plant_, index, v[c]);
+      const std::string problem =
+          is_setpoint ? setpoint_problem(*plant_, index, v[c]) : initial_state_problem(*plant_, index, v[c]);
       if (!problem.empty())
         throw DataError(at_line(line_no) + ": column " + std::to_string(c + 1) +
-                        (c < header.size() ? " (" + printable(header[c]) + ")" : std::string()) + ": " + problem);
+                        (c < header.size() ? " (" + printable(header[c]) + ")" : std::string()) + ": " +
+                        problem);
     }
   }
 
@@ -169,12 +178,13 @@ EvalResult evaluate(ClosedLoop &loop, const std::vector<EvalEpisode> &episodes, 
     // A real-time device starts from whatever state it is in; only the set
     // points of the evaluation set apply to it.
     const bool given_state = loop.plant().info().simulator;
-    loop.start(seed + static_cast<uint64_t>(e.index), given_state ? e.initial.data() : nullptr, e.setpoint.data());
+    loop.start(seed + static_cast<uint64_t>(e.index), given_state ? e.initial.data() : nullptr,
+               e.setpoint.data());
     double ret = 0.0, abs_err = 0.0;
     for (int t = 0; t < steps; ++t) {
       if (stop_requested(stop))
-        throw StopRequested("stopped on request during evaluation episode " + std::to_string(e.index) + " at sample " +
-                            std::to_string(t) + " of " + std::to_string(steps));
+        throw StopRequested("stopped on request during evaluation episode " + std::to_string(e.index) +
+                            " at sample " + std::to_string(t) + " of " + std::to_string(steps));
       ret += loop.step(false, false, t == steps - 1);
       for (uint32_t j = 0; j < ny; ++j) abs_err += std::fabs(loop.r()[j] - loop.y()[j]);
     }

@@ -104,7 +104,8 @@ void run_baseline(const ExperimentBaseline &b, const std::string &out_dir, const
 
 // Shard 0 evaluates the baselines; a failed one is a failure of the
 // experiment, not the end of it.
-void run_baselines(const ExperimentSpec &spec, const ExperimentOptions &o, std::vector<std::string> &failures) {
+void run_baselines(const ExperimentSpec &spec, const ExperimentOptions &o,
+                   std::vector<std::string> &failures) {
   if (o.shard_index != 0) return;
   for (const ExperimentBaseline &b : spec.baselines) {
     try {
@@ -140,7 +141,9 @@ class RunningUnit {
 class UnitRun {
  public:
   UnitRun(const ExperimentSpec &spec, const ExperimentOptions &o, std::vector<std::string> &failures)
-      : spec_(spec), o_(o), units_(experiment_units(spec, o.out_dir, o.shard_index, o.shard_count)),
+      : spec_(spec),
+        o_(o),
+        units_(experiment_units(spec, o.out_dir, o.shard_index, o.shard_count)),
         failures_(failures) {}
 
   std::size_t size() const { return units_.size(); }
@@ -225,12 +228,14 @@ ExperimentOutcome run_experiment(const ExperimentSpec &spec, const ExperimentOpt
   const auto start = Clock::now();
   ExperimentOutcome outcome;
   // Before anything is written: a second process on this folder stops here.
-  const RunLock out_lock(o.out_dir, out_lock_file(o), {});  // covers no subfolder: units and baselines lock their own
+  const RunLock out_lock(o.out_dir, out_lock_file(o),
+                         {});  // covers no subfolder: units and baselines lock their own
   run_baselines(spec, o, outcome.failures);
 
   UnitRun run(spec, o, outcome.failures);
-  detail::WorkerPool pool(detail::WorkerPool::threads_for(o.jobs, run.size()), run.size(),
-                          [&run](std::size_t k) { run.run(k); }, [&run] { return run.stop_requested(); });
+  detail::WorkerPool pool(
+      detail::WorkerPool::threads_for(o.jobs, run.size()), run.size(), [&run](std::size_t k) { run.run(k); },
+      [&run] { return run.stop_requested(); });
   report_until_done(run, o, start);
   pool.join();
   outcome.progress = run.snapshot(start);

@@ -68,8 +68,8 @@ std::vector<ExperimentMethod> expand_grid(const MethodTemplate &method) {
 
 }  // namespace detail
 
-std::vector<ExperimentUnit> experiment_units(const ExperimentSpec &spec, const std::string &out_dir, unsigned shard_index,
-                                             unsigned shard_count) {
+std::vector<ExperimentUnit> experiment_units(const ExperimentSpec &spec, const std::string &out_dir,
+                                             unsigned shard_index, unsigned shard_count) {
   std::vector<ExperimentUnit> all;
   for (const ExperimentMethod &m : spec.methods)
     for (uint64_t seed : spec.seeds)

@@ -25,8 +25,8 @@ struct GridAxis {
 
 /// What one [[method]] table says, before its grid is expanded.
 struct MethodTemplate {
-  std::string name;      ///< [[method]] name
-  std::string manifest;  ///< absolute path
+  std::string name;                                        ///< [[method]] name
+  std::string manifest;                                    ///< absolute path
   std::vector<std::pair<std::string, std::string>> fixed;  ///< `set`: "section.key" -> TOML value text
   std::vector<GridAxis> axes;                              ///< `grid`, in key order
 };

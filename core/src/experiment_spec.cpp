@@ -33,7 +33,8 @@ void check_keys(const std::string &path, const toml::table &t, const std::string
     std::string list;
     for (const auto &n : known) list += (list.empty() ? "" : ", ") + n;
     throw ManifestError(at(path, v) + ": " + where + " unknown key '" + key + "'" +
-                        (hint.empty() ? "" : "; did you mean '" + hint + "'?") + " Known keys: " + list + ".");
+                        (hint.empty() ? "" : "; did you mean '" + hint + "'?") + " Known keys: " + list +
+                        ".");
   }
 }
 
@@ -56,7 +57,8 @@ std::string plain_value(const toml::node &n) {
   return value_text(n);
 }
 
-std::string require_string(const std::string &path, const toml::table &t, const char *key, const std::string &where) {
+std::string require_string(const std::string &path, const toml::table &t, const char *key,
+                           const std::string &where) {
   const toml::node *n = t.get(key);
   if (n == nullptr) throw ManifestError(at(path, t) + ": " + where + " needs '" + key + "'");
   if (!n->is_string()) throw ManifestError(at(path, *n) + ": " + where + " " + key + " must be a string");
@@ -70,8 +72,8 @@ std::string manifest_path(const std::string &file, const toml::table &t, const s
   p = p.lexically_normal();
   std::error_code ec;
   if (!fs::is_regular_file(p, ec))
-    throw ManifestError(at(file, *t.get("manifest")) + ": " + where + " manifest '" + rel + "' does not exist (looked at " +
-                        p.string() + ")");
+    throw ManifestError(at(file, *t.get("manifest")) + ": " + where + " manifest '" + rel +
+                        "' does not exist (looked at " + p.string() + ")");
   return p.string();
 }
 
@@ -80,7 +82,8 @@ toml::table parse_experiment_file(const std::string &path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error &e) {
     if (!fs::exists(path)) throw IoError("cannot read experiment '" + path + "': no such file");
-    throw ManifestError(path + ":" + std::to_string(e.source().begin.line) + ":" + std::to_string(e.source().begin.column) +
+    throw ManifestError(path + ":" + std::to_string(e.source().begin.line) + ":" +
+                        std::to_string(e.source().begin.column) +
                         ": TOML syntax error: " + std::string(e.description()));
   }
 }
@@ -98,7 +101,8 @@ void read_count(const std::string &path, const toml::table &e, const char *key, 
 std::vector<uint64_t> read_seeds(const std::string &path, const toml::node &n) {
   const toml::array *a = n.as_array();
   if (a == nullptr || a->empty())
-    throw ManifestError(at(path, n) + ": [experiment] seeds must be a non-empty list of integers, e.g. [1, 2, 3]");
+    throw ManifestError(at(path, n) +
+                        ": [experiment] seeds must be a non-empty list of integers, e.g. [1, 2, 3]");
   std::vector<uint64_t> seeds;
   for (const toml::node &s : *a) {
     if (!s.is_integer() || s.as_integer()->get() < 0)
@@ -110,7 +114,8 @@ std::vector<uint64_t> read_seeds(const std::string &path, const toml::node &n) {
 
 std::vector<double> read_tracking_setpoints(const std::string &path, const toml::node &n) {
   const toml::array *a = n.as_array();
-  if (a == nullptr || a->empty()) throw ManifestError(at(path, n) + ": [experiment] tracking_setpoints must be a list");
+  if (a == nullptr || a->empty())
+    throw ManifestError(at(path, n) + ": [experiment] tracking_setpoints must be a list");
   std::vector<double> setpoints;
   for (const toml::node &s : *a) {
     auto v = s.value<double>();
@@ -133,15 +138,18 @@ void read_experiment_table(const std::string &path, const toml::table &e, Experi
   read_count(path, e, "total_steps", spec.total_steps);
   read_count(path, e, "eval_every", spec.eval_every);
   if (const toml::node *n = e.get("seeds")) spec.seeds = read_seeds(path, *n);
-  if (const toml::node *n = e.get("tracking_setpoints")) spec.tracking_setpoints = read_tracking_setpoints(path, *n);
-  if (const toml::node *n = e.get("tracking_steps_each")) spec.tracking_steps_each = read_tracking_steps_each(path, *n);
+  if (const toml::node *n = e.get("tracking_setpoints"))
+    spec.tracking_setpoints = read_tracking_setpoints(path, *n);
+  if (const toml::node *n = e.get("tracking_steps_each"))
+    spec.tracking_steps_each = read_tracking_steps_each(path, *n);
 }
 
 // ---- [[method]] ------------------------------------------------------------
 
 std::vector<std::pair<std::string, std::string>> read_set(const std::string &path, const toml::node &n) {
   const toml::table *st = n.as_table();
-  if (st == nullptr) throw ManifestError(at(path, n) + ": [[method]] set must be a table of \"section.key\" = value");
+  if (st == nullptr)
+    throw ManifestError(at(path, n) + ": [[method]] set must be a table of \"section.key\" = value");
   std::vector<std::pair<std::string, std::string>> fixed;
   for (auto &&[k, v] : *st) fixed.emplace_back(std::string(k.str()), value_text(v));
   return fixed;
@@ -149,12 +157,14 @@ std::vector<std::pair<std::string, std::string>> read_set(const std::string &pat
 
 std::vector<detail::GridAxis> read_grid(const std::string &path, const toml::node &n) {
   const toml::table *gt = n.as_table();
-  if (gt == nullptr) throw ManifestError(at(path, n) + ": [[method]] grid must be a table of \"section.key\" = [values]");
+  if (gt == nullptr)
+    throw ManifestError(at(path, n) + ": [[method]] grid must be a table of \"section.key\" = [values]");
   std::vector<detail::GridAxis> axes;
   for (auto &&[k, v] : *gt) {
     const toml::array *a = v.as_array();
     if (a == nullptr || a->empty())
-      throw ManifestError(at(path, v) + ": [[method]] grid." + std::string(k.str()) + " must be a non-empty list of values");
+      throw ManifestError(at(path, v) + ": [[method]] grid." + std::string(k.str()) +
+                          " must be a non-empty list of values");
     detail::GridAxis axis{std::string(k.str()), {}};
     for (const toml::node &x : *a) axis.values.push_back({value_text(x), plain_value(x)});
     axes.push_back(std::move(axis));
@@ -173,7 +183,8 @@ detail::MethodTemplate read_method(const std::string &path, const toml::node &mn
   if (const toml::node *gn = m->get("grid")) t.axes = read_grid(path, *gn);
   for (const detail::GridAxis &axis : t.axes)
     if (axis.key.find('.') == std::string::npos)
-      throw ManifestError(path + ": [[method]] '" + t.name + "' grid key '" + axis.key + "' must be section.key");
+      throw ManifestError(path + ": [[method]] '" + t.name + "' grid key '" + axis.key +
+                          "' must be section.key");
   return t;
 }
 
@@ -184,7 +195,8 @@ void read_methods(const std::string &path, const toml::table &root, ExperimentSp
   std::map<std::string, int> ids;  // across all methods: each id names a folder
   for (const toml::node &mn : *methods) {
     for (ExperimentMethod &em : detail::expand_grid(read_method(path, mn))) {
-      if (ids[em.id]++ > 0) throw ManifestError(path + ": two methods are both called '" + em.id + "'; give them other names");
+      if (ids[em.id]++ > 0)
+        throw ManifestError(path + ": two methods are both called '" + em.id + "'; give them other names");
       spec.methods.push_back(std::move(em));
     }
   }

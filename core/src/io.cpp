@@ -51,20 +51,23 @@ std::size_t remove_interrupted_writes(const std::string &folder) {
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
     std::error_code type_ec;
     // Regular files only: never follow a link someone planted under our name.
-    if (is_atomic_write_temp_name(it->path().filename().string()) && it->symlink_status(type_ec).type() == fs::file_type::regular)
+    if (is_atomic_write_temp_name(it->path().filename().string()) &&
+        it->symlink_status(type_ec).type() == fs::file_type::regular)
       leftovers.push_back(it->path());
   }
   if (ec && ec != std::errc::no_such_file_or_directory)
     throw IoError("cannot list folder '" + folder + "': " + ec.message());
   for (const fs::path &p : leftovers)
-    if (!fs::remove(p, ec) && ec) throw IoError("cannot remove '" + p.string() + "' (left by an interrupted write): " + ec.message());
+    if (!fs::remove(p, ec) && ec)
+      throw IoError("cannot remove '" + p.string() + "' (left by an interrupted write): " + ec.message());
   return leftovers.size();
 }
 
 void write_file_atomic(const std::string &path, const std::string &data) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmpl = (dir / ("." + target.filename().string() + kTempInfix + std::string(kTempRandomLength, 'X'))).string();
+  std::string tmpl =
+      (dir / ("." + target.filename().string() + kTempInfix + std::string(kTempRandomLength, 'X'))).string();
   int fd = mkstemp(&tmpl[0]);
   if (fd < 0) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
   const char *p = data.data();

@@ -13,7 +13,8 @@ void StderrLogger::log(int level, const std::string &source, const std::string &
   const bool named = !source.empty() && message.compare(0, source.size() + 2, source + ": ") == 0;
   const bool prefix = !source.empty() && !named;
   std::lock_guard<std::mutex> lock(mutex_);
-  std::fprintf(stderr, "aidrl: %s: %s%s%s\n", name, prefix ? source.c_str() : "", prefix ? ": " : "", message.c_str());
+  std::fprintf(stderr, "aidrl: %s: %s%s%s\n", name, prefix ? source.c_str() : "", prefix ? ": " : "",
+               message.c_str());
 }
 
 StderrLogger &default_logger() {

@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 namespace aidrl {
 
 const std::vector<std::string> &manifest_sections() {
-  static const std::vector<std::string> names = {"plant",    "prior",      "learner", "task",
-                                                 "training", "evaluation", "safety",  "tuning",
-                                                 "plugins"};  // [plugins] path: read by plugin_library.cpp
+  static const std::vector<std::string> names = {
+      "plant",      "prior",  "learner", "task",   "training",
+      "evaluation", "safety", "tuning",  "plugins"};  // [plugins] path: read by plugin_library.cpp
   return names;
 }
 
@@ -68,29 +68,31 @@ Manifest Manifest::parse(const std::string &text, const std::string &display_pat
     *m.root_ = toml::parse(text, display_path);
   } catch (const toml::parse_error &e) {
     const auto &src = e.source();
-    throw ManifestError(printable(display_path, kQuotePathMaxBytes) + ":" + std::to_string(src.begin.line) + ":" +
-                        std::to_string(src.begin.column) + ": TOML syntax error: " +
-                        printable(e.description(), 4 * kQuoteMaxBytes));
+    throw ManifestError(printable(display_path, kQuotePathMaxBytes) + ":" + std::to_string(src.begin.line) +
+                        ":" + std::to_string(src.begin.column) +
+                        ": TOML syntax error: " + printable(e.description(), 4 * kQuoteMaxBytes));
   }
   for (auto &&[key, node] : *m.root_) {
     const std::string name(key.str());
     const auto &known = manifest_sections();
     if (std::find(known.begin(), known.end(), name) == known.end()) {
       std::string hint = closest_match(name, known);
-      throw ManifestError(where(display_path, node) + ": unknown section [" + printable(name) + "]" +
-                          (hint.empty() ? "" : "; did you mean [" + hint + "]?") +
-                          " Known sections: plant, prior, learner, task, training, evaluation, safety, tuning, plugins.");
+      throw ManifestError(
+          where(display_path, node) + ": unknown section [" + printable(name) + "]" +
+          (hint.empty() ? "" : "; did you mean [" + hint + "]?") +
+          " Known sections: plant, prior, learner, task, training, evaluation, safety, tuning, plugins.");
     }
     if (!node.is_table())
-      throw ManifestError(where(display_path, node) + ": " + quoted(name) + " must be a table ([" + printable(name) +
-                          "]), not a value");
+      throw ManifestError(where(display_path, node) + ": " + quoted(name) + " must be a table ([" +
+                          printable(name) + "]), not a value");
   }
   return m;
 }
 
 Manifest Manifest::load(const std::string &path) {
   const FileContents file = read_regular_file(path, kMaxTextFileBytes);
-  if (!file.ok) throw IoError("cannot read manifest " + quoted(path, kQuotePathMaxBytes) + ": " + file.problem);
+  if (!file.ok)
+    throw IoError("cannot read manifest " + quoted(path, kQuotePathMaxBytes) + ": " + file.problem);
   std::string dir = fs::absolute(fs::path(path)).parent_path().string();
   return parse(file.data, path, dir);
 }
@@ -109,10 +111,12 @@ std::string Manifest::plugin_of(const std::string &section) const {
                         "] (it must name a plugin)");
   const toml::node *p = t->get("plugin");
   if (p == nullptr)
-    throw ManifestError(where(path_, *t) + ": section [" + section +
-                        "] has no 'plugin' key; add e.g. plugin = \"name\" (run 'aidrl plugins' to list them)");
+    throw ManifestError(
+        where(path_, *t) + ": section [" + section +
+        "] has no 'plugin' key; add e.g. plugin = \"name\" (run 'aidrl plugins' to list them)");
   if (!p->is_string())
-    throw ManifestError(where(path_, *p) + ": [" + section + "] plugin must be a string, e.g. plugin = \"name\"");
+    throw ManifestError(where(path_, *p) + ": [" + section +
+                        "] plugin must be a string, e.g. plugin = \"name\"");
   return p->as_string()->get();
 }
 
@@ -129,17 +133,21 @@ struct Converter {
     throw ManifestError(where(path, node) + ": [" + section + "] " + printable(key) + ": " + what + note);
   }
 
-  double number(const toml::node &node, const std::string &key, const aidrl_param_info &p, bool integral) const {
+  double number(const toml::node &node, const std::string &key, const aidrl_param_info &p,
+                bool integral) const {
     double v = 0.0;
     if (node.is_integer()) {
       v = static_cast<double>(node.as_integer()->get());
     } else if (node.is_floating_point()) {
-      if (integral) fail(node, key, std::string("wrong type: expected an integer, got a real (") +
-                                        std::to_string(node.as_floating_point()->get()) + ")");
+      if (integral)
+        fail(node, key,
+             std::string("wrong type: expected an integer, got a real (") +
+                 std::to_string(node.as_floating_point()->get()) + ")");
       v = node.as_floating_point()->get();
     } else {
-      fail(node, key, std::string("wrong type: expected ") + (integral ? "an integer" : "a number") + ", got " +
-                          type_of(node));
+      fail(node, key,
+           std::string("wrong type: expected ") + (integral ? "an integer" : "a number") + ", got " +
+               type_of(node));
     }
     if (std::isnan(v)) fail(node, key, "value is NaN; give a finite number");
     if (v < p.min_value || v > p.max_value) {
@@ -183,8 +191,9 @@ struct Converter {
           for (std::string o; std::getline(in, o, '|');) options.push_back(o);
           if (std::find(options.begin(), options.end(), v.text) == options.end()) {
             std::string hint = closest_match(v.text, options);
-            fail(node, key, quoted(v.text) + " is not one of " + p.choices +
-                                (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+            fail(node, key,
+                 quoted(v.text) + " is not one of " + p.choices +
+                     (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
           }
         }
         break;
@@ -251,18 +260,20 @@ ParamSet Manifest::resolve(const std::string &section, const Schema &schema,
   return set;
 }
 
-void Manifest::set_override(const std::string &section, const std::string &key, const std::string &value_text) {
+void Manifest::set_override(const std::string &section, const std::string &key,
+                            const std::string &value_text) {
   toml::table parsed;
   try {
     parsed = toml::parse(std::string_view("v = " + value_text), std::string_view("command line"));
   } catch (const toml::parse_error &e) {
-    throw ManifestError("override " + printable(section + "." + key) + " = " + printable(value_text) +
-                        ": not a TOML value (strings need quotes): " + printable(e.description(), 4 * kQuoteMaxBytes));
+    throw ManifestError(
+        "override " + printable(section + "." + key) + " = " + printable(value_text) +
+        ": not a TOML value (strings need quotes): " + printable(e.description(), 4 * kQuoteMaxBytes));
   }
   const auto &known = manifest_sections();
   if (std::find(known.begin(), known.end(), section) == known.end())
-    throw ManifestError("override " + printable(section + "." + key) + ": unknown section [" + printable(section) +
-                        "]");
+    throw ManifestError("override " + printable(section + "." + key) + ": unknown section [" +
+                        printable(section) + "]");
   toml::table *t = (*root_)[section].as_table();
   if (t == nullptr) {
     root_->insert_or_assign(section, toml::table{});
@@ -299,8 +310,8 @@ std::vector<ManifestRange> Manifest::ranges(const std::string &section, const st
     const toml::array *arr = v.as_array();
     const toml::node &entry = v;  // C++17 lambdas cannot capture a structured binding (clang rejects it)
     auto bad = [&](const std::string &why) {
-      throw ManifestError(where(path_, entry) + ": [" + section + "] " + key + "." + printable(name) + ": " + why +
-                          "; give [low, high], e.g. " + printable(name) + " = [0.0015, 0.0024]");
+      throw ManifestError(where(path_, entry) + ": [" + section + "] " + key + "." + printable(name) + ": " +
+                          why + "; give [low, high], e.g. " + printable(name) + " = [0.0015, 0.0024]");
     };
     if (arr == nullptr || arr->size() != 2) bad("expected a list of two numbers");
     double lim[2];
@@ -334,11 +345,12 @@ std::vector<std::string> Manifest::strings(const std::string &section, const std
   if (node == nullptr) return out;
   const toml::array *arr = node->as_array();
   if (arr == nullptr)
-    throw ManifestError(where(path_, *node) + ": [" + section + "] " + key + " must be a list of strings, e.g. " + key +
-                        " = [\"plugins\"]");
+    throw ManifestError(where(path_, *node) + ": [" + section + "] " + key +
+                        " must be a list of strings, e.g. " + key + " = [\"plugins\"]");
   for (const toml::node &item : *arr) {
     if (!item.is_string())
-      throw ManifestError(where(path_, item) + ": [" + section + "] " + key + ": every entry must be a string");
+      throw ManifestError(where(path_, item) + ": [" + section + "] " + key +
+                          ": every entry must be a string");
     out.push_back(item.as_string()->get());
   }
   return out;
@@ -356,7 +368,8 @@ std::string Manifest::resolve_path(const std::string &relative) const {
   return (fs::path(base_dir_) / p).lexically_normal().string();
 }
 
-std::string format_resolved_manifest(const std::vector<ResolvedSection> &sections, const std::string &header) {
+std::string format_resolved_manifest(const std::vector<ResolvedSection> &sections,
+                                     const std::string &header) {
   std::ostringstream out;
   std::istringstream h(header);
   for (std::string line; std::getline(h, line);) out << "# " << line << "\n";

@@ -13,11 +13,14 @@ void check(const Trajectory &t, const InputBounds &b) {
   const std::size_t n = t.output.size();
   if (n == 0) throw std::invalid_argument("trajectory metrics: the trajectory is empty");
   if (t.time_s.size() != n || t.setpoint.size() != n || t.input.size() != n)
-    throw std::invalid_argument("trajectory metrics: time (" + std::to_string(t.time_s.size()) + "), set point (" +
-                                std::to_string(t.setpoint.size()) + "), output (" + std::to_string(n) + ") and input (" +
-                                std::to_string(t.input.size()) + ") must have one value per period each");
-  if (!(t.sample_time_s > 0.0)) throw std::invalid_argument("trajectory metrics: the sample time must be positive");
-  if (!(b.max > b.min)) throw std::invalid_argument("trajectory metrics: the input bounds must have max > min");
+    throw std::invalid_argument("trajectory metrics: time (" + std::to_string(t.time_s.size()) +
+                                "), set point (" + std::to_string(t.setpoint.size()) + "), output (" +
+                                std::to_string(n) + ") and input (" + std::to_string(t.input.size()) +
+                                ") must have one value per period each");
+  if (!(t.sample_time_s > 0.0))
+    throw std::invalid_argument("trajectory metrics: the sample time must be positive");
+  if (!(b.max > b.min))
+    throw std::invalid_argument("trajectory metrics: the input bounds must have max > min");
 }
 
 // How many of a segment's last periods count as its steady state: the
@@ -95,7 +98,8 @@ std::vector<SegmentMetrics> split_segments(const Trajectory &t) {
   return out;
 }
 
-TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds, const MetricOptions &options) {
+TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds,
+                                     const MetricOptions &options) {
   check(t, bounds);
   TrajectoryMetrics m;
   m.segments = split_segments(t);
@@ -159,7 +163,9 @@ EpisodeSetMetrics average_over_episodes(const std::vector<TrajectoryMetrics> &ep
   a.segments_settled = settling.size();
   a.overshoot_pct_mean = mean_of(overshoots);
   a.settling_time_s_mean = mean_of(settling);
-  a.settled_fraction = a.segments_rated ? static_cast<double>(a.segments_settled) / static_cast<double>(a.segments_rated) : 0.0;
+  a.settled_fraction = a.segments_rated
+                           ? static_cast<double>(a.segments_settled) / static_cast<double>(a.segments_rated)
+                           : 0.0;
   return a;
 }
 

@@ -75,10 +75,12 @@ bool is_plugin_name(const std::string &name) {
 
 void check_plugin_name(const std::string &name, const std::string &context) {
   if (is_plugin_name(name)) return;
-  throw PluginError((context.empty() ? "" : context + ": ") + "plugin name " + aidrl::quoted(name) +
-                    " is not an identifier: a plugin name is lower case letters, digits and '_', not starting "
-                    "with a digit, at most " + std::to_string(kMaxPluginName) +
-                    " characters (its file is aidrl_<name>.so in a folder of the plugin search path)");
+  throw PluginError(
+      (context.empty() ? "" : context + ": ") + "plugin name " + aidrl::quoted(name) +
+      " is not an identifier: a plugin name is lower case letters, digits and '_', not starting "
+      "with a digit, at most " +
+      std::to_string(kMaxPluginName) +
+      " characters (its file is aidrl_<name>.so in a folder of the plugin search path)");
 }
 
 namespace {
@@ -104,7 +106,8 @@ void check_param(const std::string &where, const aidrl_param_info *p, uint32_t i
     throw PluginError(at + ": struct_size " + std::to_string(p->struct_size) + " is smaller than ABI 1.0's " +
                       std::to_string(kParamV1));
   if (!valid_identifier(p->name)) throw PluginError(at + ": name must be lower case letters, digits and '_'");
-  const bool numeric = p->type == AIDRL_PARAM_REAL || p->type == AIDRL_PARAM_INT || p->type == AIDRL_PARAM_BOOL;
+  const bool numeric =
+      p->type == AIDRL_PARAM_REAL || p->type == AIDRL_PARAM_INT || p->type == AIDRL_PARAM_BOOL;
   if (p->type < AIDRL_PARAM_REAL || p->type > AIDRL_PARAM_INT_LIST)
     throw PluginError(at + " (" + p->name + "): unknown type " + std::to_string(p->type));
   if (numeric && !(p->flags & AIDRL_PARAM_FLAG_OPTIONAL) &&
@@ -208,13 +211,16 @@ std::string subject(Level level, const std::string &path) {
 
 // Throws unless st (of path, at level) is owned by the effective user or
 // root and writable by nobody else. plugin is the file being loaded.
-void check_owner_and_mode(const struct stat &st, Level level, const std::string &path, const std::string &plugin) {
+void check_owner_and_mode(const struct stat &st, Level level, const std::string &path,
+                          const std::string &plugin) {
   const std::string refuse = "refusing to load " + shown(plugin) + ": " + subject(level, path);
   const uid_t me = geteuid();
   if (st.st_uid != me && st.st_uid != 0)
-    throw PluginError(refuse + " is owned by " + user_name(st.st_uid) + ", not by you (" + user_name(me) +
-                      ") or root, so its owner can change what aidrl runs; move the plugin to a folder you own, "
-                      "or have it owned by you or root (chown " + user_name(me) + " " + shown(path) + ")");
+    throw PluginError(
+        refuse + " is owned by " + user_name(st.st_uid) + ", not by you (" + user_name(me) +
+        ") or root, so its owner can change what aidrl runs; move the plugin to a folder you own, "
+        "or have it owned by you or root (chown " +
+        user_name(me) + " " + shown(path) + ")");
   // Above the plugin's folder, a sticky folder (/tmp) is safe to write to:
   // others cannot rename or remove the entries they do not own.
   const bool sticky_above = level == Level::above && (st.st_mode & S_ISVTX) != 0;
@@ -231,8 +237,9 @@ void check_owner_and_mode(const struct stat &st, Level level, const std::string 
   if (err == ENOENT)
     why = "does not exist";
   else if (err == ELOOP)
-    why = "is a symbolic link (or was replaced by one while it was checked); aidrl loads a plugin only from "
-          "where it really is: copy the file there, or name the folder the link points to";
+    why =
+        "is a symbolic link (or was replaced by one while it was checked); aidrl loads a plugin only from "
+        "where it really is: copy the file there, or name the folder the link points to";
   else if (err == ENOTDIR)
     why = "is not a folder";
   else
@@ -309,10 +316,12 @@ aidrl_plugin_entry_fn find_entry(void *handle, const std::string &path) {
     const std::string other = "aidrl_plugin_entry_v" + std::to_string(major);
     if (dlsym(handle, other.c_str()) != nullptr)
       throw PluginError("plugin '" + path + "' was built for aidrl plugin ABI " + std::to_string(major) +
-                        " (it exports " + other + "), but this host speaks ABI " + std::to_string(AIDRL_ABI_MAJOR) +
+                        " (it exports " + other + "), but this host speaks ABI " +
+                        std::to_string(AIDRL_ABI_MAJOR) +
                         "; rebuild the plugin against this aidrl's plugin.h");
   }
-  throw PluginError("'" + path + "' is not an aidrl plugin: it exports no " AIDRL_PLUGIN_ENTRY_SYMBOL
+  throw PluginError("'" + path +
+                    "' is not an aidrl plugin: it exports no " AIDRL_PLUGIN_ENTRY_SYMBOL
                     " symbol (a plugin is built with aidrl_add_plugin() from aidrl's CMake package)");
 }
 
@@ -324,10 +333,12 @@ const aidrl_plugin_descriptor *served_descriptor(aidrl_plugin_entry_fn entry, co
                       std::to_string(AIDRL_ABI_MAJOR) + "." + std::to_string(AIDRL_ABI_MINOR) + ")");
   if (d->struct_size < kDescriptorV1)
     throw PluginError("plugin '" + path + "': descriptor struct_size " + std::to_string(d->struct_size) +
-                      " is smaller than ABI 1.0's " + std::to_string(kDescriptorV1) + "; the plugin is broken");
+                      " is smaller than ABI 1.0's " + std::to_string(kDescriptorV1) +
+                      "; the plugin is broken");
   if (d->abi_major != AIDRL_ABI_MAJOR)
     throw PluginError("plugin '" + path + "' declares ABI major " + std::to_string(d->abi_major) +
-                      ", this host speaks " + std::to_string(AIDRL_ABI_MAJOR) + "; rebuild it against this aidrl");
+                      ", this host speaks " + std::to_string(AIDRL_ABI_MAJOR) +
+                      "; rebuild it against this aidrl");
   return d;
 }
 
@@ -350,10 +361,12 @@ std::string check_identity(const aidrl_plugin_descriptor &d, const std::string &
 void check_api_table(const aidrl_plugin_descriptor &d, const std::string &where) {
   if (d.api == nullptr) throw PluginError(where + ": api is NULL");
   const uint32_t api_size = *static_cast<const uint32_t *>(d.api);
-  const uint32_t need = d.kind == AIDRL_KIND_PLANT ? kPlantApiV1 : d.kind == AIDRL_KIND_PRIOR ? kPriorApiV1 : kLearnerApiV1;
+  const uint32_t need = d.kind == AIDRL_KIND_PLANT   ? kPlantApiV1
+                        : d.kind == AIDRL_KIND_PRIOR ? kPriorApiV1
+                                                     : kLearnerApiV1;
   if (api_size < need)
-    throw PluginError(where + ": its " + kind_name(d.kind) + " table has struct_size " + std::to_string(api_size) +
-                      ", smaller than ABI 1.0's " + std::to_string(need));
+    throw PluginError(where + ": its " + kind_name(d.kind) + " table has struct_size " +
+                      std::to_string(api_size) + ", smaller than ABI 1.0's " + std::to_string(need));
   bool complete = true;
   if (d.kind == AIDRL_KIND_PLANT) {
     auto *a = static_cast<const aidrl_plant_api *>(d.api);
@@ -363,8 +376,8 @@ void check_api_table(const aidrl_plugin_descriptor &d, const std::string &where)
     complete = a->create && a->destroy && a->last_error && a->reset && a->compute;
   } else {
     auto *a = static_cast<const aidrl_learner_api *>(d.api);
-    complete = a->create && a->destroy && a->last_error && a->act && a->observe && a->update && a->state_size &&
-               a->save_state && a->load_state;
+    complete = a->create && a->destroy && a->last_error && a->act && a->observe && a->update &&
+               a->state_size && a->save_state && a->load_state;
   }
   if (!complete) throw PluginError(where + ": a mandatory function of its table is NULL");
 }
@@ -429,8 +442,8 @@ PluginSearchPath PluginSearchPath::standard(const std::vector<std::string> &comm
   }
   const std::string lib_dir = core_library_dir();
   std::error_code ec;
-  const bool in_build_tree = !lib_dir.empty() && *AIDRL_BUILD_CORE_DIR &&
-                             fs::equivalent(lib_dir, AIDRL_BUILD_CORE_DIR, ec);
+  const bool in_build_tree =
+      !lib_dir.empty() && *AIDRL_BUILD_CORE_DIR && fs::equivalent(lib_dir, AIDRL_BUILD_CORE_DIR, ec);
   if (in_build_tree && *AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR, PluginOrigin::build_tree);
   if (!in_build_tree && !lib_dir.empty())
     p.append((fs::path(lib_dir) / "aidrl" / "plugins").string(), PluginOrigin::install_prefix);
@@ -445,7 +458,8 @@ std::vector<std::string> PluginSearchPath::dirs() const {
 }
 
 void PluginSearchPath::append(const std::string &dir, PluginOrigin origin) {
-  const bool known = std::any_of(folders_.begin(), folders_.end(), [&](const PluginFolder &f) { return f.dir == dir; });
+  const bool known =
+      std::any_of(folders_.begin(), folders_.end(), [&](const PluginFolder &f) { return f.dir == dir; });
   if (!known) folders_.push_back({dir, origin});
 }
 
@@ -459,14 +473,17 @@ FoundPlugin PluginSearchPath::find(const std::string &name) const {
     std::error_code ec;
     if (fs::exists(fs::symlink_status(candidate, ec))) return {candidate.string(), folder};
   }
-  std::string msg = "plugin " + aidrl::quoted(name) + " not found: no " + printable(file) + " in the search path:";
-  for (const PluginFolder &folder : folders_) msg += "\n  " + shown(folder.dir) + "  (" + origin_name(folder.origin) + ")";
+  std::string msg =
+      "plugin " + aidrl::quoted(name) + " not found: no " + printable(file) + " in the search path:";
+  for (const PluginFolder &folder : folders_)
+    msg += "\n  " + shown(folder.dir) + "  (" + origin_name(folder.origin) + ")";
   std::vector<std::string> known;
   for (const FoundPlugin &f : list()) known.push_back(fs::path(f.path).stem().string().substr(6));
   const std::string hint = closest_match(name, known);
   if (!hint.empty()) msg += "\nDid you mean '" + hint + "'?";
-  msg += "\nRun 'aidrl plugins' to list the plugins found. The manifest's folder is not searched: add a folder "
-         "with --plugin-path, AIDRL_PLUGIN_PATH or the manifest's [plugins] path = [\"folder\"].";
+  msg +=
+      "\nRun 'aidrl plugins' to list the plugins found. The manifest's folder is not searched: add a folder "
+      "with --plugin-path, AIDRL_PLUGIN_PATH or the manifest's [plugins] path = [\"folder\"].";
   throw PluginError(msg);
 }
 
@@ -494,13 +511,15 @@ std::vector<std::string> manifest_plugin_dirs(const Manifest &manifest) {
   if (!manifest.has_section("plugins")) return dirs;
   for (const std::string &key : manifest.keys("plugins"))
     if (key != "path")
-      throw ManifestError(manifest.location("plugins", key) + ": [plugins] unknown key " + aidrl::quoted(key) +
-                          (closest_match(key, {"path"}).empty() ? "" : "; did you mean 'path'?") +
-                          " [plugins] takes one key: path = [\"folder\", ...], folders relative to the manifest");
+      throw ManifestError(
+          manifest.location("plugins", key) + ": [plugins] unknown key " + aidrl::quoted(key) +
+          (closest_match(key, {"path"}).empty() ? "" : "; did you mean 'path'?") +
+          " [plugins] takes one key: path = [\"folder\", ...], folders relative to the manifest");
   for (const std::string &dir : manifest.strings("plugins", "path")) {
     if (dir.empty())
-      throw ManifestError(manifest.location("plugins", "path") +
-                          ": [plugins] path: an entry is empty; name a folder (\".\" for the manifest's own)");
+      throw ManifestError(
+          manifest.location("plugins", "path") +
+          ": [plugins] path: an entry is empty; name a folder (\".\" for the manifest's own)");
     dirs.push_back(manifest.resolve_path(dir));
   }
   return dirs;
@@ -516,11 +535,11 @@ std::shared_ptr<PluginLibrary> load_plugin(const PluginSearchPath &path, const s
     throw PluginError(context + ": " + e.what());
   }
   if (lib->name() != name)
-    throw PluginError(context + ": file " + lib->path() + " calls itself '" + lib->name() + "', not '" + name +
-                      "'; rename the file or fix the plugin's descriptor");
+    throw PluginError(context + ": file " + lib->path() + " calls itself '" + lib->name() + "', not '" +
+                      name + "'; rename the file or fix the plugin's descriptor");
   if (expected_kind != 0 && lib->kind() != expected_kind)
-    throw PluginError(context + ": plugin '" + name + "' is a " + kind_name(lib->kind()) + ", but this section needs a " +
-                      kind_name(expected_kind));
+    throw PluginError(context + ": plugin '" + name + "' is a " + kind_name(lib->kind()) +
+                      ", but this section needs a " + kind_name(expected_kind));
   return lib;
 }
 

@@ -23,7 +23,8 @@ namespace {
 
 // The experiment file the runs name, if it can still be read: it gives the
 // methods' and baselines' order and the tracking run's set points.
-std::optional<ExperimentSpec> experiment_of(const std::vector<RunFolder> &runs, std::vector<std::string> &warnings) {
+std::optional<ExperimentSpec> experiment_of(const std::vector<RunFolder> &runs,
+                                            std::vector<std::string> &warnings) {
   for (const RunFolder &r : runs) {
     if (r.experiment_file.empty()) continue;
     try {
@@ -43,7 +44,8 @@ std::string experiment_name(const std::vector<RunFolder> &runs, std::vector<std:
     if (r.experiment.empty()) continue;
     if (name.empty()) name = r.experiment;
     if (r.experiment != name) {
-      warnings.push_back("the runs come from more than one experiment ('" + name + "', '" + r.experiment + "', ...)");
+      warnings.push_back("the runs come from more than one experiment ('" + name + "', '" + r.experiment +
+                         "', ...)");
       break;
     }
   }
@@ -61,9 +63,12 @@ void order_baselines(std::vector<BaselineFolder> &baselines, const std::optional
                    [&](const BaselineFolder &a, const BaselineFolder &b) { return rank(a) < rank(b); });
 }
 
-std::optional<std::size_t> reference_baseline(const std::vector<BaselineReport> &baselines, const std::string &wanted) {
+std::optional<std::size_t> reference_baseline(const std::vector<BaselineReport> &baselines,
+                                              const std::string &wanted) {
   if (baselines.empty()) {
-    if (!wanted.empty()) throw Error("--baseline '" + wanted + "': the folders hold no baseline (baselines/<name>/baseline.json)");
+    if (!wanted.empty())
+      throw Error("--baseline '" + wanted +
+                  "': the folders hold no baseline (baselines/<name>/baseline.json)");
     return std::nullopt;
   }
   if (wanted.empty()) return 0;
@@ -83,11 +88,13 @@ void note_unfinished(const MethodReport &m, std::vector<std::string> &warnings) 
   std::size_t unfinished = 0;
   for (const RunFolder &r : m.runs.runs) unfinished += r.finished() ? 0 : 1;
   if (unfinished > 0)
-    warnings.push_back(m.runs.label + ": " + std::to_string(unfinished) + " of " + std::to_string(m.runs.runs.size()) +
-                       " runs are not finished (running or interrupted); their last evaluation counts where it exists");
+    warnings.push_back(
+        m.runs.label + ": " + std::to_string(unfinished) + " of " + std::to_string(m.runs.runs.size()) +
+        " runs are not finished (running or interrupted); their last evaluation counts where it exists");
   if (!m.runs.curve.empty() && m.final.seeds < m.runs.runs.size())
-    warnings.push_back(m.runs.label + ": the last evaluation step (" + std::to_string(m.final.steps) + ") has " +
-                       std::to_string(m.final.seeds) + " of " + std::to_string(m.runs.runs.size()) + " seeds");
+    warnings.push_back(m.runs.label + ": the last evaluation step (" + std::to_string(m.final.steps) +
+                       ") has " + std::to_string(m.final.seeds) + " of " +
+                       std::to_string(m.runs.runs.size()) + " seeds");
 }
 
 // A stop request ends the report: a half-made one would look complete.
@@ -111,7 +118,8 @@ void run_method_policies(MethodReport &m, const ReportOptions &o, const Controll
     return;
   }
   if (o.seed && sources[tracking].seed != *o.seed)
-    warnings.push_back(m.runs.label + ": seed " + std::to_string(*o.seed) + " has no final.ckpt; the tracking plot shows seed " +
+    warnings.push_back(m.runs.label + ": seed " + std::to_string(*o.seed) +
+                       " has no final.ckpt; the tracking plot shows seed " +
                        std::to_string(sources[tracking].seed));
   try {
     m.closed_loop = run_controller(m.runs.label, sources, tracking, ro);
@@ -123,10 +131,12 @@ void run_method_policies(MethodReport &m, const ReportOptions &o, const Controll
   for (const std::string &n : m.closed_loop->notes) warnings.push_back(n);
   for (std::size_t i = 0; i < used.size(); ++i) {
     const double again = m.closed_loop->evaluation_mean_abs_error_cm[i];
-    const double logged = used[i]->evaluations.empty() ? again : used[i]->evaluations.back().mean_abs_error_cm;
+    const double logged =
+        used[i]->evaluations.empty() ? again : used[i]->evaluations.back().mean_abs_error_cm;
     if (!same_figure(again, logged))
-      warnings.push_back(m.runs.label + " seed " + std::to_string(used[i]->seed) + ": the report's evaluation gives mean |e| " +
-                         csv_number(again) + " cm, the run's last evaluation " + csv_number(logged) +
+      warnings.push_back(m.runs.label + " seed " + std::to_string(used[i]->seed) +
+                         ": the report's evaluation gives mean |e| " + csv_number(again) +
+                         " cm, the run's last evaluation " + csv_number(logged) +
                          " cm; the plugins or the build changed since training");
   }
 }
@@ -158,8 +168,9 @@ ReportData collect_report(const ReportOptions &o) {
   if (found.runs.empty()) {
     std::string where;
     for (const std::string &s : o.sources) where += (where.empty() ? "" : ", ") + s;
-    throw Error("no run folders under " + where +
-                " (a run folder holds evaluations.csv and manifest.toml: the --out of aidrl experiment or aidrl train)");
+    throw Error(
+        "no run folders under " + where +
+        " (a run folder holds evaluations.csv and manifest.toml: the --out of aidrl experiment or aidrl train)");
   }
   const std::optional<ExperimentSpec> spec = experiment_of(found.runs, data.warnings);
   data.experiment = experiment_name(found.runs, data.warnings);
@@ -235,17 +246,20 @@ ReportResult make_report(const ReportOptions &o) {
   if (o.plots) {
     gnuplot = find_program(o.gnuplot);
     if (gnuplot.empty())
-      throw Error("gnuplot ('" + o.gnuplot + "') is not installed or not on PATH; the report renders its plots with it. "
+      throw Error("gnuplot ('" + o.gnuplot +
+                  "') is not installed or not on PATH; the report renders its plots with it. "
                   "Install the Debian package gnuplot-nox (apt-get install gnuplot-nox), or pass --no-plots");
   }
   ReportResult result;
   result.data = collect_report(o);
   result.out_dir = o.out_dir.empty() ? (fs::path(o.sources.front()) / "report").string() : o.out_dir;
   make_dirs(result.out_dir);
-  for (const std::string &f : report_detail::write_summary_csvs(result.data, result.out_dir)) result.files.push_back(f);
+  for (const std::string &f : report_detail::write_summary_csvs(result.data, result.out_dir))
+    result.files.push_back(f);
   std::vector<std::string> plots;
   if (o.plots) {
-    for (const std::string &f : report_detail::write_plots(result.data, result.out_dir, gnuplot)) result.files.push_back(f);
+    for (const std::string &f : report_detail::write_plots(result.data, result.out_dir, gnuplot))
+      result.files.push_back(f);
     plots = report_detail::plot_names(result.data);
   }
   result.files.push_back(report_detail::write_markdown(result.data, result.out_dir, plots));

@@ -18,11 +18,11 @@ std::string run_info_path(const ExperimentUnit &u) { return (fs::path(u.dir) / "
 nlohmann::json run_info(const ExperimentSpec &spec, const ExperimentUnit &u, const std::string &status) {
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto &[k, v] : u.method->overrides) overrides[k] = v;
-  return {{"experiment", spec.name},  {"experiment_file", fs::absolute(spec.path).string()},
-          {"method", u.method->id},   {"label", u.method->label},
-          {"manifest", u.method->manifest}, {"seed", u.seed},
+  return {{"experiment", spec.name},         {"experiment_file", fs::absolute(spec.path).string()},
+          {"method", u.method->id},          {"label", u.method->label},
+          {"manifest", u.method->manifest},  {"seed", u.seed},
           {"total_steps", spec.total_steps}, {"eval_every", spec.eval_every},
-          {"overrides", overrides},   {"status", status}};
+          {"overrides", overrides},          {"status", status}};
 }
 
 }  // namespace
@@ -47,13 +47,15 @@ void check_same_settings(const ExperimentSpec &spec, const ExperimentUnit &u) {
   try {
     old = nlohmann::json::parse(read_file(info.string()));
   } catch (const std::exception &e) {
-    throw DataError(info.string() + " is not readable JSON (" + e.what() + "); remove the run folder to retrain it");
+    throw DataError(info.string() + " is not readable JSON (" + e.what() +
+                    "); remove the run folder to retrain it");
   }
   const nlohmann::json now = run_info(spec, u, "");
   for (const char *key : {"manifest", "seed", "total_steps", "eval_every", "overrides"}) {
     if (old.value(key, nlohmann::json()) != now[key])
-      throw Error("run folder " + u.dir + " was made with another " + key + " (" + old.value(key, nlohmann::json()).dump() +
-                  ", now " + now[key].dump() + "); remove it, or choose another --out, to train this experiment");
+      throw Error("run folder " + u.dir + " was made with another " + key + " (" +
+                  old.value(key, nlohmann::json()).dump() + ", now " + now[key].dump() +
+                  "); remove it, or choose another --out, to train this experiment");
   }
 }
 

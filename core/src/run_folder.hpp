@@ -26,6 +26,7 @@ void check_same_settings(const ExperimentSpec &spec, const ExperimentUnit &unit)
 bool unit_finished(const ExperimentUnit &unit);
 
 /// Writes baseline.json (the baseline's evaluation) into its folder dir.
-void write_baseline_result(const std::string &dir, const ExperimentBaseline &baseline, const EvalResult &result);
+void write_baseline_result(const std::string &dir, const ExperimentBaseline &baseline,
+                           const EvalResult &result);
 
 }  // namespace aidrl::detail

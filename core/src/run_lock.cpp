@@ -117,7 +117,8 @@ std::string describe(const Holder &h) {
 }
 
 void write_holder(int fd) {
-  const std::string text = "pid=" + std::to_string(::getpid()) + "\nhost=" + host_name() + "\ncommand=" + this_command() + "\n";
+  const std::string text =
+      "pid=" + std::to_string(::getpid()) + "\nhost=" + host_name() + "\ncommand=" + this_command() + "\n";
   // Only for messages: a failure here does not weaken the lock itself.
   if (::ftruncate(fd, 0) == 0) {
     const ssize_t written = ::pwrite(fd, text.data(), text.size(), 0);
@@ -131,7 +132,8 @@ int acquire(const std::string &folder, const std::string &lock_path) {
   // than followed to a file we would then overwrite with our pid.
   const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0)
-    throw IoError("cannot lock folder '" + folder + "': cannot open its lock file '" + lock_path + "': " + std::strerror(errno));
+    throw IoError("cannot lock folder '" + folder + "': cannot open its lock file '" + lock_path +
+                  "': " + std::strerror(errno));
   int rc;
   do rc = ::flock(fd, LOCK_EX | LOCK_NB);
   while (rc != 0 && errno == EINTR);
@@ -140,15 +142,16 @@ int acquire(const std::string &folder, const std::string &lock_path) {
   if (why == EWOULDBLOCK) {
     const Holder holder = read_holder(fd);
     ::close(fd);
-    throw RunLockedError(describe(holder) + " is writing " + folder + "; wait for it or stop it (its lock: " +
-                         lock_path + ")");
+    throw RunLockedError(describe(holder) + " is writing " + folder +
+                         "; wait for it or stop it (its lock: " + lock_path + ")");
   }
   ::close(fd);
-  throw IoError("cannot lock folder '" + folder + "' (" + lock_path + "): " + std::strerror(why) +
-                (why == ENOLCK || why == EOPNOTSUPP || why == ENOSYS
-                     ? "; the file system does not support flock(), so aidrl cannot keep a second process out; "
-                       "write to a local file system or one mounted with lock support"
-                     : ""));
+  throw IoError(
+      "cannot lock folder '" + folder + "' (" + lock_path + "): " + std::strerror(why) +
+      (why == ENOLCK || why == EOPNOTSUPP || why == ENOSYS
+           ? "; the file system does not support flock(), so aidrl cannot keep a second process out; "
+             "write to a local file system or one mounted with lock support"
+           : ""));
 }
 
 // What interrupted writes left in folder and in the subfolders it covers;
@@ -158,13 +161,15 @@ void remove_leftovers(const std::string &folder, const std::vector<std::string> 
   for (const std::string &name : covered) {
     const fs::path sub = fs::path(folder) / name;
     std::error_code ec;
-    if (fs::symlink_status(sub, ec).type() == fs::file_type::directory) remove_interrupted_writes(sub.string());
+    if (fs::symlink_status(sub, ec).type() == fs::file_type::directory)
+      remove_interrupted_writes(sub.string());
   }
 }
 
 }  // namespace
 
-RunLock::RunLock(const std::string &folder, const std::string &lock_file, const std::vector<std::string> &covered)
+RunLock::RunLock(const std::string &folder, const std::string &lock_file,
+                 const std::vector<std::string> &covered)
     : folder_(folder) {
   make_dirs(folder);
   std::error_code ec;
@@ -177,8 +182,9 @@ RunLock::RunLock(const std::string &folder, const std::string &lock_file, const 
   auto held = registry().find(key_);
   if (held != registry().end()) {
     if (held->second.owner != std::this_thread::get_id())
-      throw RunLockedError("another session of this process (pid " + std::to_string(::getpid()) + ") is writing " +
-                           folder + "; wait for it to finish, or give this one another folder");
+      throw RunLockedError("another session of this process (pid " + std::to_string(::getpid()) +
+                           ") is writing " + folder +
+                           "; wait for it to finish, or give this one another folder");
     ++held->second.depth;
     return;
   }

@@ -14,24 +14,28 @@ const Schema &safety_schema() {
           .text("enabled", "auto", "auto|on|off",
                 "Whether the supervisor acts: auto = on for real-time plants (a rig), off for simulators.")
           .real("input_min", 0, -HUGE_VAL, HUGE_VAL, "input unit",
-                "Lowest input the supervisor lets through; default: the plant's input_min.", AIDRL_PARAM_FLAG_OPTIONAL)
+                "Lowest input the supervisor lets through; default: the plant's input_min.",
+                AIDRL_PARAM_FLAG_OPTIONAL)
           .real("input_max", 0, -HUGE_VAL, HUGE_VAL, "input unit",
-                "Highest input the supervisor lets through; default: the plant's input_max.", AIDRL_PARAM_FLAG_OPTIONAL)
+                "Highest input the supervisor lets through; default: the plant's input_max.",
+                AIDRL_PARAM_FLAG_OPTIONAL)
           .real("max_rate", 0.0, 0.0, HUGE_VAL, "input unit per sample",
                 "Largest change of the input from one sample to the next (0: no rate limit).")
           .integer("cutoff_state", 0, 0, 1e6, "",
                    "Index of the state watched by the high-level cut-off (0: x1, the upper tank).")
-          .real("cutoff_level", 0, -HUGE_VAL, HUGE_VAL, "state unit",
-                "When the watched state reaches this level the input is forced to the plant's safe input (pump "
-                "off) until it falls below again; unset: no cut-off.",
-                AIDRL_PARAM_FLAG_OPTIONAL)
+          .real(
+              "cutoff_level", 0, -HUGE_VAL, HUGE_VAL, "state unit",
+              "When the watched state reaches this level the input is forced to the plant's safe input (pump "
+              "off) until it falls below again; unset: no cut-off.",
+              AIDRL_PARAM_FLAG_OPTIONAL)
           .boolean("fallback_to_prior", true,
                    "Replace a NaN or Inf learner action by the prior's input (counted and logged).")
           .build();
   return schema;
 }
 
-SafetySupervisor::SafetySupervisor(const ParamSet &p, const PlantInfo &plant, Logger *logger) : logger_(logger) {
+SafetySupervisor::SafetySupervisor(const ParamSet &p, const PlantInfo &plant, Logger *logger)
+    : logger_(logger) {
   const std::string &mode = p.text("enabled");
   enabled_ = mode == "on" || (mode == "auto" && plant.realtime);
   fallback_ = p.boolean("fallback_to_prior");
@@ -46,8 +50,8 @@ SafetySupervisor::SafetySupervisor(const ParamSet &p, const PlantInfo &plant, Lo
   if (auto level = p.optional_real("cutoff_level")) {
     cutoff_state_ = static_cast<int>(p.integer("cutoff_state"));
     if (cutoff_state_ >= static_cast<int>(plant.n_state))
-      throw ManifestError("[safety] cutoff_state " + std::to_string(cutoff_state_) + " is not a state of the plant (it has " +
-                          std::to_string(plant.n_state) + ")");
+      throw ManifestError("[safety] cutoff_state " + std::to_string(cutoff_state_) +
+                          " is not a state of the plant (it has " + std::to_string(plant.n_state) + ")");
     cutoff_level_ = *level;
   }
   last_.assign(plant.n_input, 0.0);

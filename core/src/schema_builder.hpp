@@ -19,7 +19,8 @@ class SchemaBuilder {
                       uint32_t flags = 0) {
     return add(AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, flags);
   }
-  SchemaBuilder &integer(const char *name, double def, double lo, double hi, const char *unit, const char *doc) {
+  SchemaBuilder &integer(const char *name, double def, double lo, double hi, const char *unit,
+                         const char *doc) {
     return add(AIDRL_PARAM_INT, name, def, nullptr, lo, hi, unit, doc, nullptr, 0);
   }
   SchemaBuilder &boolean(const char *name, bool def, const char *doc) {

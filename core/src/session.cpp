@@ -41,15 +41,16 @@ struct LoadedSection {
 
 // Loads the plugin a section names and validates the section's values,
 // recording them for the resolved manifest.
-LoadedSection load_section(const Manifest &manifest, const PluginSearchPath &search, const std::string &section,
-                           int32_t kind, std::vector<ResolvedSection> &resolved) {
+LoadedSection load_section(const Manifest &manifest, const PluginSearchPath &search,
+                           const std::string &section, int32_t kind, std::vector<ResolvedSection> &resolved) {
   const std::string name = manifest.plugin_of(section);
   check_plugin_name(name, manifest.location(section, "plugin") + ": [" + section + "] plugin");
   auto lib = load_plugin(search, name, kind, manifest.path() + ": [" + section + "]");
   // [prior] may hold a [prior.tuning_plant] subtable, [task] an ensemble;
   // the core reads those itself.
-  const std::vector<std::string> reserved =
-      section == "prior" ? std::vector<std::string>{"plugin", "tuning_plant"} : std::vector<std::string>{"plugin"};
+  const std::vector<std::string> reserved = section == "prior"
+                                                ? std::vector<std::string>{"plugin", "tuning_plant"}
+                                                : std::vector<std::string>{"plugin"};
   ParamSet values = manifest.resolve(section, lib->schema(), reserved);
   resolved.push_back({section, name, &lib->schema(), values, {}});
   return {lib, values};
@@ -86,8 +87,9 @@ std::vector<EnsembleRange> checked_ensemble(const std::vector<ManifestRange> &en
       std::string varying;
       for (const aidrl_param_info *p : plant_section.lib->schema().params)
         if (plant.can_vary(p->name)) varying += (varying.empty() ? "" : ", ") + std::string(p->name);
-      throw ManifestError(path + ":" + std::to_string(range.line) + ": [task] ensemble." + range.name + ": plant '" +
-                          plant_section.lib->name() + "' does not let '" + range.name + "' vary between episodes" +
+      throw ManifestError(path + ":" + std::to_string(range.line) + ": [task] ensemble." + range.name +
+                          ": plant '" + plant_section.lib->name() + "' does not let '" + range.name +
+                          "' vary between episodes" +
                           (varying.empty() ? " (it varies none)" : "; it varies: " + varying));
     }
     out.push_back({range.name, range.lo, range.hi, plant_section.values.real(range.name)});
@@ -121,10 +123,12 @@ Session::Sections Session::validate_sections(const SessionOptions &options) {
   const std::vector<std::string> manifest_dirs =
       options.use_manifest_plugin_path ? manifest_plugin_dirs(manifest_) : std::vector<std::string>{};
   const PluginSearchPath search = PluginSearchPath::standard(options.plugin_dirs, manifest_dirs);
-  if (!manifest_dirs.empty()) resolved_.push_back({"plugins", "", nullptr, ParamSet{}, plugin_path_toml(manifest_dirs)});
+  if (!manifest_dirs.empty())
+    resolved_.push_back({"plugins", "", nullptr, ParamSet{}, plugin_path_toml(manifest_dirs)});
 
   Sections s{load_section(manifest_, search, "plant", AIDRL_KIND_PLANT, resolved_), {}, {}, {}, {}, {}, {}};
-  if (manifest_.has_section("prior")) s.prior = load_section(manifest_, search, "prior", AIDRL_KIND_PRIOR, resolved_);
+  if (manifest_.has_section("prior"))
+    s.prior = load_section(manifest_, search, "prior", AIDRL_KIND_PRIOR, resolved_);
   if (manifest_.has_section("learner"))
     s.learner = load_section(manifest_, search, "learner", AIDRL_KIND_LEARNER, resolved_);
   if (manifest_.has_section("prior.tuning_plant"))
@@ -137,7 +141,8 @@ Session::Sections Session::validate_sections(const SessionOptions &options) {
   s.ensemble = manifest_.ranges("task", "ensemble");
   resolved_.push_back({"task", "", &task_schema(), s.task, ensemble_toml(s.ensemble)});
   resolved_.push_back({"training", "", &training_schema(), training_, {}});
-  resolved_.push_back({"evaluation", "", &evaluation_schema(), with_absolute_paths(manifest_, evaluation_), {}});
+  resolved_.push_back(
+      {"evaluation", "", &evaluation_schema(), with_absolute_paths(manifest_, evaluation_), {}});
   resolved_.push_back({"safety", "", &safety_schema(), s.safety, {}});
   resolved_.push_back({"tuning", "", &tuning_schema(), tuning_, {}});
   return s;
@@ -155,7 +160,8 @@ void Session::create_instances(const Sections &s) {
       throw ManifestError(manifest_.path() + ": [prior.tuning_plant] plugin '" + s.tuning_plant->lib->name() +
                           "' is not a simulator; tuning needs a plant that can be reset to a given state");
   }
-  if (s.prior) prior_ = std::make_unique<Prior>(s.prior->lib, s.prior->values, plant_->info(), logger_, stop_);
+  if (s.prior)
+    prior_ = std::make_unique<Prior>(s.prior->lib, s.prior->values, plant_->info(), logger_, stop_);
   if (s.learner) {
     aidrl_learner_config config{};
     config.struct_size = sizeof config;
@@ -163,7 +169,8 @@ void Session::create_instances(const Sections &s) {
     config.n_action = plant_->info().n_input;
     config.residual = prior_ ? 1 : 0;
     config.seed = learner_seed(seed());
-    config.steps_per_update = static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
+    config.steps_per_update =
+        static_cast<uint32_t>(training_.integer("episodes_per_update") * task_.episode_steps);
     learner_ = std::make_unique<Learner>(s.learner->lib, s.learner->values, config, logger_, stop_);
   }
   loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_, safety_.get());
@@ -195,8 +202,8 @@ std::string Session::resolved_manifest_with_prior(const std::map<std::string, do
       s.values.set(name, pv);
     }
   }
-  return format_resolved_manifest(sections, "Resolved from " + manifest_.path() +
-                                                " by aidrl tune: the prior's tuned values filled in.");
+  return format_resolved_manifest(
+      sections, "Resolved from " + manifest_.path() + " by aidrl tune: the prior's tuned values filled in.");
 }
 
 Session::~Session() {
@@ -224,13 +231,13 @@ EvalResult Session::evaluate() {
   // evaluation on a rig lasts hours); a simulator's runs to its end, which
   // is quick, so a trainer stopped during one still logs a whole figure.
   const StopFlag *stop = plant_->info().realtime ? stop_ : nullptr;
-  return aidrl::evaluate(*loop_, episodes, task_.episode_steps, static_cast<uint64_t>(evaluation_.integer("seed")),
-                         stop);
+  return aidrl::evaluate(*loop_, episodes, task_.episode_steps,
+                         static_cast<uint64_t>(evaluation_.integer("seed")), stop);
 }
 
 std::string Session::resolved_manifest() const {
-  return format_resolved_manifest(resolved_, "Resolved from " + manifest_.path() +
-                                                 " by aidrl: every value that ran, defaults included.");
+  return format_resolved_manifest(
+      resolved_, "Resolved from " + manifest_.path() + " by aidrl: every value that ran, defaults included.");
 }
 
 }  // namespace aidrl

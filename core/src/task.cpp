@@ -13,7 +13,8 @@ namespace aidrl {
 const Schema &task_schema() {
   static const Schema schema =
       detail::SchemaBuilder("[task]")
-          .integer("episode_steps", 200, 1, 1e9, "steps", "Length T of an episode in samples (docs/canonical-task.md: 200 = 400 s).")
+          .integer("episode_steps", 200, 1, 1e9, "steps",
+                   "Length T of an episode in samples (docs/canonical-task.md: 200 = 400 s).")
           .real("setpoint_min", 0, -HUGE_VAL, HUGE_VAL, "output unit",
                 "Lower end of the set-point range episodes draw from and observations are scaled by; "
                 "default: the plant's nominal output range.",
@@ -28,19 +29,25 @@ const Schema &task_schema() {
           .real("initial_state_max", 0, -HUGE_VAL, HUGE_VAL, "state unit",
                 "Upper end of the initial-state range; default: the plant's nominal state range.",
                 AIDRL_PARAM_FLAG_OPTIONAL)
-          .real("action_scale", 5.0, 0.0, HUGE_VAL, "input unit",
-                "Input per unit of learner action: u = u_prior + action_scale * a (docs/canonical-task.md: 5 V).")
-          .real("action_offset", 5.0, -HUGE_VAL, HUGE_VAL, "input unit",
-                "Input at zero action when there is no prior: u = action_offset + action_scale * a (docs/canonical-task.md: 5 V).")
-          .text("reward", "abs_error", "abs_error|squared_error",
-                "Reward after each step: -|r - y| (docs/canonical-task.md) or -(r - y)^2, summed over outputs.")
-          .boolean("integral_error", false,
-                   "Add the integrated tracking error z = sum(e*Ts) to the observation (the follow-up paper's "
-                   "integrator input); it stops integrating while the input is saturated against it (anti-windup).")
-          .real("integral_scale", 100.0, 1e-9, HUGE_VAL, "output unit*s",
-                "The integrated error is observed as z / integral_scale; pick it so that typical |z| maps to about 1.")
-          .real("integral_clip", 3.0, 0.0, HUGE_VAL, "",
-                "The scaled integrated error is clipped to +-integral_clip in the observation (0: no clipping).")
+          .real(
+              "action_scale", 5.0, 0.0, HUGE_VAL, "input unit",
+              "Input per unit of learner action: u = u_prior + action_scale * a (docs/canonical-task.md: 5 V).")
+          .real(
+              "action_offset", 5.0, -HUGE_VAL, HUGE_VAL, "input unit",
+              "Input at zero action when there is no prior: u = action_offset + action_scale * a (docs/canonical-task.md: 5 V).")
+          .text(
+              "reward", "abs_error", "abs_error|squared_error",
+              "Reward after each step: -|r - y| (docs/canonical-task.md) or -(r - y)^2, summed over outputs.")
+          .boolean(
+              "integral_error", false,
+              "Add the integrated tracking error z = sum(e*Ts) to the observation (the follow-up paper's "
+              "integrator input); it stops integrating while the input is saturated against it (anti-windup).")
+          .real(
+              "integral_scale", 100.0, 1e-9, HUGE_VAL, "output unit*s",
+              "The integrated error is observed as z / integral_scale; pick it so that typical |z| maps to about 1.")
+          .real(
+              "integral_clip", 3.0, 0.0, HUGE_VAL, "",
+              "The scaled integrated error is clipped to +-integral_clip in the observation (0: no clipping).")
           .build();
   return schema;
 }
@@ -54,7 +61,9 @@ ValueLimits admissible_limits(double nominal_min, double nominal_max) {
 namespace {
 
 /// " cm", or "" for a quantity without a unit.
-std::string unit_suffix(const std::string &unit) { return unit.empty() ? std::string() : " " + printable(unit); }
+std::string unit_suffix(const std::string &unit) {
+  return unit.empty() ? std::string() : " " + printable(unit);
+}
 
 /// Why value is not admissible for a quantity with this nominal range (what:
 /// "set point", "initial value"; of: "output x2", "state x1"), or "".
@@ -70,7 +79,9 @@ std::string range_problem(const std::string &what, const std::string &of, const 
 }
 
 /// names[i], or "" for a PlantInfo built without names (as in tests).
-std::string entry(const std::vector<std::string> &names, uint32_t i) { return i < names.size() ? names[i] : ""; }
+std::string entry(const std::vector<std::string> &names, uint32_t i) {
+  return i < names.size() ? names[i] : "";
+}
 
 /// "output x2", or "output 1" when the plant gave no name.
 std::string quantity(const char *kind, const std::vector<std::string> &names, uint32_t i) {
@@ -88,13 +99,15 @@ std::string where_given(const std::string &manifest_path, const ParamValue &valu
 }  // namespace
 
 std::string setpoint_problem(const PlantInfo &plant, uint32_t output, double value) {
-  return range_problem("set point", quantity("output", plant.output_names, output), entry(plant.output_units, output),
-                       plant.output_min.at(output), plant.output_max.at(output), value);
+  return range_problem("set point", quantity("output", plant.output_names, output),
+                       entry(plant.output_units, output), plant.output_min.at(output),
+                       plant.output_max.at(output), value);
 }
 
 std::string initial_state_problem(const PlantInfo &plant, uint32_t state, double value) {
-  return range_problem("initial value", quantity("state", plant.state_names, state), entry(plant.state_units, state),
-                       plant.state_min.at(state), plant.state_max.at(state), value);
+  return range_problem("initial value", quantity("state", plant.state_names, state),
+                       entry(plant.state_units, state), plant.state_min.at(state), plant.state_max.at(state),
+                       value);
 }
 
 void require_admissible_setpoints(const PlantInfo &plant, const std::vector<double> &values,
@@ -114,8 +127,8 @@ void require_admissible_initial_state(const PlantInfo &plant, const std::vector<
 
 // Checks [task] key (a set-point or initial-state limit, one value for every
 // output or state) against what the plant admits.
-static void check_task_limit(const ParamSet &p, const std::string &key, const PlantInfo &plant, bool of_outputs,
-                             const std::string &manifest_path) {
+static void check_task_limit(const ParamSet &p, const std::string &key, const PlantInfo &plant,
+                             bool of_outputs, const std::string &manifest_path) {
   if (!p.has(key)) return;
   const ParamValue &value = p.at(key);
   const uint32_t n = of_outputs ? plant.n_output : plant.n_state;
@@ -147,8 +160,9 @@ Task Task::from_params(const ParamSet &p, const PlantInfo &plant, const std::str
   t.obs_state_max = plant.state_max;
   for (uint32_t i = 0; i < plant.n_output; ++i)
     if (!(t.setpoint_min[i] < t.setpoint_max[i]))
-      throw ManifestError("[task] setpoint_min must be below setpoint_max (got " + std::to_string(t.setpoint_min[i]) +
-                          " and " + std::to_string(t.setpoint_max[i]) + ")");
+      throw ManifestError("[task] setpoint_min must be below setpoint_max (got " +
+                          std::to_string(t.setpoint_min[i]) + " and " + std::to_string(t.setpoint_max[i]) +
+                          ")");
   for (uint32_t i = 0; i < plant.n_state; ++i) {
     if (!(t.initial_min[i] <= t.initial_max[i]))
       throw ManifestError("[task] initial_state_min must not exceed initial_state_max");
@@ -165,7 +179,8 @@ Task Task::from_params(const ParamSet &p, const PlantInfo &plant, const std::str
   return t;
 }
 
-void Task::observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny, double *obs) const {
+void Task::observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny,
+                   double *obs) const {
   // Linear map of each nominal range onto [-1, 1], not clipped (docs/canonical-task.md).
   for (uint32_t i = 0; i < nx; ++i)
     obs[i] = 2.0 * (x[i] - obs_state_min[i]) / (obs_state_max[i] - obs_state_min[i]) - 1.0;

@@ -24,7 +24,8 @@ namespace aidrl {
 Trainer::Trainer(Session &session, std::string out_dir)
     : session_(session), out_dir_(std::move(out_dir)), rng_(session.seed()) {
   if (session_.learner() == nullptr)
-    throw ManifestError(session_.manifest().path() + ": training needs a [learner] section (e.g. plugin = \"ppo\")");
+    throw ManifestError(session_.manifest().path() +
+                        ": training needs a [learner] section (e.g. plugin = \"ppo\")");
   const ParamSet &t = session_.training();
   progress_.total_steps = static_cast<uint64_t>(t.integer("total_steps"));
   steps_per_update_ = static_cast<uint64_t>(t.integer("episodes_per_update")) *
@@ -60,8 +61,10 @@ bool Trainer::collect_rollout() {
   const uint64_t episodes = steps_per_update_ / static_cast<uint64_t>(task.episode_steps);
   std::vector<double> r(info.n_output), x0(info.n_state);
   for (uint64_t m = 0; m < episodes; ++m) {
-    for (uint32_t j = 0; j < info.n_output; ++j) r[j] = rng_.uniform(task.setpoint_min[j], task.setpoint_max[j]);
-    for (uint32_t i = 0; i < info.n_state; ++i) x0[i] = rng_.uniform(task.initial_min[i], task.initial_max[i]);
+    for (uint32_t j = 0; j < info.n_output; ++j)
+      r[j] = rng_.uniform(task.setpoint_min[j], task.setpoint_max[j]);
+    for (uint32_t i = 0; i < info.n_state; ++i)
+      x0[i] = rng_.uniform(task.initial_min[i], task.initial_max[i]);
     const uint64_t plant_seed = rng_.bits();
     // A model ensemble: this episode's plant parameters, drawn after the
     // episode's other draws so a manifest without one draws the same.
@@ -77,9 +80,7 @@ bool Trainer::collect_rollout() {
   return true;
 }
 
-Trainer::UpdateBoundary Trainer::update_boundary() const {
-  return {session_.learner()->save(), rng_};
-}
+Trainer::UpdateBoundary Trainer::update_boundary() const { return {session_.learner()->save(), rng_}; }
 
 void Trainer::abandon_rollout(const UpdateBoundary &boundary) {
   // The device first: it must not stay driven while the state is restored.
@@ -131,7 +132,8 @@ std::string Trainer::checkpoint_path(uint64_t steps) const {
   return (fs::path(out_dir_) / "checkpoints" / name).string();
 }
 
-void Trainer::write_checkpoint(const std::string &path, TrainObserver *observer, TrainOutcome &outcome) const {
+void Trainer::write_checkpoint(const std::string &path, TrainObserver *observer,
+                               TrainOutcome &outcome) const {
   save_checkpoint(path);
   outcome.final_checkpoint = path;
   if (observer) observer->on_checkpoint(progress_, path);
@@ -224,7 +226,8 @@ void Trainer::write_end_checkpoints(TrainObserver *observer, TrainOutcome &outco
 TrainOutcome Trainer::run(TrainObserver *observer, uint64_t max_updates) {
   TrainOutcome outcome;
   // The manifest that runs from here on (a forced resume may change it).
-  if (!out_dir_.empty()) write_file_atomic((fs::path(out_dir_) / "manifest.toml").string(), session_.resolved_manifest());
+  if (!out_dir_.empty())
+    write_file_atomic((fs::path(out_dir_) / "manifest.toml").string(), session_.resolved_manifest());
   // The learner's starting point, or the evaluation of an update that a
   // stop cut off.
   if (evaluation_owed() && !finish_update(observer, outcome)) outcome.stopped = true;
@@ -277,7 +280,8 @@ ParsedResume parse_for_resume(Session &session, const std::string &path) {
   std::istringstream in(c.rng_state);
   in >> p.rng.engine();
   if (!in || !(in >> std::ws).eof())
-    throw DataError("checkpoint '" + path + "' is corrupt (generator state); use another checkpoint or retrain");
+    throw DataError("checkpoint '" + path +
+                    "' is corrupt (generator state); use another checkpoint or retrain");
   detail::check_log_shapes(c.training_log, c.eval_log, path);
   if (c.updates > c.steps)  // every update takes at least one step
     throw DataError("checkpoint '" + path + "' is corrupt (" + std::to_string(c.updates) + " updates in " +
@@ -294,12 +298,14 @@ void Trainer::resume(const std::string &path, ResumeMode mode) {
   ParsedResume p = parse_for_resume(session_, path);
   const bool force = mode == ResumeMode::Force;
   if (!p.setup.errors.empty() && !force)
-    throw DataError(p.setup.errors.front() + "; use the manifest it was trained with (its run folder's manifest.toml), "
-                                             "or force the resume (aidrl train --resume --force)");
+    throw DataError(p.setup.errors.front() +
+                    "; use the manifest it was trained with (its run folder's manifest.toml), "
+                    "or force the resume (aidrl train --resume --force)");
   if (!p.other_settings.empty() && !force)
-    throw DataError("checkpoint '" + path + "' was written by a run with other settings (" + p.other_settings +
-                    "); resume with that run's manifest (its run folder's manifest.toml), or force the resume "
-                    "(aidrl train --resume --force) to continue under this manifest");
+    throw DataError(
+        "checkpoint '" + path + "' was written by a run with other settings (" + p.other_settings +
+        "); resume with that run's manifest (its run folder's manifest.toml), or force the resume "
+        "(aidrl train --resume --force) to continue under this manifest");
   // The last step that can fail; the plugin keeps its state when it does.
   detail::load_blob(learner, p.contents.learner_blob, path);
 
@@ -315,7 +321,8 @@ void Trainer::resume(const std::string &path, ResumeMode mode) {
   eval_log_ = c.eval_log;
 
   Logger &log = *session_.logger();
-  for (const std::string &e : p.setup.errors) log.log(AIDRL_LOG_WARNING, "trainer", e + "; resumed anyway (--force)");
+  for (const std::string &e : p.setup.errors)
+    log.log(AIDRL_LOG_WARNING, "trainer", e + "; resumed anyway (--force)");
   if (!p.other_settings.empty())
     log.log(AIDRL_LOG_WARNING, "trainer",
             "checkpoint '" + path + "' was written by a run with other settings (" + p.other_settings +

@@ -21,8 +21,8 @@ void append_update_row(std::string &log, uint64_t updates, uint64_t steps, const
 }
 
 void append_evaluation_row(std::string &log, const TrainProgress &p, const EvalResult &e) {
-  log += std::to_string(p.steps) + "," + std::to_string(p.updates) + "," + csv_number(e.return_spread.mean) + "," +
-         csv_number(e.return_spread.std) + "," + csv_number(e.abs_error_spread.mean) + "," +
+  log += std::to_string(p.steps) + "," + std::to_string(p.updates) + "," + csv_number(e.return_spread.mean) +
+         "," + csv_number(e.return_spread.std) + "," + csv_number(e.abs_error_spread.mean) + "," +
          csv_number(e.abs_error_spread.std) + "\n";
 }
 
@@ -33,7 +33,8 @@ bool last_evaluation_is_at(const std::string &log, uint64_t steps) {
   return log.compare(last_row + 1, row_start.size(), row_start) == 0;
 }
 
-void write_training_logs(const std::string &out_dir, const std::string &training_log, const std::string &eval_log) {
+void write_training_logs(const std::string &out_dir, const std::string &training_log,
+                         const std::string &eval_log) {
   write_file_atomic((fs::path(out_dir) / "evaluations.csv").string(), eval_log);
   if (!training_log.empty()) write_file_atomic((fs::path(out_dir) / "training.csv").string(), training_log);
 }

@@ -18,7 +18,8 @@ inline constexpr const char *kEvaluationLogHeader =
 
 /// Appends the row of one update to training.csv's text (and the header,
 /// named by the learner's statistics, to an empty one).
-void append_update_row(std::string &training_log, uint64_t updates, uint64_t steps, const LearnerStats &stats);
+void append_update_row(std::string &training_log, uint64_t updates, uint64_t steps,
+                       const LearnerStats &stats);
 
 /// Appends the row of one evaluation to evaluations.csv's text.
 void append_evaluation_row(std::string &eval_log, const TrainProgress &progress, const EvalResult &result);
@@ -27,7 +28,8 @@ void append_evaluation_row(std::string &eval_log, const TrainProgress &progress,
 bool last_evaluation_is_at(const std::string &eval_log, uint64_t steps);
 
 /// Writes evaluations.csv and (once an update is logged) training.csv into out_dir.
-void write_training_logs(const std::string &out_dir, const std::string &training_log, const std::string &eval_log);
+void write_training_logs(const std::string &out_dir, const std::string &training_log,
+                         const std::string &eval_log);
 
 /// Throws DataError naming the checkpoint at path unless both logs have the
 /// shape this trainer writes (header first, whole lines).

@@ -106,8 +106,10 @@ TuningEpisodes draw_tuning_episodes(Random &rng, std::size_t n, const Task &task
   for (std::size_t i = 0; i < n; ++i) {
     EvalEpisode &e = t.episodes[i];
     e.index = static_cast<int>(i);
-    for (uint32_t j = 0; j < info.n_output; ++j) e.setpoint.push_back(rng.uniform(task.setpoint_min[j], task.setpoint_max[j]));
-    for (uint32_t k = 0; k < info.n_state; ++k) e.initial.push_back(rng.uniform(task.initial_min[k], task.initial_max[k]));
+    for (uint32_t j = 0; j < info.n_output; ++j)
+      e.setpoint.push_back(rng.uniform(task.setpoint_min[j], task.setpoint_max[j]));
+    for (uint32_t k = 0; k < info.n_state; ++k)
+      e.initial.push_back(rng.uniform(task.initial_min[k], task.initial_max[k]));
     t.setpoints.insert(t.setpoints.end(), e.setpoint.begin(), e.setpoint.end());
     t.initial.insert(t.initial.end(), e.initial.begin(), e.initial.end());
   }
@@ -133,7 +135,8 @@ void run_tuner(Session &s, Plant &plant, TuningEpisodes &t, int steps, uint64_t 
     s.prior()->tune(tp);
   } catch (const PluginCallError &e) {
     throw_if_stop_requested(s.stop_flag(), "while tuning the prior; nothing written");
-    if (!lent.error.empty()) throw PluginCallError(e.status(), std::string(e.what()) + " (plant: " + lent.error + ")");
+    if (!lent.error.empty())
+      throw PluginCallError(e.status(), std::string(e.what()) + " (plant: " + lent.error + ")");
     throw;
   }
   // A tuner that polls the stop flag returns its best point so far: not
@@ -146,11 +149,13 @@ void run_tuner(Session &s, Plant &plant, TuningEpisodes &t, int steps, uint64_t 
 TuneReport tune_prior(Session &s) {
   if (s.prior() == nullptr) throw ManifestError(s.manifest().path() + ": tuning needs a [prior] section");
   if (!s.prior()->can_tune())
-    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + s.prior()->library().name() +
-                                                   "' has no tuning; use a prior that can be tuned, e.g. pi_controller");
+    throw PluginCallError(AIDRL_E_UNSUPPORTED,
+                          "prior '" + s.prior()->library().name() +
+                              "' has no tuning; use a prior that can be tuned, e.g. pi_controller");
   Plant &plant = tuning_plant_of(s);
   const ParamSet &t = s.tuning();
-  const int steps = t.integer("episode_steps") > 0 ? static_cast<int>(t.integer("episode_steps")) : s.task().episode_steps;
+  const int steps =
+      t.integer("episode_steps") > 0 ? static_cast<int>(t.integer("episode_steps")) : s.task().episode_steps;
   const auto n = static_cast<std::size_t>(t.integer("episodes"));
   // Episodes drawn like training episodes, from their own seeded generator.
   Random rng(static_cast<uint64_t>(t.integer("seed")));

@@ -107,13 +107,19 @@ int main(int argc, char **argv) {
   int i;
 
   for (i = 1; i < argc; ++i) {
-    if (strcmp(argv[i], "--steps") == 0 && i + 1 < argc) steps = strtoull(argv[++i], NULL, 10);
-    else if (strcmp(argv[i], "--slice") == 0 && i + 1 < argc) slice = strtoull(argv[++i], NULL, 10);
-    else if (strcmp(argv[i], "--save") == 0 && i + 1 < argc) save = argv[++i];
-    else if (strcmp(argv[i], "--prior") == 0 && i + 1 < argc) prior_manifest = argv[++i];
-    else if (argv[i][0] != '-' && manifest == NULL) manifest = argv[i];
+    if (strcmp(argv[i], "--steps") == 0 && i + 1 < argc)
+      steps = strtoull(argv[++i], NULL, 10);
+    else if (strcmp(argv[i], "--slice") == 0 && i + 1 < argc)
+      slice = strtoull(argv[++i], NULL, 10);
+    else if (strcmp(argv[i], "--save") == 0 && i + 1 < argc)
+      save = argv[++i];
+    else if (strcmp(argv[i], "--prior") == 0 && i + 1 < argc)
+      prior_manifest = argv[++i];
+    else if (argv[i][0] != '-' && manifest == NULL)
+      manifest = argv[i];
     else {
-      fprintf(stderr, "usage: %s MANIFEST [--steps N] [--slice N] [--save CKPT] [--prior MANIFEST]\n", argv[0]);
+      fprintf(stderr, "usage: %s MANIFEST [--steps N] [--slice N] [--save CKPT] [--prior MANIFEST]\n",
+              argv[0]);
       return 2;
     }
   }
@@ -125,7 +131,8 @@ int main(int argc, char **argv) {
   printf("libaidrl %u.%u.%u, C API %u.%u (header %d.%d)\n", major, minor, patch, api_major, api_minor,
          AIDRL_C_API_MAJOR, AIDRL_C_API_MINOR);
   if (api_major != AIDRL_C_API_MAJOR) {
-    fprintf(stderr, "aidrl_example: built for C API major %d, the library has %u\n", AIDRL_C_API_MAJOR, api_major);
+    fprintf(stderr, "aidrl_example: built for C API major %d, the library has %u\n", AIDRL_C_API_MAJOR,
+            api_major);
     return 1;
   }
 
@@ -134,7 +141,8 @@ int main(int argc, char **argv) {
   check(aidrl_sample_time(h, &ts), h, "aidrl_sample_time");
   printf("%s: %u states, %u output, %u input, Ts = %g s\n", manifest, nx, ny, nu, ts);
   if (nx != 2 || ny != 1 || nu != 1 || ts != TANK_TS) {
-    fprintf(stderr, "aidrl_example: this program's own plant is the double tank; %s is another plant\n", manifest);
+    fprintf(stderr, "aidrl_example: this program's own plant is the double tank; %s is another plant\n",
+            manifest);
     return 1;
   }
 

@@ -88,7 +88,8 @@ static void get_string(const mxArray *a, char *buf, size_t cap, const char *cmd,
 }
 
 static uint64_t get_handle(const mxArray *a, const char *cmd) {
-  if (mxGetNumberOfElements(a) != 1 || mxIsComplex(a)) usage(cmd, "the handle must be a scalar from aidrl_open");
+  if (mxGetNumberOfElements(a) != 1 || mxIsComplex(a))
+    usage(cmd, "the handle must be a scalar from aidrl_open");
   if (mxIsUint64(a)) return *(const uint64_t *)mxGetData(a);
   if (mxIsDouble(a)) return (uint64_t)mxGetScalar(a);
   usage(cmd, "the handle must be a uint64 scalar from aidrl_open");
@@ -116,8 +117,8 @@ static void set_field(mxArray *s, const char *name, double v) {
 }
 
 static mxArray *progress_struct(uint64_t h) {
-  static const char *names[] = {"steps", "total_steps", "updates", "has_evaluation", "last_mean_return",
-                                "last_mean_abs_error_cm"};
+  static const char *names[] = {"steps",          "total_steps",      "updates",
+                                "has_evaluation", "last_mean_return", "last_mean_abs_error_cm"};
   uint64_t steps = 0, total = 0, updates = 0;
   int32_t has_eval = 0;
   double mr = 0.0, mae = 0.0;
@@ -158,8 +159,8 @@ static void cmd_train(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[]
 }
 
 static void cmd_evaluate(mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
-  static const char *names[] = {"mean_return", "std_return", "mean_abs_error_cm", "std_abs_error_cm", "returns",
-                                "mean_abs_errors_cm"};
+  static const char *names[] = {"mean_return",      "std_return", "mean_abs_error_cm",
+                                "std_abs_error_cm", "returns",    "mean_abs_errors_cm"};
   uint64_t h;
   double mr, sr, ma, sa;
   uint32_t n = 0;
@@ -307,7 +308,9 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
     snprintf(a, sizeof a, "%u.%u.%u", major, minor, patch);
     plhs[0] = mxCreateString(a);
   } else {
-    mexErrMsgIdAndTxt("aidrl:args", "unknown command '%s' (open, open_text, train, progress, stop, evaluate, "
-                                    "step, reset, save, load, sizes, log, version, close)", cmd);
+    mexErrMsgIdAndTxt("aidrl:args",
+                      "unknown command '%s' (open, open_text, train, progress, stop, evaluate, "
+                      "step, reset, save, load, sizes, log, version, close)",
+                      cmd);
   }
 }

@@ -30,8 +30,7 @@ constexpr int kSubsteps = 10;
 // host checks a manifest (unknown key, wrong type, out of range) before the
 // plugin creates anything. Every default is a sensible tank.
 constexpr aidrl_param_info kParams[] = {
-    real_param("outlet", 0.0019, 1e-6, 1.0, "",
-               "Outlet area over tank cross-section; larger drains faster."),
+    real_param("outlet", 0.0019, 1e-6, 1.0, "", "Outlet area over tank cross-section; larger drains faster."),
     real_param("pump_gain", 0.12, 1e-6, 10.0, "cm/(V*s)",
                "Level rise per second per volt of pump input (pump flow over tank area). May vary per "
                "training episode (model ensembles).",

@@ -20,17 +20,12 @@ struct BuiltinTemplates {
 // Index order is that of Op. The plain dialect keeps the aidrl commands but
 // has no seq/CRC, so its replies are whole lines and start with "OK".
 constexpr BuiltinTemplates kAidrl[kOpCount] = {
-    {"ID", "{id} {fw} {channels}"},
-    {"SET {u}", "{u}"},
-    {"GET", "{v1} {v2} {status}"},
-    {"STOP", ""},
+    {"ID", "{id} {fw} {channels}"}, {"SET {u}", "{u}"}, {"GET", "{v1} {v2} {status}"}, {"STOP", ""},
     {"WDT {ms}", "{ms}"},
 };
 constexpr BuiltinTemplates kPlain[kOpCount] = {
-    {"ID", "OK {id} {fw} {channels}"},
-    {"SET {u}", "OK {u}"},
-    {"GET", "OK {v1} {v2} {status}"},
-    {"STOP", "OK"},
+    {"ID", "OK {id} {fw} {channels}"}, {"SET {u}", "OK {u}"},
+    {"GET", "OK {v1} {v2} {status}"},  {"STOP", "OK"},
     {"WDT {ms}", "OK {ms}"},
 };
 
@@ -146,8 +141,8 @@ CommandFormat build_command(Op op, const std::string &request, const std::string
   const std::vector<std::string> rep_parts = split_parts(reply);
   if (req_parts.size() != rep_parts.size())
     throw std::invalid_argument("'" + req_key + "' = \"" + request + "\" has " +
-                                std::to_string(req_parts.size()) + " exchange(s) but '" + rep_key +
-                                "' = \"" + reply + "\" has " + std::to_string(rep_parts.size()) +
+                                std::to_string(req_parts.size()) + " exchange(s) but '" + rep_key + "' = \"" +
+                                reply + "\" has " + std::to_string(rep_parts.size()) +
                                 " (separate exchanges with ';' in both)");
   std::set<std::string> sent;
   std::multiset<std::string> captured;
@@ -250,13 +245,14 @@ bool match_reply(const std::vector<PatternToken> &pattern, const std::vector<std
     const PatternToken &p = pattern[i];
     const std::string &t = tokens[i];
     if (p.name.empty()) {
-      if (t != p.prefix) return fail("token " + std::to_string(i + 1) + " is '" + t + "', expected '" + p.prefix + "'");
+      if (t != p.prefix)
+        return fail("token " + std::to_string(i + 1) + " is '" + t + "', expected '" + p.prefix + "'");
       continue;
     }
     if (t.size() < p.prefix.size() + p.suffix.size() || t.compare(0, p.prefix.size(), p.prefix) != 0 ||
         t.compare(t.size() - p.suffix.size(), p.suffix.size(), p.suffix) != 0)
-      return fail("token " + std::to_string(i + 1) + " '" + t + "' does not fit '" + p.prefix + "{" +
-                  p.name + "}" + p.suffix + "'");
+      return fail("token " + std::to_string(i + 1) + " '" + t + "' does not fit '" + p.prefix + "{" + p.name +
+                  "}" + p.suffix + "'");
     const std::string v = t.substr(p.prefix.size(), t.size() - p.prefix.size() - p.suffix.size());
     const std::string bad = "token " + std::to_string(i + 1) + " '" + t + "' is not ";
     if (p.name == "*") continue;
@@ -267,9 +263,12 @@ bool match_reply(const std::vector<PatternToken> &pattern, const std::vector<std
     } else if (p.name == "u_mv" || p.name == "ms" || p.name == "channels") {
       std::int64_t n = 0;
       if (!parse_integer(v, n)) return fail(bad + "an integer for {" + p.name + "}");
-      if (p.name == "u_mv") got.u = static_cast<double>(n) / 1000.0;
-      else if (p.name == "ms") got.ms = n;
-      else got.channels = n;
+      if (p.name == "u_mv")
+        got.u = static_cast<double>(n) / 1000.0;
+      else if (p.name == "ms")
+        got.ms = n;
+      else
+        got.channels = n;
     } else if (p.name == "status") {
       std::uint32_t s = 0;
       if (!parse_hex(v, s)) return fail(bad + "a hex status word");

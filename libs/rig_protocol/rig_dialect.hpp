@@ -118,14 +118,14 @@ std::string fill_request(std::string_view tmpl, const RequestValues &values);
 /** Values captured from replies; a field is set only if the template has
  *  its placeholder. */
 struct ReplyFields {
-  std::optional<double> v1;               ///< sensor 1 reading
-  std::optional<double> v2;               ///< sensor 2 reading
-  std::optional<std::uint32_t> status;    ///< status word (status_bit)
-  std::optional<double> u;                ///< applied pump voltage (V)
-  std::optional<std::int64_t> ms;         ///< watchdog timeout (ms)
-  std::optional<std::string> id;          ///< product identity
-  std::optional<std::string> fw;          ///< firmware version
-  std::optional<std::int64_t> channels;   ///< number of sensor channels
+  std::optional<double> v1;              ///< sensor 1 reading
+  std::optional<double> v2;              ///< sensor 2 reading
+  std::optional<std::uint32_t> status;   ///< status word (status_bit)
+  std::optional<double> u;               ///< applied pump voltage (V)
+  std::optional<std::int64_t> ms;        ///< watchdog timeout (ms)
+  std::optional<std::string> id;         ///< product identity
+  std::optional<std::string> fw;         ///< firmware version
+  std::optional<std::int64_t> channels;  ///< number of sensor channels
 };
 
 /** Matches reply tokens against a template, adding what it captures to

@@ -48,8 +48,8 @@ Checked check_frame(std::string_view line) {
   const std::uint8_t computed = crc8(c.payload);
   c.crc_ok = sent == computed;
   if (!c.crc_ok)
-    c.problem = "checksum mismatch: line says " + hex2(static_cast<std::uint8_t>(sent)) +
-                ", computed " + hex2(computed);
+    c.problem = "checksum mismatch: line says " + hex2(static_cast<std::uint8_t>(sent)) + ", computed " +
+                hex2(computed);
   return c;
 }
 
@@ -85,14 +85,12 @@ std::uint8_t crc8(std::string_view data) noexcept {
     crc = static_cast<std::uint8_t>(crc ^ static_cast<std::uint8_t>(ch));
     for (int bit = 0; bit < 8; ++bit)
       crc = (crc & 0x80u) != 0 ? static_cast<std::uint8_t>((crc << 1) ^ 0x07u)
-                                : static_cast<std::uint8_t>(crc << 1);
+                               : static_cast<std::uint8_t>(crc << 1);
   }
   return crc;
 }
 
-std::string hex2(std::uint8_t v) {
-  return std::string{kHexDigits[(v >> 4) & 0xF], kHexDigits[v & 0xF]};
-}
+std::string hex2(std::uint8_t v) { return std::string{kHexDigits[(v >> 4) & 0xF], kHexDigits[v & 0xF]}; }
 
 std::string frame_request(Framing framing, std::uint16_t seq, std::string_view body) {
   if (framing == Framing::plain) return std::string(body) + '\n';

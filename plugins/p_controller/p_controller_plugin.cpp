@@ -42,8 +42,8 @@ constexpr auto kSchema = aidrl::sdk::schema_of(kParams);
 double read_finite(const aidrl::sdk::Params &params, const char *name, const char *unit) {
   const double v = params.real(name);
   if (!std::isfinite(v))
-    throw Error(AIDRL_E_INVALID_ARG, std::string("parameter '") + name + "' must be finite, got " +
-                                         format_number(v) + " " + unit);
+    throw Error(AIDRL_E_INVALID_ARG,
+                std::string("parameter '") + name + "' must be finite, got " + format_number(v) + " " + unit);
   return v;
 }
 

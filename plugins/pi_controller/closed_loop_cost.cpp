@@ -28,8 +28,8 @@ void require_size(const char *what, uint32_t got, uint32_t want) {
 void require_finite(const char *what, const double *values, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(values[i]))
-      reject(std::string("the tuning plant's ") + what + "[" + std::to_string(i) + "] = " +
-             aidrl::sdk::format_number(values[i]) + " is not finite");
+      reject(std::string("the tuning plant's ") + what + "[" + std::to_string(i) +
+             "] = " + aidrl::sdk::format_number(values[i]) + " is not finite");
 }
 
 }  // namespace
@@ -41,18 +41,15 @@ void check_tuning_plant(const aidrl_tuning_plant &plant, const aidrl_plant_info 
   require_size("n_output", plant.info->n_output, prior_plant.n_output);
   require_size("n_input", plant.info->n_input, prior_plant.n_input);
   if (plant.n_episodes == 0 || plant.episode_steps == 0)
-    reject("tuning needs at least one episode of at least one step, got " +
-           std::to_string(plant.n_episodes) + " episodes of " +
-           std::to_string(plant.episode_steps) + " steps");
+    reject("tuning needs at least one episode of at least one step, got " + std::to_string(plant.n_episodes) +
+           " episodes of " + std::to_string(plant.episode_steps) + " steps");
   if (plant.setpoints == nullptr || plant.initial_states == nullptr)
     reject("the tuning plant's setpoints or initial_states are NULL");
   require_finite("setpoints", plant.setpoints, std::size_t{plant.n_episodes} * plant.info->n_output);
-  require_finite("initial_states", plant.initial_states,
-                 std::size_t{plant.n_episodes} * plant.info->n_state);
+  require_finite("initial_states", plant.initial_states, std::size_t{plant.n_episodes} * plant.info->n_state);
 }
 
-ClosedLoopCost::ClosedLoopCost(const aidrl_tuning_plant &plant, const PiLaw &law,
-                               const CostWeights &weights)
+ClosedLoopCost::ClosedLoopCost(const aidrl_tuning_plant &plant, const PiLaw &law, const CostWeights &weights)
     : plant_(plant),
       law_(law),
       weights_(weights),
@@ -64,8 +61,7 @@ ClosedLoopCost::ClosedLoopCost(const aidrl_tuning_plant &plant, const PiLaw &law
       direction_(plant.info->n_output),
       max_overshoot_(plant.info->n_output) {}
 
-std::optional<CostTerms> ClosedLoopCost::evaluate(const Gains &gains,
-                                                  const std::function<bool()> &stop) {
+std::optional<CostTerms> ClosedLoopCost::evaluate(const Gains &gains, const std::function<bool()> &stop) {
   Sums sums;
   law_.set_gains(gains);
   for (uint32_t ep = 0; ep < plant_.n_episodes; ++ep) {
@@ -85,8 +81,8 @@ void ClosedLoopCost::run_episode(uint32_t ep, Sums &sums) {
   const uint64_t seed = plant_.seed + ep;
   const aidrl_status s = plant_.reset(plant_.ctx, seed, x0, x_.data(), y_.data());
   if (s < 0)
-    throw Error(s, "the tuning plant's reset failed with status " + std::to_string(s) +
-                       " in episode " + std::to_string(ep));
+    throw Error(s, "the tuning plant's reset failed with status " + std::to_string(s) + " in episode " +
+                       std::to_string(ep));
   law_.reset();
   for (std::size_t j = 0; j < ny; ++j) {
     direction_[j] = r[j] > y_[j] ? 1.0 : (r[j] < y_[j] ? -1.0 : 0.0);
@@ -98,18 +94,16 @@ void ClosedLoopCost::run_episode(uint32_t ep, Sums &sums) {
 
 void ClosedLoopCost::step(uint32_t ep, uint32_t t, const double *r, Sums &sums) {
   law_.compute(y_.data(), r, u_.data());
-  const aidrl_status s =
-      plant_.step(plant_.ctx, u_.data(), x_.data(), y_.data(), u_applied_.data());
+  const aidrl_status s = plant_.step(plant_.ctx, u_.data(), x_.data(), y_.data(), u_applied_.data());
   if (s < 0)
-    throw Error(s, "the tuning plant's step failed with status " + std::to_string(s) +
-                       " in episode " + std::to_string(ep) + ", step " + std::to_string(t));
+    throw Error(s, "the tuning plant's step failed with status " + std::to_string(s) + " in episode " +
+                       std::to_string(ep) + ", step " + std::to_string(t));
   for (std::size_t j = 0; j < y_.size(); ++j) {
     sums.abs_error += std::fabs(r[j] - y_[j]);
     max_overshoot_[j] = std::max(max_overshoot_[j], direction_[j] * (y_[j] - r[j]));
   }
   if (t > 0)
-    for (std::size_t i = 0; i < u_.size(); ++i)
-      sums.variation += std::fabs(u_applied_[i] - u_previous_[i]);
+    for (std::size_t i = 0; i < u_.size(); ++i) sums.variation += std::fabs(u_applied_[i] - u_previous_[i]);
   u_previous_ = u_applied_;
 }
 
@@ -121,8 +115,8 @@ CostTerms ClosedLoopCost::terms(const Sums &sums) const {
   c.mean_abs_error = sums.abs_error / (samples * ny);
   c.input_variation = sums.variation / (samples * nu);
   c.overshoot = sums.overshoot / (episodes * ny);
-  c.total = c.mean_abs_error + weights_.input_variation * c.input_variation +
-            weights_.overshoot * c.overshoot;
+  c.total =
+      c.mean_abs_error + weights_.input_variation * c.input_variation + weights_.overshoot * c.overshoot;
   return c;
 }
 

@@ -24,10 +24,9 @@ using aidrl::sdk::Params;
 Bounds search_range(const Params &params, const char *lo_name, const char *hi_name) {
   const Bounds b{params.real(lo_name), params.real(hi_name)};
   if (!(b.min < b.max))
-    throw Error(AIDRL_E_INVALID_ARG, std::string(lo_name) + " (" + format_number(b.min) +
-                                         ") must be below " + hi_name + " (" +
-                                         format_number(b.max) + "): the tuner searches in [" +
-                                         lo_name + ", " + hi_name + "]");
+    throw Error(AIDRL_E_INVALID_ARG, std::string(lo_name) + " (" + format_number(b.min) + ") must be below " +
+                                         hi_name + " (" + format_number(b.max) +
+                                         "): the tuner searches in [" + lo_name + ", " + hi_name + "]");
   return b;
 }
 
@@ -45,8 +44,8 @@ std::optional<double> optional_real(const aidrl_host *host, const char *name) {
  *  every STRING against the schema's choices, so only a host that skipped
  *  that check gets here. */
 [[noreturn]] void not_a_choice(const char *name, const std::string &value, const char *choices) {
-  throw Error(AIDRL_E_INVALID_ARG, std::string(name) + " = '" + value + "' is not one of " +
-                                       choices + " (the host did not check it against the schema)");
+  throw Error(AIDRL_E_INVALID_ARG, std::string(name) + " = '" + value + "' is not one of " + choices +
+                                       " (the host did not check it against the schema)");
 }
 
 AntiWindup anti_windup(const Params &params) {
@@ -57,8 +56,7 @@ AntiWindup anti_windup(const Params &params) {
 }
 
 /** The algorithm called value, the value of parameter name. */
-const AlgorithmInfo *named_algorithm(const char *name, const std::string &value,
-                                     const char *choices) {
+const AlgorithmInfo *named_algorithm(const char *name, const std::string &value, const char *choices) {
   const AlgorithmInfo *a = find_algorithm(value);
   if (a == nullptr) not_a_choice(name, value, choices);
   return a;

@@ -30,8 +30,7 @@ const AlgorithmInfo *find_algorithm(const std::string &name) noexcept;
 
 /** Every manifest name, '|'-separated, local ones first: the choices of
  *  the schema's tune_algorithm. */
-inline constexpr char kAlgorithmChoices[] =
-    "sbplx|neldermead|bobyqa|cobyla|direct|direct_l|crs2|isres";
+inline constexpr char kAlgorithmChoices[] = "sbplx|neldermead|bobyqa|cobyla|direct|direct_l|crs2|isres";
 
 /** The local names plus "none": the choices of tune_polish_algorithm. */
 inline constexpr char kPolishChoices[] = "sbplx|neldermead|bobyqa|cobyla|none";

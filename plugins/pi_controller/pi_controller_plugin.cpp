@@ -100,9 +100,8 @@ class PiPrior {
     // unchanged (AIDRL_E_INVALID_ARG promises an unchanged instance).
     for (uint32_t i = 0; i < plant_.n_input; ++i)
       if (!std::isfinite(y[i]) || !std::isfinite(r[i]))
-        throw Error(AIDRL_E_INVALID_ARG, "channel " + std::to_string(i) + ": y = " +
-                                             format_number(y[i]) + ", r = " +
-                                             format_number(r[i]) + " must be finite");
+        throw Error(AIDRL_E_INVALID_ARG, "channel " + std::to_string(i) + ": y = " + format_number(y[i]) +
+                                             ", r = " + format_number(r[i]) + " must be finite");
     law_.compute(y, r, u);
   }
 

@@ -11,12 +11,9 @@ namespace aidrl::pi_controller {
 
 const char *anti_windup_name(AntiWindup scheme) noexcept {
   switch (scheme) {
-    case AntiWindup::conditional:
-      return "conditional";
-    case AntiWindup::back_calculation:
-      return "back_calculation";
-    case AntiWindup::none:
-      return "none";
+    case AntiWindup::conditional: return "conditional";
+    case AntiWindup::back_calculation: return "back_calculation";
+    case AntiWindup::none: return "none";
   }
   return "none";
 }
@@ -68,9 +65,7 @@ double PiLaw::step_channel(std::size_t i, double e) noexcept {
   const double dq = gains_.ki * ts_ * e;
   const double w = p + q_[i] + dq + gains_.u0;  // output after plain integration
   switch (settings_.anti_windup) {
-    case AntiWindup::none:
-      q_[i] += dq;
-      return w;
+    case AntiWindup::none: q_[i] += dq; return w;
     case AntiWindup::conditional: {
       const bool winds_up = (w > u_max_[i] && dq > 0.0) || (w < u_min_[i] && dq < 0.0);
       if (winds_up) return p + q_[i] + gains_.u0;

@@ -104,8 +104,7 @@ constexpr aidrl_param_info kParams[] = {
                "local polish.",
                kAlgorithmChoices),
     text_param("tune_polish_algorithm", "sbplx",
-               "Local algorithm that refines the best point of a global algorithm, or none.",
-               kPolishChoices),
+               "Local algorithm that refines the best point of a global algorithm, or none.", kPolishChoices),
     int_param("tune_max_evaluations", 300, 1, 1e7, "",
               "Budget of closed-loop evaluations (each runs every tuning episode) for the whole "
               "tuning."),

@@ -35,20 +35,13 @@ constexpr double kPolishStepFraction = 0.02;
 
 std::string describe(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS:
-      return "converged";
-    case nlopt::STOPVAL_REACHED:
-      return "stop value reached";
-    case nlopt::FTOL_REACHED:
-      return "tune_ftol_rel reached";
-    case nlopt::XTOL_REACHED:
-      return "tune_xtol_rel reached";
-    case nlopt::MAXEVAL_REACHED:
-      return "evaluation budget used";
-    case nlopt::MAXTIME_REACHED:
-      return "time limit reached";
-    default:
-      return "NLopt result " + std::to_string(static_cast<int>(r));
+    case nlopt::SUCCESS: return "converged";
+    case nlopt::STOPVAL_REACHED: return "stop value reached";
+    case nlopt::FTOL_REACHED: return "tune_ftol_rel reached";
+    case nlopt::XTOL_REACHED: return "tune_xtol_rel reached";
+    case nlopt::MAXEVAL_REACHED: return "evaluation budget used";
+    case nlopt::MAXTIME_REACHED: return "time limit reached";
+    default: return "NLopt result " + std::to_string(static_cast<int>(r));
   }
 }
 
@@ -58,16 +51,15 @@ std::string gains_text(const Gains &g) {
 }
 
 std::string cost_text(const CostTerms &c) {
-  return format_number(c.total) + " (mean |e| " + format_number(c.mean_abs_error) +
-         " cm, input variation " + format_number(c.input_variation) + " V/step, overshoot " +
-         format_number(c.overshoot) + " cm)";
+  return format_number(c.total) + " (mean |e| " + format_number(c.mean_abs_error) + " cm, input variation " +
+         format_number(c.input_variation) + " V/step, overshoot " + format_number(c.overshoot) + " cm)";
 }
 
 /** The search state shared by the NLopt phases. */
 class Search {
  public:
-  Search(const PiLaw &law, const aidrl_tuning_plant &plant, const TuneSettings &settings,
-         const LogFn &log, const StopFn &stop)
+  Search(const PiLaw &law, const aidrl_tuning_plant &plant, const TuneSettings &settings, const LogFn &log,
+         const StopFn &stop)
       : settings_(settings),
         log_(log),
         stop_(stop),
@@ -112,8 +104,7 @@ class Search {
     opt.set_lower_bounds(lower_);
     opt.set_upper_bounds(upper_);
     opt.set_min_objective(&Search::objective, this);
-    opt.set_maxeval(
-        static_cast<int>(std::min<std::int64_t>(budget, std::numeric_limits<int>::max())));
+    opt.set_maxeval(static_cast<int>(std::min<std::int64_t>(budget, std::numeric_limits<int>::max())));
     opt.set_xtol_rel(settings_.xtol_rel);
     opt.set_ftol_rel(settings_.ftol_rel);
     if (!algorithm.global) {
@@ -226,10 +217,9 @@ class Search {
 
   void log_progress() const {
     if (settings_.log_every <= 0 || evaluations_ % settings_.log_every != 0) return;
-    log_(AIDRL_LOG_INFO, std::to_string(evaluations_) + "/" +
-                             std::to_string(settings_.max_evaluations) +
-                             " evaluations, best cost " + format_number(best_cost_.total) +
-                             " at " + gains_text(to_gains(best_x_)));
+    log_(AIDRL_LOG_INFO, std::to_string(evaluations_) + "/" + std::to_string(settings_.max_evaluations) +
+                             " evaluations, best cost " + format_number(best_cost_.total) + " at " +
+                             gains_text(to_gains(best_x_)));
   }
 
   const TuneSettings &settings_;
@@ -258,8 +248,7 @@ std::string plan_text(const TuneSettings &settings, const aidrl_tuning_plant &pl
   if (settings.tune_u0)
     text += ", u0 in [" + format_number(settings.u0.min) + ", " + format_number(settings.u0.max) + "]";
   return text + ", budget " + std::to_string(settings.max_evaluations) + " evaluations of " +
-         std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) +
-         " steps";
+         std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) + " steps";
 }
 
 /** The evaluations the main algorithm may use: all of them, or with a
@@ -274,11 +263,11 @@ std::int64_t main_budget(const TuneSettings &settings, bool polish) {
 /** The error when no evaluation gave a finite cost: the plant, not the
  *  gains, is at fault. */
 aidrl::sdk::Error no_finite_cost(const Search &search, const TuneReport &report) {
-  return aidrl::sdk::Error(
-      AIDRL_E_INTERNAL, "the closed-loop cost was not finite at any of the " +
-                            std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
-                            gains_text(report.before) + ": " + cost_text(report.cost_before) +
-                            "); the tuning plant gives non-finite levels; the gains are unchanged");
+  return aidrl::sdk::Error(AIDRL_E_INTERNAL,
+                           "the closed-loop cost was not finite at any of the " +
+                               std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
+                               gains_text(report.before) + ": " + cost_text(report.cost_before) +
+                               "); the tuning plant gives non-finite levels; the gains are unchanged");
 }
 
 /** Runs the main algorithm from the start point and, after a global one,
@@ -304,9 +293,8 @@ void run_phases(Search &search, const TuneSettings &settings, TuneReport &report
 /** "tuning done (...): gains before -> after; cost before -> after". The
  *  time is rounded to 10 ms, so its shortest form is short. */
 std::string summary_text(const TuneReport &report) {
-  std::string summary = "tuning done (" + report.outcome + ", " +
-                        std::to_string(report.evaluations) + " evaluations, " +
-                        format_number(std::round(report.seconds * 100.0) / 100.0) +
+  std::string summary = "tuning done (" + report.outcome + ", " + std::to_string(report.evaluations) +
+                        " evaluations, " + format_number(std::round(report.seconds * 100.0) / 100.0) +
                         " s): " + gains_text(report.before) + " -> " + gains_text(report.after);
   if (report.has_cost_before)
     summary += "; cost " + cost_text(report.cost_before) + " -> " + cost_text(report.cost_after);
@@ -315,16 +303,16 @@ std::string summary_text(const TuneReport &report) {
 
 }  // namespace
 
-TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
-                      const TuneSettings &settings, const LogFn &log, const StopFn &stop) {
+TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant, const TuneSettings &settings,
+                      const LogFn &log, const StopFn &stop) {
   const auto t0 = std::chrono::steady_clock::now();
   TuneReport report;
   report.before = report.after = law.gains();
   Search search(law, plant, settings, log, stop);
   log(AIDRL_LOG_INFO, plan_text(settings, plant));
   if (search.measure_start(report)) {
-    log(AIDRL_LOG_INFO, "tuning starts from " + gains_text(report.before) + ", cost " +
-                            cost_text(report.cost_before));
+    log(AIDRL_LOG_INFO,
+        "tuning starts from " + gains_text(report.before) + ", cost " + cost_text(report.cost_before));
     run_phases(search, settings, report);
   } else {
     report.stopped = true;
@@ -333,8 +321,7 @@ TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
   report.evaluations = search.evaluations();
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report.stopped)
-    log(AIDRL_LOG_WARNING, "tuning stopped by request after " +
-                               std::to_string(report.evaluations) +
+    log(AIDRL_LOG_WARNING, "tuning stopped by request after " + std::to_string(report.evaluations) +
                                " evaluations; keeping the best gains so far");
   log(AIDRL_LOG_INFO, summary_text(report));
   return report;

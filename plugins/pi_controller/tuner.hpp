@@ -60,8 +60,8 @@ using StopFn = std::function<bool()>;
  *  with AIDRL_E_INTERNAL when no evaluation gave a finite cost (a point
  *  with a non-finite cost is otherwise just worse than any finite one); when
  *  NLopt itself fails it logs a warning and keeps the best gains so far. */
-TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant,
-                      const TuneSettings &settings, const LogFn &log, const StopFn &stop);
+TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant, const TuneSettings &settings,
+                      const LogFn &log, const StopFn &stop);
 
 }  // namespace aidrl::pi_controller
 

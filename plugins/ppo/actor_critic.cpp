@@ -3,7 +3,7 @@
 namespace aidrl::ppo {
 namespace {
 
-nn::MlpSpec net_spec(const ActorCriticSpec& spec, Index n_out) {
+nn::MlpSpec net_spec(const ActorCriticSpec &spec, Index n_out) {
   nn::MlpSpec s;
   s.n_in = spec.n_obs;
   s.hidden = spec.hidden;
@@ -15,7 +15,7 @@ nn::MlpSpec net_spec(const ActorCriticSpec& spec, Index n_out) {
 }  // namespace
 
 template <class S>
-ActorCritic<S>::ActorCritic(const ActorCriticSpec& spec, Index max_batch)
+ActorCritic<S>::ActorCritic(const ActorCriticSpec &spec, Index max_batch)
     : spec_(spec),
       actor_(net_spec(spec, spec.n_action), 0, max_batch),
       log_std_offset_(actor_.param_end()),
@@ -24,7 +24,7 @@ ActorCritic<S>::ActorCritic(const ActorCriticSpec& spec, Index max_batch)
       grads_(nn::Vector<S>::Zero(critic_.param_end())) {}
 
 template <class S>
-void ActorCritic<S>::initialize(nn::Rng& rng, const ActorCriticInit& init) {
+void ActorCritic<S>::initialize(nn::Rng &rng, const ActorCriticInit &init) {
   params_.setZero();
   nn::MlpInit actor_init;
   actor_init.orthogonal = init.orthogonal;
@@ -40,13 +40,13 @@ void ActorCritic<S>::initialize(nn::Rng& rng, const ActorCriticInit& init) {
 }
 
 template <class S>
-PpoLossTerms ActorCritic<S>::loss_and_gradient(const Minibatch<S>& mb, PpoLoss<S>& loss,
-                                               const PpoLossConfig& config, bool train_policy) {
-  const S* p = params_.data();
+PpoLossTerms ActorCritic<S>::loss_and_gradient(const Minibatch<S> &mb, PpoLoss<S> &loss,
+                                               const PpoLossConfig &config, bool train_policy) {
+  const S *p = params_.data();
   const auto mean = actor_.forward(p, mb.obs);
   const auto value = critic_.forward(p, mb.obs);
-  const PpoLossTerms terms = loss.evaluate(mean, log_std(), value, mb.actions, mb.old_log_prob,
-                                           mb.advantages, mb.returns, config, train_policy);
+  const PpoLossTerms terms = loss.evaluate(mean, log_std(), value, mb.actions, mb.old_log_prob, mb.advantages,
+                                           mb.returns, config, train_policy);
   critic_.backward(p, loss.d_value(), grads_.data());
   if (train_policy) {
     actor_.backward(p, loss.d_mean(), grads_.data());

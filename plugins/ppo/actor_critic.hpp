@@ -55,7 +55,7 @@ template <class S>
 class ActorCritic {
  public:
   /** Zero parameters; workspaces for minibatches of up to max_batch. */
-  ActorCritic(const ActorCriticSpec& spec, Index max_batch);
+  ActorCritic(const ActorCriticSpec &spec, Index max_batch);
 
   /** Grows both networks' workspaces to batches of max_batch. */
   void reserve_batch(Index max_batch) {
@@ -64,24 +64,24 @@ class ActorCritic {
   }
 
   /** Draws the initial parameters from rng: actor layers, then critic. */
-  void initialize(nn::Rng& rng, const ActorCriticInit& init);
+  void initialize(nn::Rng &rng, const ActorCriticInit &init);
 
   /** The architecture. */
-  const ActorCriticSpec& spec() const { return spec_; }
+  const ActorCriticSpec &spec() const { return spec_; }
   /** All parameters. */
-  nn::Vector<S>& params() { return params_; }
+  nn::Vector<S> &params() { return params_; }
   /** All parameters (read-only). */
-  const nn::Vector<S>& params() const { return params_; }
+  const nn::Vector<S> &params() const { return params_; }
   /** Gradients, same layout as params(). */
-  nn::Vector<S>& grads() { return grads_; }
+  nn::Vector<S> &grads() { return grads_; }
   /** The policy mean network. */
-  nn::Mlp<S>& actor() { return actor_; }
+  nn::Mlp<S> &actor() { return actor_; }
   /** The value network. */
-  nn::Mlp<S>& critic() { return critic_; }
+  nn::Mlp<S> &critic() { return critic_; }
   /** The policy mean network (read-only). */
-  const nn::Mlp<S>& actor() const { return actor_; }
+  const nn::Mlp<S> &actor() const { return actor_; }
   /** The value network (read-only). */
-  const nn::Mlp<S>& critic() const { return critic_; }
+  const nn::Mlp<S> &critic() const { return critic_; }
   /** The log standard deviation (n_action) inside params(). */
   nn::ConstVectorMap<S> log_std() const {
     return nn::ConstVectorMap<S>(params_.data() + log_std_offset_, spec_.n_action);
@@ -101,8 +101,8 @@ class ActorCritic {
    * policy of critic warm-up; its gradient entries are then left as they
    * were). The policy is still evaluated, for the statistics.
    */
-  PpoLossTerms loss_and_gradient(const Minibatch<S>& mb, PpoLoss<S>& loss,
-                                 const PpoLossConfig& config, bool train_policy);
+  PpoLossTerms loss_and_gradient(const Minibatch<S> &mb, PpoLoss<S> &loss, const PpoLossConfig &config,
+                                 bool train_policy);
 
  private:
   ActorCriticSpec spec_;

@@ -26,8 +26,8 @@ constexpr std::array<uint32_t, 256> kCrc32Table = make_crc32_table();
 }  // namespace detail
 
 /** CRC-32 of n bytes at data. */
-inline uint32_t crc32(const void* data, std::size_t n) {
-  const auto* p = static_cast<const uint8_t*>(data);
+inline uint32_t crc32(const void *data, std::size_t n) {
+  const auto *p = static_cast<const uint8_t *>(data);
   uint32_t c = 0xFFFFFFFFu;
   for (std::size_t i = 0; i < n; ++i) c = detail::kCrc32Table[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
   return c ^ 0xFFFFFFFFu;

@@ -4,9 +4,9 @@
 
 namespace aidrl::ppo {
 
-void compute_gae(long n, const double* rewards, const double* values, const double* next_values,
-                 const uint8_t* terminated, const uint8_t* truncated, const GaeConfig& config,
-                 double* advantages, double* returns) {
+void compute_gae(long n, const double *rewards, const double *values, const double *next_values,
+                 const uint8_t *terminated, const uint8_t *truncated, const GaeConfig &config,
+                 double *advantages, double *returns) {
   const double gamma = config.gamma, lambda = config.lambda;
   double last = 0.0;
   for (long t = n - 1; t >= 0; --t) {
@@ -48,7 +48,7 @@ Moments moments(long n, At at) {
 
 }  // namespace
 
-double explained_variance(long n, const double* values, const double* returns) {
+double explained_variance(long n, const double *values, const double *returns) {
   const double var_returns = moments(n, [returns](long i) { return returns[i]; }).variance;
   if (!(var_returns != 0.0)) return std::numeric_limits<double>::quiet_NaN();
   const double var_error = moments(n, [values, returns](long i) { return returns[i] - values[i]; }).variance;

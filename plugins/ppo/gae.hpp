@@ -29,7 +29,7 @@ struct GaeConfig {
 /** True when transition t of n needs V(next_obs_t): a truncation that is not
  *  also a termination, or the rollout's last transition whose episode has
  *  not ended. */
-inline bool needs_next_value(long t, long n, const uint8_t* terminated, const uint8_t* truncated) {
+inline bool needs_next_value(long t, long n, const uint8_t *terminated, const uint8_t *truncated) {
   if (terminated[t]) return false;
   if (truncated[t]) return true;
   return t == n - 1;
@@ -40,9 +40,9 @@ inline bool needs_next_value(long t, long n, const uint8_t* terminated, const ui
  * rewards, values (V(obs_t)) and next_values (V(next_obs_t), read only where
  * needs_next_value()) have n entries; terminated and truncated are 0/1 flags.
  */
-void compute_gae(long n, const double* rewards, const double* values, const double* next_values,
-                 const uint8_t* terminated, const uint8_t* truncated, const GaeConfig& config,
-                 double* advantages, double* returns);
+void compute_gae(long n, const double *rewards, const double *values, const double *next_values,
+                 const uint8_t *terminated, const uint8_t *truncated, const GaeConfig &config,
+                 double *advantages, double *returns);
 
 /**
  * 1 - Var(returns - values) / Var(returns) over n transitions (SB3's
@@ -51,7 +51,7 @@ void compute_gae(long n, const double* rewards, const double* values, const doub
  * numbers only: a vectorised reduction groups its sums by where the arrays
  * lie in memory, which differs between a run and its resumed copy.
  */
-double explained_variance(long n, const double* values, const double* returns);
+double explained_variance(long n, const double *values, const double *returns);
 
 }  // namespace aidrl::ppo
 

@@ -26,8 +26,8 @@ constexpr double kLogSqrt2Pi = 0.91893853320467274178032973640562;
  * diff (n_action x B) receives a - mu, which the gradient reuses.
  */
 template <class S>
-void gaussian_log_prob(const nn::ConstMatrixRef<S>& actions, const nn::ConstMatrixRef<S>& mean,
-                       const nn::ConstVectorRef<S>& log_std, nn::MatrixRef<S> diff,
+void gaussian_log_prob(const nn::ConstMatrixRef<S> &actions, const nn::ConstMatrixRef<S> &mean,
+                       const nn::ConstVectorRef<S> &log_std, nn::MatrixRef<S> diff,
                        nn::MatrixRef<S> log_prob) {
   const S constant = log_std.sum() + static_cast<S>(log_std.size()) * static_cast<S>(kLogSqrt2Pi);
   diff = actions - mean;
@@ -44,7 +44,7 @@ void gaussian_log_prob(const nn::ConstMatrixRef<S>& actions, const nn::ConstMatr
 /** Entropy of the distribution (the same for every state):
  *  sum_d 0.5 + log(sqrt(2 pi)) + log_std_d. */
 template <class S>
-S gaussian_entropy(const nn::ConstVectorRef<S>& log_std) {
+S gaussian_entropy(const nn::ConstVectorRef<S> &log_std) {
   return (S(0.5) + static_cast<S>(kLogSqrt2Pi) + log_std.array()).sum();
 }
 

@@ -45,7 +45,7 @@ struct UpdateStats {
   static constexpr std::size_t kCount = 10;
   /** Their names: policy_loss, value_loss, entropy, approx_kl, clip_fraction,
    *  explained_variance, std, grad_norm, n_samples, update_ms. */
-  static const std::array<const char*, kCount> kNames;
+  static const std::array<const char *, kCount> kNames;
   /** Their values, in kNames order. */
   std::array<double, kCount> values{};
 };
@@ -56,7 +56,7 @@ class PpoLearner {
   /** Draws the initial parameters from the seed. config holds values
    *  inside the ranges of the plugin's schema (the host checked them);
    *  setup's sizes are checked here (sdk::Error, AIDRL_E_INVALID_ARG). */
-  PpoLearner(const PpoConfig& config, const LearnerSetup& setup);
+  PpoLearner(const PpoConfig &config, const LearnerSetup &setup);
 
   /**
    * The action for obs (n_obs values, all finite). explore: a sample
@@ -64,13 +64,13 @@ class PpoLearner {
    * log-probability remembered); else the mean, nothing remembered.
    * Throws sdk::Error(AIDRL_E_INVALID_ARG) for a non-finite obs.
    */
-  void act(const double* obs, bool explore, double* action);
+  void act(const double *obs, bool explore, double *action);
 
   /** Completes the begun transition. Throws sdk::Error: INVALID_ARG for
    *  a non-finite reward or next_obs, BAD_STATE if no act(explore) began one
    *  (the plugin's table refuses that call before; direct users get the
    *  same answer). */
-  void observe(double reward, const double* next_obs, bool terminated, bool truncated);
+  void observe(double reward, const double *next_obs, bool terminated, bool truncated);
 
   /** One PPO update over the collected transitions, which are then
    *  forgotten. Throws sdk::Error(AIDRL_E_BAD_STATE) if there are none. */
@@ -79,21 +79,21 @@ class PpoLearner {
   /** Exact size of the blob save_state() writes now. */
   std::size_t state_size() const;
   /** Writes the complete state into out (state_size() bytes). */
-  void save_state(uint8_t* out) const;
+  void save_state(uint8_t *out) const;
   /** Replaces the complete state with a blob from save_state(). On any
    *  error (sdk::Error: FORMAT, VERSION, INVALID_ARG) nothing changes. */
-  void load_state(const void* blob, std::size_t len);
+  void load_state(const void *blob, std::size_t len);
 
   /** The networks and parameters (tests, benchmark). */
-  const ActorCritic<float>& net() const { return net_; }
+  const ActorCritic<float> &net() const { return net_; }
   /** The optimiser (tests). */
-  const nn::Adam<float>& optimizer() const { return adam_; }
+  const nn::Adam<float> &optimizer() const { return adam_; }
   /** Completed updates. */
   uint64_t update_count() const { return update_count_; }
   /** Transitions collected since the last update. */
   Index buffered() const { return buffer_.size(); }
   /** The hyperparameters. */
-  const PpoConfig& config() const { return config_; }
+  const PpoConfig &config() const { return config_; }
   /** Whether the mean head was initialised to zero. */
   bool zero_mean_head() const { return zero_mean_head_; }
 
@@ -105,16 +105,16 @@ class PpoLearner {
     long steps = 0, last_epoch_steps = 0;
   };
 
-  void to_float(const double* in, float* out, const char* what) const;
-  void compute_values(const nn::Matrix<float>& obs, Index n, double* out);
+  void to_float(const double *in, float *out, const char *what) const;
+  void compute_values(const nn::Matrix<float> &obs, Index n, double *out);
   // The steps of update(), in order.
   void compute_advantages(Index n);
   void bootstrap_next_values(Index n);
   StepSums run_epochs(Index n, Index batch);
   void gather_minibatch(Index start, Index b);
-  void gradient_step(Index b, bool train_policy, StepSums& sums);
-  UpdateStats make_stats(const StepSums& sums, Index n, double explained_var, double ms) const;
-  void write_body(BlobWriter& w) const;
+  void gradient_step(Index b, bool train_policy, StepSums &sums);
+  UpdateStats make_stats(const StepSums &sums, Index n, double explained_var, double ms) const;
+  void write_body(BlobWriter &w) const;
   void reserve_batch(Index max_batch);
 
   PpoConfig config_;

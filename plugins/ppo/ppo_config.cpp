@@ -16,7 +16,7 @@ std::string state_number(double v) {
   return buf;
 }
 
-const char* zero_init_name(ZeroInitMeanHead z) {
+const char *zero_init_name(ZeroInitMeanHead z) {
   switch (z) {
     case ZeroInitMeanHead::kOn: return "on";
     case ZeroInitMeanHead::kOff: return "off";
@@ -26,12 +26,11 @@ const char* zero_init_name(ZeroInitMeanHead z) {
 
 }  // namespace
 
-ZeroInitMeanHead parse_zero_init(const std::string& text) {
+ZeroInitMeanHead parse_zero_init(const std::string &text) {
   if (text == "auto") return ZeroInitMeanHead::kAuto;
   if (text == "on") return ZeroInitMeanHead::kOn;
   if (text == "off") return ZeroInitMeanHead::kOff;
-  throw std::invalid_argument("parameter 'zero_init_mean_head' is '" + text +
-                              "' (expected auto, on or off)");
+  throw std::invalid_argument("parameter 'zero_init_mean_head' is '" + text + "' (expected auto, on or off)");
 }
 
 std::string PpoConfig::canonical_text() const {

@@ -22,11 +22,12 @@ void PpoLoss<S>::reserve_batch(Index max_batch) {
 }
 
 template <class S>
-PpoLossTerms PpoLoss<S>::evaluate(
-    const nn::ConstMatrixRef<S>& mean, const nn::ConstVectorRef<S>& log_std,
-    const nn::ConstMatrixRef<S>& value, const nn::ConstMatrixRef<S>& actions,
-    const nn::ConstMatrixRef<S>& old_log_prob, const nn::ConstMatrixRef<S>& advantages,
-    const nn::ConstMatrixRef<S>& returns, const PpoLossConfig& config, bool policy_grad) {
+PpoLossTerms PpoLoss<S>::evaluate(const nn::ConstMatrixRef<S> &mean, const nn::ConstVectorRef<S> &log_std,
+                                  const nn::ConstMatrixRef<S> &value, const nn::ConstMatrixRef<S> &actions,
+                                  const nn::ConstMatrixRef<S> &old_log_prob,
+                                  const nn::ConstMatrixRef<S> &advantages,
+                                  const nn::ConstMatrixRef<S> &returns, const PpoLossConfig &config,
+                                  bool policy_grad) {
   const Index batch = mean.cols();
   batch_ = batch;
   const S inv_batch = S(1) / static_cast<S>(batch);
@@ -45,16 +46,14 @@ PpoLossTerms PpoLoss<S>::evaluate(
 
   PpoLossTerms t;
   t.policy_loss = -static_cast<double>(surr1.min(surr2).mean());
-  t.clip_fraction =
-      static_cast<double>(((ratio.array() - S(1)).abs() > clip).template cast<S>().mean());
+  t.clip_fraction = static_cast<double>(((ratio.array() - S(1)).abs() > clip).template cast<S>().mean());
   t.approx_kl = static_cast<double>(((ratio.array() - S(1)) - log_ratio).mean());
   t.value_loss = static_cast<double>((returns.array() - value.array()).square().mean());
   t.entropy = static_cast<double>(gaussian_entropy<S>(log_std));
   t.total = t.policy_loss + config.value_coef * t.value_loss - config.entropy_coef * t.entropy;
 
   const S value_coef = static_cast<S>(config.value_coef);
-  d_value_.leftCols(batch).array() =
-      (S(2) * value_coef * inv_batch) * (value.array() - returns.array());
+  d_value_.leftCols(batch).array() = (S(2) * value_coef * inv_batch) * (value.array() - returns.array());
   if (policy_grad) {
     // dLoss/dlog_prob per sample: -A ratio / B where the unclipped term is
     // the minimum (ties included), 0 where the clipped term is.

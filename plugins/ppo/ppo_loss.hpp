@@ -70,19 +70,17 @@ class PpoLoss {
    * 1 x B. Always computes dLoss/dValue; with policy_grad also dLoss/dMean
    * and dLoss/dLogStd (else those are left untouched).
    */
-  PpoLossTerms evaluate(const nn::ConstMatrixRef<S>& mean, const nn::ConstVectorRef<S>& log_std,
-                        const nn::ConstMatrixRef<S>& value, const nn::ConstMatrixRef<S>& actions,
-                        const nn::ConstMatrixRef<S>& old_log_prob,
-                        const nn::ConstMatrixRef<S>& advantages,
-                        const nn::ConstMatrixRef<S>& returns, const PpoLossConfig& config,
-                        bool policy_grad);
+  PpoLossTerms evaluate(const nn::ConstMatrixRef<S> &mean, const nn::ConstVectorRef<S> &log_std,
+                        const nn::ConstMatrixRef<S> &value, const nn::ConstMatrixRef<S> &actions,
+                        const nn::ConstMatrixRef<S> &old_log_prob, const nn::ConstMatrixRef<S> &advantages,
+                        const nn::ConstMatrixRef<S> &returns, const PpoLossConfig &config, bool policy_grad);
 
   /** dLoss/dMean of the last evaluate() (n_action x B). */
   nn::ConstMatrixRef<S> d_mean() const { return d_mean_.leftCols(batch_); }
   /** dLoss/dValue of the last evaluate() (1 x B). */
   nn::ConstMatrixRef<S> d_value() const { return d_value_.leftCols(batch_); }
   /** dLoss/dLogStd of the last evaluate() (n_action). */
-  const nn::Vector<S>& d_log_std() const { return d_log_std_; }
+  const nn::Vector<S> &d_log_std() const { return d_log_std_; }
 
  private:
   Index batch_ = 0;

@@ -85,7 +85,7 @@ constexpr aidrl_param_info kParams[] = {
 constexpr auto kSchema = aidrl::sdk::schema_of(kParams);
 
 /** The hyperparameters, each already checked by the host against kParams. */
-PpoConfig read_config(const Params& p) {
+PpoConfig read_config(const Params &p) {
   PpoConfig c;
   c.learning_rate = p.real("learning_rate");
   c.adam_eps = p.real("adam_eps");
@@ -113,10 +113,10 @@ PpoConfig read_config(const Params& p) {
 
 /** read_config(), with a text outside the schema's choices (a host that
  *  skipped its check) reported as the bad argument it is. */
-PpoConfig config_of(const aidrl_host* host) {
+PpoConfig config_of(const aidrl_host *host) {
   try {
     return read_config(Params(host));
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument &e) {
     throw Error(AIDRL_E_INVALID_ARG, e.what());
   }
 }
@@ -124,7 +124,7 @@ PpoConfig config_of(const aidrl_host* host) {
 /** What the host's learner config says besides the hyperparameters. Every
  *  member read is a 1.0 member, which the SDK has checked the config has; a
  *  member added later would be read with aidrl::sdk::member_or(). */
-LearnerSetup setup_of(const aidrl_learner_config& config) {
+LearnerSetup setup_of(const aidrl_learner_config &config) {
   LearnerSetup s;
   s.n_obs = config.n_obs;
   s.n_action = config.n_action;
@@ -137,7 +137,7 @@ LearnerSetup setup_of(const aidrl_learner_config& config) {
 /** The learner class the SDK's table wraps (see plugin_table.hpp). */
 class PpoPlugin {
  public:
-  PpoPlugin(const aidrl_host* host, const aidrl_learner_config& config)
+  PpoPlugin(const aidrl_host *host, const aidrl_learner_config &config)
       : learner_(config_of(host), setup_of(config)) {
     Params(host).log(AIDRL_LOG_DEBUG,
                      std::to_string(learner_.net().n_trainable()) + " trainable parameters" +
@@ -147,13 +147,13 @@ class PpoPlugin {
   uint32_t n_obs() const { return static_cast<uint32_t>(learner_.net().spec().n_obs); }
   uint32_t n_action() const { return static_cast<uint32_t>(learner_.net().spec().n_action); }
 
-  void act(const double* obs, bool explore, double* action) { learner_.act(obs, explore, action); }
+  void act(const double *obs, bool explore, double *action) { learner_.act(obs, explore, action); }
 
-  void observe(double reward, const double* next_obs, bool terminated, bool truncated) {
+  void observe(double reward, const double *next_obs, bool terminated, bool truncated) {
     learner_.observe(reward, next_obs, terminated, truncated);
   }
 
-  void update(aidrl_learner_stats* stats) {
+  void update(aidrl_learner_stats *stats) {
     stats_ = learner_.update();
     // The host owns stats and its struct_size: fill what it has room for.
     aidrl::sdk::fill_learner_stats(stats, static_cast<uint32_t>(UpdateStats::kCount),
@@ -162,18 +162,16 @@ class PpoPlugin {
 
   uint64_t state_size() const { return learner_.state_size(); }
 
-  uint64_t save_state(void* buf, uint64_t cap) const {
+  uint64_t save_state(void *buf, uint64_t cap) const {
     const std::size_t need = learner_.state_size();
     if (cap < need)
       throw Error(AIDRL_E_INVALID_ARG, "capacity " + std::to_string(cap) + " bytes, the state needs " +
                                            std::to_string(need) + "; size the buffer with state_size");
-    learner_.save_state(static_cast<uint8_t*>(buf));
+    learner_.save_state(static_cast<uint8_t *>(buf));
     return need;
   }
 
-  void load_state(const void* buf, uint64_t len) {
-    learner_.load_state(buf, static_cast<std::size_t>(len));
-  }
+  void load_state(const void *buf, uint64_t len) { learner_.load_state(buf, static_cast<std::size_t>(len)); }
 
  private:
   PpoLearner learner_;
@@ -183,11 +181,11 @@ class PpoPlugin {
 
 constexpr aidrl_learner_api kApi = aidrl::sdk::learner_api<PpoPlugin>();
 
-constexpr aidrl_plugin_descriptor kDescriptor = aidrl::sdk::make_descriptor(
-    AIDRL_KIND_LEARNER, "ppo", "0.1.0",
-    "Proximal policy optimisation (clipped surrogate, GAE, Gaussian policy), "
-    "Stable-Baselines3 semantics, float32 on one core",
-    kSchema, &kApi);
+constexpr aidrl_plugin_descriptor kDescriptor =
+    aidrl::sdk::make_descriptor(AIDRL_KIND_LEARNER, "ppo", "0.1.0",
+                                "Proximal policy optimisation (clipped surrogate, GAE, Gaussian policy), "
+                                "Stable-Baselines3 semantics, float32 on one core",
+                                kSchema, &kApi);
 
 }  // namespace
 

@@ -15,7 +15,7 @@ namespace {
 using sdk::Error;
 
 /** The first "key=value" field where two canonical texts differ. */
-std::string first_difference(const std::string& saved, const std::string& ours) {
+std::string first_difference(const std::string &saved, const std::string &ours) {
   std::size_t a = 0, b = 0;
   while (a < saved.size() || b < ours.size()) {
     // Past the end of the shorter text its fields read as empty.
@@ -25,8 +25,7 @@ std::string first_difference(const std::string& saved, const std::string& ours) 
     const std::size_t eb = std::min(ours.find(';', b), ours.size());
     const std::string fa = saved.substr(a, ea - a), fb = ours.substr(b, eb - b);
     if (fa != fb)
-      return "saved " + (fa.empty() ? "(nothing)" : fa) + ", this learner " +
-             (fb.empty() ? "(nothing)" : fb);
+      return "saved " + (fa.empty() ? "(nothing)" : fa) + ", this learner " + (fb.empty() ? "(nothing)" : fb);
     a = ea + 1;
     b = eb + 1;
   }
@@ -35,7 +34,7 @@ std::string first_difference(const std::string& saved, const std::string& ours) 
 
 }  // namespace
 
-void PpoLearner::write_body(BlobWriter& w) const {
+void PpoLearner::write_body(BlobWriter &w) const {
   w.text(config_.canonical_text());
   w.value(static_cast<uint32_t>(setup_.n_obs));
   w.value(static_cast<uint32_t>(setup_.n_action));
@@ -45,7 +44,7 @@ void PpoLearner::write_body(BlobWriter& w) const {
   w.values(adam_.m().data(), n);
   w.values(adam_.v().data(), n);
   w.value(static_cast<uint32_t>(adam_.groups().size()));
-  for (const nn::AdamGroup& g : adam_.groups()) w.value(static_cast<int64_t>(g.step));
+  for (const nn::AdamGroup &g : adam_.groups()) w.value(static_cast<int64_t>(g.step));
   w.value(update_count_);
   const std::vector<uint64_t> words = rng_.state();
   w.value(static_cast<uint32_t>(words.size()));
@@ -73,16 +72,16 @@ std::size_t PpoLearner::state_size() const {
   return kStateHeaderBytes + counter.size() + kStateTrailerBytes;
 }
 
-void PpoLearner::save_state(uint8_t* out) const {
+void PpoLearner::save_state(uint8_t *out) const {
   BlobWriter w(out);
   write_state_header(w, state_size());
   write_body(w);
   write_state_trailer(w, out);
 }
 
-void PpoLearner::load_state(const void* blob, std::size_t len) {
+void PpoLearner::load_state(const void *blob, std::size_t len) {
   BlobReader r = open_state_blob(blob, len);
-  const auto malformed = [](const std::string& what) {
+  const auto malformed = [](const std::string &what) {
     return Error(AIDRL_E_FORMAT, "the state is malformed: " + what);
   };
   const std::string saved = r.text();
@@ -93,10 +92,10 @@ void PpoLearner::load_state(const void* blob, std::size_t len) {
                                          "); load it into a learner with the same settings");
   const auto n_obs = r.value<uint32_t>(), n_act = r.value<uint32_t>();
   if (n_obs != setup_.n_obs || n_act != setup_.n_action)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "the state was saved for " + std::to_string(n_obs) + " observations and " +
-                    std::to_string(n_act) + " actions, this learner has " +
-                    std::to_string(setup_.n_obs) + " and " + std::to_string(setup_.n_action));
+    throw Error(AIDRL_E_INVALID_ARG, "the state was saved for " + std::to_string(n_obs) +
+                                         " observations and " + std::to_string(n_act) +
+                                         " actions, this learner has " + std::to_string(setup_.n_obs) +
+                                         " and " + std::to_string(setup_.n_action));
   const auto n = r.value<uint64_t>();
   if (n != static_cast<uint64_t>(net_.params().size()))
     throw malformed("parameter count " + std::to_string(n) + " does not match the architecture");
@@ -123,8 +122,7 @@ void PpoLearner::load_state(const void* blob, std::size_t len) {
   const auto pending_obs = r.values<float>(n_obs), pending_action = r.values<float>(n_act);
   const auto pending_log_prob = r.value<float>();
   if (has_pending > 1) throw malformed("invalid pending flag");
-  if (r.remaining() != 0)
-    throw malformed(std::to_string(r.remaining()) + " unread bytes at the end");
+  if (r.remaining() != 0) throw malformed(std::to_string(r.remaining()) + " unread bytes at the end");
 
   // Everything parsed and checked: commit.
   std::copy(params.begin(), params.end(), net_.params().data());
@@ -133,9 +131,9 @@ void PpoLearner::load_state(const void* blob, std::size_t len) {
   for (std::size_t g = 0; g < n_groups; ++g) adam_.groups()[g].step = group_steps[g];
   update_count_ = update_count;
   rng_ = rng;
-  buffer_.assign(static_cast<Index>(steps), obs.data(), actions.data(), log_probs.data(),
-                 next_obs.data(), rewards.data(), terminated.data(), truncated.data(),
-                 has_pending != 0, pending_obs.data(), pending_action.data(), pending_log_prob);
+  buffer_.assign(static_cast<Index>(steps), obs.data(), actions.data(), log_probs.data(), next_obs.data(),
+                 rewards.data(), terminated.data(), truncated.data(), has_pending != 0, pending_obs.data(),
+                 pending_action.data(), pending_log_prob);
 }
 
 }  // namespace aidrl::ppo

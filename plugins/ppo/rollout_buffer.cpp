@@ -23,15 +23,14 @@ void RolloutBuffer::reserve(Index capacity) {
   truncated_.reserve(static_cast<std::size_t>(capacity));
 }
 
-void RolloutBuffer::begin(const float* obs, const float* action, float log_prob) {
+void RolloutBuffer::begin(const float *obs, const float *action, float log_prob) {
   pending_obs_ = nn::ConstVectorMap<float>(obs, n_obs_);
   pending_action_ = nn::ConstVectorMap<float>(action, n_action_);
   pending_log_prob_ = log_prob;
   has_pending_ = true;
 }
 
-bool RolloutBuffer::complete(double reward, const float* next_obs, bool terminated,
-                             bool truncated) {
+bool RolloutBuffer::complete(double reward, const float *next_obs, bool terminated, bool truncated) {
   if (!has_pending_) return false;
   // More steps than announced: grow geometrically (outside any update).
   if (size_ == obs_.cols()) reserve(2 * size_);
@@ -55,11 +54,10 @@ void RolloutBuffer::clear() {
   has_pending_ = false;
 }
 
-void RolloutBuffer::assign(Index size, const float* obs, const float* actions,
-                           const float* log_probs, const float* next_obs, const double* rewards,
-                           const uint8_t* terminated, const uint8_t* truncated, bool has_pending,
-                           const float* pending_obs, const float* pending_action,
-                           float pending_log_prob) {
+void RolloutBuffer::assign(Index size, const float *obs, const float *actions, const float *log_probs,
+                           const float *next_obs, const double *rewards, const uint8_t *terminated,
+                           const uint8_t *truncated, bool has_pending, const float *pending_obs,
+                           const float *pending_action, float pending_log_prob) {
   clear();
   reserve(size);
   obs_.leftCols(size) = nn::ConstMatrixMap<float>(obs, n_obs_, size);

@@ -28,9 +28,9 @@ class RolloutBuffer {
   RolloutBuffer(Index n_obs, Index n_action, Index capacity);
 
   /** Begins a transition; replaces a begun one that was never completed. */
-  void begin(const float* obs, const float* action, float log_prob);
+  void begin(const float *obs, const float *action, float log_prob);
   /** Completes the begun transition. Returns false if none was begun. */
-  bool complete(double reward, const float* next_obs, bool terminated, bool truncated);
+  bool complete(double reward, const float *next_obs, bool terminated, bool truncated);
   /** Forgets every transition (keeps the storage). */
   void clear();
 
@@ -44,32 +44,32 @@ class RolloutBuffer {
   Index n_action() const { return n_action_; }
 
   /** Observations (n_obs x capacity; the first size() columns are valid). */
-  const nn::Matrix<float>& obs() const { return obs_; }
+  const nn::Matrix<float> &obs() const { return obs_; }
   /** Actions (n_action x capacity). */
-  const nn::Matrix<float>& actions() const { return actions_; }
+  const nn::Matrix<float> &actions() const { return actions_; }
   /** Log-probabilities at collection time (1 x capacity). */
-  const nn::Matrix<float>& log_probs() const { return log_probs_; }
+  const nn::Matrix<float> &log_probs() const { return log_probs_; }
   /** Next observations (n_obs x capacity). */
-  const nn::Matrix<float>& next_obs() const { return next_obs_; }
+  const nn::Matrix<float> &next_obs() const { return next_obs_; }
   /** Rewards (size()). */
-  const std::vector<double>& rewards() const { return rewards_; }
+  const std::vector<double> &rewards() const { return rewards_; }
   /** 1 where the transition reached a terminal state (size()). */
-  const std::vector<uint8_t>& terminated() const { return terminated_; }
+  const std::vector<uint8_t> &terminated() const { return terminated_; }
   /** 1 where the episode hit its time limit (size()). */
-  const std::vector<uint8_t>& truncated() const { return truncated_; }
+  const std::vector<uint8_t> &truncated() const { return truncated_; }
   /** The begun transition's observation, action and log-probability. */
-  const nn::Vector<float>& pending_obs() const { return pending_obs_; }
+  const nn::Vector<float> &pending_obs() const { return pending_obs_; }
   /** The begun transition's action. */
-  const nn::Vector<float>& pending_action() const { return pending_action_; }
+  const nn::Vector<float> &pending_action() const { return pending_action_; }
   /** The begun transition's log-probability. */
   float pending_log_prob() const { return pending_log_prob_; }
 
   /** Replaces the whole content (for load_state). Sizes must agree with
    *  n_obs and n_action; the caller validates. */
-  void assign(Index size, const float* obs, const float* actions, const float* log_probs,
-              const float* next_obs, const double* rewards, const uint8_t* terminated,
-              const uint8_t* truncated, bool has_pending, const float* pending_obs,
-              const float* pending_action, float pending_log_prob);
+  void assign(Index size, const float *obs, const float *actions, const float *log_probs,
+              const float *next_obs, const double *rewards, const uint8_t *terminated,
+              const uint8_t *truncated, bool has_pending, const float *pending_obs,
+              const float *pending_action, float pending_log_prob);
 
  private:
   void reserve(Index capacity);

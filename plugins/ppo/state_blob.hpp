@@ -31,24 +31,24 @@ constexpr std::size_t kStateTrailerBytes = 4;
 class BlobWriter {
  public:
   /** Writes to out (which must be large enough) or counts if NULL. */
-  explicit BlobWriter(uint8_t* out = nullptr) : out_(out) {}
+  explicit BlobWriter(uint8_t *out = nullptr) : out_(out) {}
   /** n raw bytes. */
-  void bytes(const void* p, std::size_t n) {
+  void bytes(const void *p, std::size_t n) {
     if (out_ != nullptr && n > 0) std::memcpy(out_ + size_, p, n);
     size_ += n;
   }
   /** One trivially copyable value. */
   template <class T>
-  void value(const T& v) {
+  void value(const T &v) {
     bytes(&v, sizeof v);
   }
   /** n values. */
   template <class T>
-  void values(const T* p, std::size_t n) {
+  void values(const T *p, std::size_t n) {
     bytes(p, n * sizeof(T));
   }
   /** A uint32 length and the characters. */
-  void text(const std::string& s) {
+  void text(const std::string &s) {
     value(static_cast<uint32_t>(s.size()));
     bytes(s.data(), s.size());
   }
@@ -56,7 +56,7 @@ class BlobWriter {
   std::size_t size() const { return size_; }
 
  private:
-  uint8_t* out_;
+  uint8_t *out_;
   std::size_t size_ = 0;
 };
 
@@ -65,9 +65,9 @@ class BlobWriter {
 class BlobReader {
  public:
   /** Reads n bytes at p. */
-  BlobReader(const uint8_t* p, std::size_t n) : p_(p), n_(n) {}
+  BlobReader(const uint8_t *p, std::size_t n) : p_(p), n_(n) {}
   /** n raw bytes into out. */
-  void bytes(void* out, std::size_t n);
+  void bytes(void *out, std::size_t n);
   /** One value. */
   template <class T>
   T value() {
@@ -90,20 +90,20 @@ class BlobReader {
 
  private:
   void check(std::size_t count, std::size_t size) const;
-  const uint8_t* p_;
+  const uint8_t *p_;
   std::size_t n_, pos_ = 0;
 };
 
 /** Checks magic, version, length and checksum of a whole blob and returns a
  *  reader over its body. Throws Error with AIDRL_E_FORMAT (malformed,
  *  truncated, corrupt) or AIDRL_E_VERSION (another format version). */
-BlobReader open_state_blob(const void* blob, std::size_t len);
+BlobReader open_state_blob(const void *blob, std::size_t len);
 
 /** Writes the header for a blob of total_len bytes. */
-void write_state_header(BlobWriter& w, std::size_t total_len);
+void write_state_header(BlobWriter &w, std::size_t total_len);
 
 /** Appends the CRC-32 of the first w.size() bytes of out. */
-void write_state_trailer(BlobWriter& w, const uint8_t* out);
+void write_state_trailer(BlobWriter &w, const uint8_t *out);
 
 }  // namespace aidrl::ppo
 

@@ -55,8 +55,7 @@ void RigClient::connect() {
 }
 
 void RigClient::settle() {
-  if (settings_.connect_delay_ns > 0)
-    hooks_.sleep_until(hooks_.now_ns() + settings_.connect_delay_ns, false);
+  if (settings_.connect_delay_ns > 0) hooks_.sleep_until(hooks_.now_ns() + settings_.connect_delay_ns, false);
   counters_.stale_bytes += port_.discard_input();
 }
 
@@ -75,21 +74,22 @@ void RigClient::handshake() {
                                        "', not as '" + settings_.expected_identity +
                                        "' (parameter 'expected_identity'); refusing to drive it");
     if (identity_.channels >= 0 && identity_.channels < settings_.min_channels)
-      throw Error(AIDRL_E_VERSION, "the rig on '" + path() + "' reports " +
-                                       std::to_string(identity_.channels) + " sensor channel(s); the double tank needs " +
-                                       std::to_string(settings_.min_channels));
+      throw Error(AIDRL_E_VERSION,
+                  "the rig on '" + path() + "' reports " + std::to_string(identity_.channels) +
+                      " sensor channel(s); the double tank needs " + std::to_string(settings_.min_channels));
   } else if (!warned_no_id_) {
     warned_no_id_ = true;
-    hooks_.log(AIDRL_LOG_WARNING, "the dialect has no identify command: cannot check that '" + path() +
-                                      "' is a tank rig");
+    hooks_.log(AIDRL_LOG_WARNING,
+               "the dialect has no identify command: cannot check that '" + path() + "' is a tank rig");
   }
   identity_confirmed_ = true;
   if (settings_.watchdog_ms < 0) return;
   if (!supports(Op::watchdog)) {
     if (!warned_no_wdt_) {
       warned_no_wdt_ = true;
-      hooks_.log(AIDRL_LOG_WARNING, "the dialect has no watchdog command: if this host dies, the "
-                                    "pump keeps its last voltage");
+      hooks_.log(AIDRL_LOG_WARNING,
+                 "the dialect has no watchdog command: if this host dies, the "
+                 "pump keeps its last voltage");
     }
     return;
   }
@@ -101,8 +101,9 @@ void RigClient::handshake() {
                                       " ms watchdog, the rig set " + std::to_string(*f.ms) + " ms");
   if (settings_.watchdog_ms == 0 && !warned_no_wdt_) {
     warned_no_wdt_ = true;
-    hooks_.log(AIDRL_LOG_WARNING, "rig watchdog disabled (watchdog_timeout = 0): if this host "
-                                  "dies, the pump keeps its last voltage");
+    hooks_.log(AIDRL_LOG_WARNING,
+               "rig watchdog disabled (watchdog_timeout = 0): if this host "
+               "dies, the pump keeps its last voltage");
   }
 }
 
@@ -110,8 +111,8 @@ void RigClient::recover(std::string why, Reconnect policy) {
   const std::int64_t start = hooks_.now_ns();
   const std::int64_t deadline = policy == Reconnect::full ? start + settings_.reopen_timeout_ns : start;
   if (policy == Reconnect::full)
-    hooks_.log(AIDRL_LOG_WARNING, "reopening '" + path() + "' (" + why + ") for up to " +
-                                      ms_text(settings_.reopen_timeout_ns));
+    hooks_.log(AIDRL_LOG_WARNING,
+               "reopening '" + path() + "' (" + why + ") for up to " + ms_text(settings_.reopen_timeout_ns));
   for (;;) {
     const OpenResult r = port_.reopen(deadline, [this] { return hooks_.stop_requested(); });
     if (!r.ok) {
@@ -124,8 +125,8 @@ void RigClient::recover(std::string why, Reconnect policy) {
       settle();
       handshake();
       ++counters_.reconnects;
-      hooks_.log(AIDRL_LOG_WARNING, "reconnected to '" + path() + "' after " +
-                                        ms_text(hooks_.now_ns() - start));
+      hooks_.log(AIDRL_LOG_WARNING,
+                 "reconnected to '" + path() + "' after " + ms_text(hooks_.now_ns() - start));
       return;
     } catch (const LinkLost &e) {
       why = e.what();
@@ -182,7 +183,8 @@ ReplyFields RigClient::run(Op op, const RequestValues &values, Reconnect policy)
   const std::string message = "no valid reply from '" + path() + "' to " + word + " after " +
                               std::to_string(attempts) + " attempt(s) (reply_timeout " +
                               ms_text(settings_.reply_timeout_ns) + "; " + std::to_string(tally.timeouts) +
-                              " timed out, " + std::to_string(tally.corrupt) + " corrupt); last: " + last.detail;
+                              " timed out, " + std::to_string(tally.corrupt) +
+                              " corrupt); last: " + last.detail;
   // Silence is a timeout; a line that only delivers garbage is an I/O fault.
   throw Error(last.outcome == Outcome::timeout ? AIDRL_E_TIMEOUT : AIDRL_E_IO, message);
 }
@@ -196,11 +198,12 @@ void RigClient::on_disconnect(const std::string &word, const std::string &detail
   // Reopening is bounded by reopen_timeout; a line that keeps dropping is
   // not retried for ever.
   if (reconnects_here > attempts)
-    throw Error(AIDRL_E_IO, "'" + path() + "' dropped " + std::to_string(reconnects_here) + " times during one " +
-                                word + "; giving up");
+    throw Error(AIDRL_E_IO, "'" + path() + "' dropped " + std::to_string(reconnects_here) +
+                                " times during one " + word + "; giving up");
 }
 
-void RigClient::note_failed_attempt(const std::string &word, const Attempt &last, Tally &tally, int attempts) {
+void RigClient::note_failed_attempt(const std::string &word, const Attempt &last, Tally &tally,
+                                    int attempts) {
   switch (last.outcome) {
     case Outcome::refused:
       throw Error(AIDRL_E_IO, "the rig on '" + path() + "' refused " + word + ": " + last.detail);
@@ -211,8 +214,8 @@ void RigClient::note_failed_attempt(const std::string &word, const Attempt &last
     case Outcome::ok:
     case Outcome::disconnected: return;  // handled by run()
   }
-  hooks_.log(AIDRL_LOG_INFO, word + " attempt " + std::to_string(tally.used) + "/" + std::to_string(attempts) +
-                                 ": " + last.detail);
+  hooks_.log(AIDRL_LOG_INFO, word + " attempt " + std::to_string(tally.used) + "/" +
+                                 std::to_string(attempts) + ": " + last.detail);
 }
 
 RigClient::Attempt RigClient::attempt(const CommandFormat &cmd, const RequestValues &values,
@@ -274,8 +277,9 @@ bool RigClient::await_reply(const Exchange &ex, const Request &req, std::vector<
     }
     if (answers(reply, req, unanswered)) return accept_reply(ex, req, reply, text, out);
     ++counters_.out_of_sequence;
-    hooks_.log(AIDRL_LOG_DEBUG, "discarded reply '" + printable(text) + "' with seq " + std::to_string(reply.seq) +
-                                    " (waiting for " + std::to_string(req.seq) + ")");
+    hooks_.log(AIDRL_LOG_DEBUG, "discarded reply '" + printable(text) + "' with seq " +
+                                    std::to_string(reply.seq) + " (waiting for " + std::to_string(req.seq) +
+                                    ")");
     // An intact reply to an earlier request: the line before it was noise in
     // front of that reply, not ours damaged (the rig answers in order), so
     // ours is still to come: wait for it until the deadline. Giving up now
@@ -291,7 +295,8 @@ bool RigClient::failed(Outcome outcome, std::string detail, Attempt &out) {
   return false;
 }
 
-bool RigClient::read_failed(const IoResult &r, const Request &req, const std::string &unreadable, Attempt &out) {
+bool RigClient::read_failed(const IoResult &r, const Request &req, const std::string &unreadable,
+                            Attempt &out) {
   if (r.status == IoStatus::timeout && !unreadable.empty()) return failed(Outcome::corrupt, unreadable, out);
   if (r.status == IoStatus::timeout) {
     ++counters_.timeouts;
@@ -319,7 +324,8 @@ bool RigClient::accept_reply(const Exchange &ex, const Request &req, const Reply
   }
   if (reply.kind == ReplyKind::error)
     return failed(Outcome::refused,
-                  "'" + req.body + "' -> ERR " + std::to_string(reply.error_code) + " " + reply.error_text, out);
+                  "'" + req.body + "' -> ERR " + std::to_string(reply.error_code) + " " + reply.error_text,
+                  out);
   std::string why;
   if (match_reply(ex.reply, reply.tokens, out.fields, &why)) return true;
   ++counters_.corrupt_replies;

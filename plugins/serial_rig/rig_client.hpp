@@ -56,9 +56,9 @@ struct LinkCounters {
 
 /** What the rig said it is. */
 struct RigIdentity {
-  std::string id;             ///< product ("AIDRL-TANK-RIG")
-  std::string firmware;       ///< firmware version ("1.0.0")
-  std::int64_t channels = -1; ///< sensor channels, -1 if not reported
+  std::string id;              ///< product ("AIDRL-TANK-RIG")
+  std::string firmware;        ///< firmware version ("1.0.0")
+  std::int64_t channels = -1;  ///< sensor channels, -1 if not reported
 };
 
 /** How hard to try when the port is found closed. */
@@ -128,10 +128,10 @@ class RigClient {
 
   /** One request of an attempt, as sent. */
   struct Request {
-    std::size_t index;        ///< index of the exchange in the command
-    std::string body;         ///< the request text without framing
-    std::uint16_t seq;        ///< its sequence number
-    std::int64_t deadline_ns; ///< when its reply is overdue
+    std::size_t index;         ///< index of the exchange in the command
+    std::string body;          ///< the request text without framing
+    std::uint16_t seq;         ///< its sequence number
+    std::int64_t deadline_ns;  ///< when its reply is overdue
   };
 
   /** What one operation has used up so far. */

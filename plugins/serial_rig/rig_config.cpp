@@ -129,7 +129,8 @@ void read_level_ranges(const Params &params, PlantSettings &plant) {
              format_number(r.max) + " cm)");
     if (plant.level_max_nominal > r.max)
       reject("level_max_nominal (" + format_number(plant.level_max_nominal) + " cm) exceeds " + max_key +
-             " (" + format_number(r.max) + " cm): the nominal range must lie within the tank's physical "
+             " (" + format_number(r.max) +
+             " cm): the nominal range must lie within the tank's physical "
              "range");
   }
 }

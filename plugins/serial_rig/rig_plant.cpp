@@ -78,7 +78,8 @@ void RigPlant::fail_safe(const Error &e) {
       apply_safe_input(Reconnect::once);
       note = "; the pump was set to the safe input (" + format_number(settings_.safe_input) + " V)";
     } catch (const std::exception &s) {
-      note = "; the pump could not be set to the safe input (" + std::string(s.what()) + ")" + watchdog_note();
+      note =
+          "; the pump could not be set to the safe input (" + std::string(s.what()) + ")" + watchdog_note();
     }
   }
   const std::string message = e.what() + note;
@@ -88,7 +89,8 @@ void RigPlant::fail_safe(const Error &e) {
 
 std::string RigPlant::watchdog_note() const {
   if (watchdog_ms_ > 0)
-    return "; the rig's watchdog stops the pump " + std::to_string(watchdog_ms_) + " ms after the last command";
+    return "; the rig's watchdog stops the pump " + std::to_string(watchdog_ms_) +
+           " ms after the last command";
   return "; the rig's watchdog is off: check that the pump has stopped";
 }
 
@@ -106,8 +108,8 @@ void RigPlant::safe_stop() {
   try {
     apply_safe_input(client_.link_given_up() ? Reconnect::once : Reconnect::full);
   } catch (const Error &e) {
-    throw Error(e.code(), "could not confirm that the pump is off: " + std::string(e.what()) +
-                              watchdog_note());
+    throw Error(e.code(),
+                "could not confirm that the pump is off: " + std::string(e.what()) + watchdog_note());
   }
 }
 
@@ -136,14 +138,14 @@ void RigPlant::require_plausible_level(std::size_t channel, double reading, doub
   const std::string x = "x" + std::to_string(channel + 1);
   const std::string what = "sensor " + std::to_string(channel + 1) + " reads " + format_number(reading) +
                            ", that is " + x + " = " + format_number(level) + " cm";
-  const std::string limits = "[" + format_number(range.lowest()) + ", " + format_number(range.highest()) + "] cm (" +
-                             x + "_level_min = " + format_number(range.min) + ", " + x + "_level_max = " +
-                             format_number(range.max) + ", level_tolerance = " + format_number(range.tolerance) +
-                             " cm)";
+  const std::string limits = "[" + format_number(range.lowest()) + ", " + format_number(range.highest()) +
+                             "] cm (" + x + "_level_min = " + format_number(range.min) + ", " + x +
+                             "_level_max = " + format_number(range.max) +
+                             ", level_tolerance = " + format_number(range.tolerance) + " cm)";
   throw Error(AIDRL_E_IO, "implausible reading from '" + client_.path() + "': " + what +
                               ", outside the physical range " + limits +
-                              "; the sample was not used. Check the sensor and its calibration (" + x + "_gain, " +
-                              x + "_offset)");
+                              "; the sample was not used. Check the sensor and its calibration (" + x +
+                              "_gain, " + x + "_offset)");
 }
 
 double RigPlant::plausible_applied_input(const ReplyFields &reply, double commanded) const {
@@ -153,11 +155,12 @@ double RigPlant::plausible_applied_input(const ReplyFields &reply, double comman
   // of the reply ({u} has 4 decimals, {u_mv} whole mV).
   const PhysicalRange range{settings_.u_min, settings_.u_max, kAppliedInputTolerance};
   if (range.admits(*reply.u)) return *reply.u;
-  const std::string range_text = "[" + format_number(settings_.u_min) + ", " + format_number(settings_.u_max) + "]";
+  const std::string range_text =
+      "[" + format_number(settings_.u_min) + ", " + format_number(settings_.u_max) + "]";
   // The request is quoted as sent: format_fixed is the wire's formatter.
-  throw Error(AIDRL_E_IO, "implausible reply from '" + client_.path() + "' to SET " + format_fixed(commanded, 4) +
-                              " V: the rig reports applying " + format_number(*reply.u) +
-                              " V, outside [u_min, u_max] = " + range_text +
+  throw Error(AIDRL_E_IO, "implausible reply from '" + client_.path() + "' to SET " +
+                              format_fixed(commanded, 4) + " V: the rig reports applying " +
+                              format_number(*reply.u) + " V, outside [u_min, u_max] = " + range_text +
                               " V; check that the rig's pump range and firmware match u_min and u_max");
 }
 
@@ -165,12 +168,15 @@ void RigPlant::note_status(std::uint32_t status, bool has_status, bool in_reset)
   if ((status & status_bit::watchdog) != 0) {
     ++counters_.watchdog_trips;
     if (in_reset)
-      hooks_.log(AIDRL_LOG_INFO, "the rig's watchdog stopped the pump while the host was idle "
-                                 "between episodes");
+      hooks_.log(AIDRL_LOG_INFO,
+                 "the rig's watchdog stopped the pump while the host was idle "
+                 "between episodes");
     else
-      hooks_.log(AIDRL_LOG_WARNING, "the rig's watchdog stopped the pump during the last sample: the "
-                                    "host was silent for longer than " + std::to_string(watchdog_ms_) +
-                                    " ms, so the sample is not what the controller asked for");
+      hooks_.log(AIDRL_LOG_WARNING,
+                 "the rig's watchdog stopped the pump during the last sample: the "
+                 "host was silent for longer than " +
+                     std::to_string(watchdog_ms_) +
+                     " ms, so the sample is not what the controller asked for");
   }
   constexpr std::uint32_t overflow = status_bit::overflow_upper | status_bit::overflow_lower;
   if ((status & overflow) != 0) {
@@ -188,10 +194,11 @@ void RigPlant::note_status(std::uint32_t status, bool has_status, bool in_reset)
   const bool rig_lockstep = (status & status_bit::lockstep) != 0;
   if (has_status && rig_lockstep != settings_.lockstep && !lockstep_warned_) {
     lockstep_warned_ = true;
-    hooks_.log(AIDRL_LOG_WARNING, rig_lockstep ? "the rig is an emulator in lock-step mode but "
-                                                 "lockstep = false: samples are paced in real time for nothing"
-                                               : "lockstep = true but the rig runs in real time: "
-                                                 "samples are not paced and the sample period is meaningless");
+    hooks_.log(AIDRL_LOG_WARNING, rig_lockstep
+                                      ? "the rig is an emulator in lock-step mode but "
+                                        "lockstep = false: samples are paced in real time for nothing"
+                                      : "lockstep = true but the rig runs in real time: "
+                                        "samples are not paced and the sample period is meaningless");
   }
   last_status_ = status;
 }
@@ -230,12 +237,13 @@ Measurement RigPlant::drain() {
                                    format_number(level) + " cm (" + levels_text(m) + ")");
   while (!(m.x1 < level && m.x2 < level)) {
     if (samples >= max_samples)
-      throw Error(AIDRL_E_TIMEOUT, "the tanks did not drain below " + format_number(level) +
-                                       " cm within drain_timeout = " + format_number(settings_.drain_timeout_s) +
-                                       " s (" + levels_text(m) + "); check the outlets");
+      throw Error(AIDRL_E_TIMEOUT,
+                  "the tanks did not drain below " + format_number(level) +
+                      " cm within drain_timeout = " + format_number(settings_.drain_timeout_s) + " s (" +
+                      levels_text(m) + "); check the outlets");
     if (hooks_.stop_requested())
-      throw Error(AIDRL_E_DISCARD, "reset interrupted by a stop request while draining (" +
-                                       levels_text(m) + ")");
+      throw Error(AIDRL_E_DISCARD,
+                  "reset interrupted by a stop request while draining (" + levels_text(m) + ")");
     // Re-sending the safe input once per sample feeds the rig's watchdog,
     // and in lock-step it is what lets the next GET advance one sample.
     RequestValues v;
@@ -249,8 +257,8 @@ Measurement RigPlant::drain() {
     ++samples;
   }
   if (samples > 0)
-    hooks_.log(AIDRL_LOG_INFO, "drained after " + std::to_string(samples) + " sample(s) (" +
-                                   levels_text(m) + ")");
+    hooks_.log(AIDRL_LOG_INFO,
+               "drained after " + std::to_string(samples) + " sample(s) (" + levels_text(m) + ")");
   last_sample_ns_ = settings_.lockstep ? hooks_.now_ns() : t;
   return m;
 }
@@ -298,19 +306,20 @@ std::string RigPlant::summary() const {
   const PlantCounters &p = counters_;
   const LinkCounters &l = client_.counters();
   char buf[640];
-  std::snprintf(buf, sizeof buf,
-                "%llu steps, %llu resets, %llu overruns (worst step latency %s), %llu watchdog trips, "
-                "%llu overflow samples, %llu saturated samples; link: %llu exchanges, %llu retries, %llu timeouts, "
-                "%llu corrupt, %llu out of sequence, %llu rig checksum errors, %llu disconnects, %llu reconnects, "
-                "%llu stale bytes",
-                static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.resets),
-                static_cast<unsigned long long>(p.overruns), ms_text(p.worst_latency_ns).c_str(),
-                static_cast<unsigned long long>(p.watchdog_trips), static_cast<unsigned long long>(p.overflow_samples),
-                static_cast<unsigned long long>(p.saturated_samples), static_cast<unsigned long long>(l.exchanges),
-                static_cast<unsigned long long>(l.retries), static_cast<unsigned long long>(l.timeouts),
-                static_cast<unsigned long long>(l.corrupt_replies), static_cast<unsigned long long>(l.out_of_sequence),
-                static_cast<unsigned long long>(l.rig_checksum_errors), static_cast<unsigned long long>(l.disconnects),
-                static_cast<unsigned long long>(l.reconnects), static_cast<unsigned long long>(l.stale_bytes));
+  std::snprintf(
+      buf, sizeof buf,
+      "%llu steps, %llu resets, %llu overruns (worst step latency %s), %llu watchdog trips, "
+      "%llu overflow samples, %llu saturated samples; link: %llu exchanges, %llu retries, %llu timeouts, "
+      "%llu corrupt, %llu out of sequence, %llu rig checksum errors, %llu disconnects, %llu reconnects, "
+      "%llu stale bytes",
+      static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.resets),
+      static_cast<unsigned long long>(p.overruns), ms_text(p.worst_latency_ns).c_str(),
+      static_cast<unsigned long long>(p.watchdog_trips), static_cast<unsigned long long>(p.overflow_samples),
+      static_cast<unsigned long long>(p.saturated_samples), static_cast<unsigned long long>(l.exchanges),
+      static_cast<unsigned long long>(l.retries), static_cast<unsigned long long>(l.timeouts),
+      static_cast<unsigned long long>(l.corrupt_replies), static_cast<unsigned long long>(l.out_of_sequence),
+      static_cast<unsigned long long>(l.rig_checksum_errors), static_cast<unsigned long long>(l.disconnects),
+      static_cast<unsigned long long>(l.reconnects), static_cast<unsigned long long>(l.stale_bytes));
   return buf;
 }
 

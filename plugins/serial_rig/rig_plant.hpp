@@ -67,9 +67,9 @@ struct RigConfig {
 
 /** One sample: the levels and the rig's status word. */
 struct Measurement {
-  double x1 = 0.0;          ///< upper tank level (cm)
-  double x2 = 0.0;          ///< lower tank level (cm)
-  std::uint32_t status = 0; ///< status_bit flags
+  double x1 = 0.0;           ///< upper tank level (cm)
+  double x2 = 0.0;           ///< lower tank level (cm)
+  std::uint32_t status = 0;  ///< status_bit flags
 };
 
 /** Result of one step. */
@@ -80,13 +80,13 @@ struct StepResult {
 
 /** Plant-level counters, summed over the plant's life. */
 struct PlantCounters {
-  std::uint64_t steps = 0;               ///< completed steps
-  std::uint64_t resets = 0;              ///< completed resets
-  std::uint64_t overruns = 0;            ///< steps that came a sample period or more late
-  std::uint64_t watchdog_trips = 0;      ///< samples the rig's watchdog cut short
-  std::uint64_t overflow_samples = 0;    ///< samples with a tank at its rim
-  std::uint64_t saturated_samples = 0;   ///< samples with a clipped sensor reading
-  std::int64_t worst_latency_ns = 0;     ///< longest delay from sample instant to step()
+  std::uint64_t steps = 0;              ///< completed steps
+  std::uint64_t resets = 0;             ///< completed resets
+  std::uint64_t overruns = 0;           ///< steps that came a sample period or more late
+  std::uint64_t watchdog_trips = 0;     ///< samples the rig's watchdog cut short
+  std::uint64_t overflow_samples = 0;   ///< samples with a tank at its rim
+  std::uint64_t saturated_samples = 0;  ///< samples with a clipped sensor reading
+  std::int64_t worst_latency_ns = 0;    ///< longest delay from sample instant to step()
 };
 
 /** The rig. Connecting happens in the constructor, which leaves the pump

@@ -30,11 +30,10 @@ struct BaudEntry {
 };
 
 constexpr BaudEntry kBauds[] = {
-    {1200, B1200},       {2400, B2400},       {4800, B4800},       {9600, B9600},
-    {19200, B19200},     {38400, B38400},     {57600, B57600},     {115200, B115200},
-    {230400, B230400},   {460800, B460800},   {500000, B500000},   {576000, B576000},
-    {921600, B921600},   {1000000, B1000000}, {1152000, B1152000}, {1500000, B1500000},
-    {2000000, B2000000}, {3000000, B3000000}, {4000000, B4000000},
+    {1200, B1200},       {2400, B2400},       {4800, B4800},       {9600, B9600},       {19200, B19200},
+    {38400, B38400},     {57600, B57600},     {115200, B115200},   {230400, B230400},   {460800, B460800},
+    {500000, B500000},   {576000, B576000},   {921600, B921600},   {1000000, B1000000}, {1152000, B1152000},
+    {1500000, B1500000}, {2000000, B2000000}, {3000000, B3000000}, {4000000, B4000000},
 };
 
 bool speed_of(int baud, speed_t &speed) noexcept {
@@ -106,8 +105,8 @@ bool is_supported_baud(int baud) noexcept {
 
 std::string describe_line(const PortSettings &s) {
   const char parity = s.parity == Parity::none ? 'N' : s.parity == Parity::even ? 'E' : 'O';
-  std::string out = std::to_string(s.baud) + ' ' + std::to_string(s.data_bits) + parity +
-                    std::to_string(s.stop_bits);
+  std::string out =
+      std::to_string(s.baud) + ' ' + std::to_string(s.data_bits) + parity + std::to_string(s.stop_bits);
   if (s.rtscts) out += " RTS/CTS";
   return out;
 }
@@ -121,7 +120,8 @@ OpenResult SerialPort::open() {
   close();
   const std::string &path = settings_.path;
   if (!is_supported_baud(settings_.baud))
-    return open_failure(EINVAL, "baud rate " + std::to_string(settings_.baud) + " is not supported by termios");
+    return open_failure(EINVAL,
+                        "baud rate " + std::to_string(settings_.baud) + " is not supported by termios");
   // O_NONBLOCK: every wait goes through poll() with a deadline, never a
   // blocking read. O_NOCTTY: the rig must not become our controlling tty.
   const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
@@ -209,7 +209,10 @@ IoResult SerialPort::write_all(std::string_view bytes, std::int64_t deadline_ns)
     if (n < 0 && errno != EAGAIN) return from_errno(errno, "write");
     short revents = 0;
     const IoResult w = wait(POLLOUT, deadline_ns, revents);
-    if (!w.ok()) return w.status == IoStatus::timeout ? IoResult{IoStatus::timeout, "write: the line did not take the bytes in time"} : w;
+    if (!w.ok())
+      return w.status == IoStatus::timeout
+                 ? IoResult{IoStatus::timeout, "write: the line did not take the bytes in time"}
+                 : w;
     if ((revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 && (revents & POLLOUT) == 0)
       return {IoStatus::disconnected, "write: the device hung up"};
   }

@@ -24,14 +24,14 @@
 
 static int failures = 0;
 
-#define EXPECT(condition, ...)                                         \
-  do {                                                                 \
-    if (!(condition)) {                                                \
-      ++failures;                                                      \
+#define EXPECT(condition, ...)                                               \
+  do {                                                                       \
+    if (!(condition)) {                                                      \
+      ++failures;                                                            \
       fprintf(stderr, "FAIL (frozen_host.c:%d) %s: ", __LINE__, #condition); \
-      fprintf(stderr, __VA_ARGS__);                                    \
-      fputc('\n', stderr);                                             \
-    }                                                                  \
+      fprintf(stderr, __VA_ARGS__);                                          \
+      fputc('\n', stderr);                                                   \
+    }                                                                        \
   } while (0)
 
 /* The end of a 1.0 member: the least struct_size that holds it. */
@@ -91,7 +91,8 @@ static aidrl_status host_param_text(void *ctx, const char *name, char *buf, uint
   return AIDRL_OK;
 }
 
-static aidrl_status host_param_list(void *ctx, const char *name, double *values, uint32_t cap, uint32_t *count) {
+static aidrl_status host_param_list(void *ctx, const char *name, double *values, uint32_t cap,
+                                    uint32_t *count) {
   const aidrl_param_info *p = find_param((const host_context *)ctx, name);
   const char *at;
   uint32_t n = 0;
@@ -168,8 +169,8 @@ static const aidrl_plugin_descriptor *load(const char *path, int32_t kind, const
   }
   EXPECT(d->struct_size >= END_OF(aidrl_plugin_descriptor, api), "%s: descriptor struct_size %u", path,
          (unsigned)d->struct_size);
-  EXPECT(d->abi_major == 1 && d->kind == kind && strcmp(d->name, name) == 0, "%s: abi_major %u, kind %d, name %s",
-         path, (unsigned)d->abi_major, (int)d->kind, d->name);
+  EXPECT(d->abi_major == 1 && d->kind == kind && strcmp(d->name, name) == 0,
+         "%s: abi_major %u, kind %d, name %s", path, (unsigned)d->abi_major, (int)d->kind, d->name);
   for (i = 0; i < d->n_params; ++i)
     EXPECT(d->params[i]->struct_size >= END_OF(aidrl_param_info, flags), "%s: param %u struct_size %u", path,
            (unsigned)i, (unsigned)d->params[i]->struct_size);
@@ -230,7 +231,8 @@ static void run_p_loop(plant_handle *plant, const aidrl_plugin_descriptor *prior
     fprintf(stderr, "FAIL: p_controller refused the 1.0 structs: %s\n", err);
     exit(1);
   }
-  EXPECT(plant->api->reset(plant->inst, 7, x0, 2, x, &y) == AIDRL_OK, "reset: %s", plant->api->last_error(plant->inst));
+  EXPECT(plant->api->reset(plant->inst, 7, x0, 2, x, &y) == AIDRL_OK, "reset: %s",
+         plant->api->last_error(plant->inst));
   EXPECT(api->reset(prior) == AIDRL_OK, "prior reset");
   for (t = 0; t < 200; ++t) {
     EXPECT(api->compute(prior, x, 2, &y, 1, &r, 1, &u, 1) == AIDRL_OK, "compute at %d", t);
@@ -291,7 +293,8 @@ static void run_tuning(plant_handle *plant, const aidrl_plugin_descriptor *pi_d,
   EXPECT(api->tune != NULL && api->tune(prior, &tp) == AIDRL_OK,
          "pi_controller refused the 1.0 aidrl_tuning_plant (struct_size %u): %s", (unsigned)tp.struct_size,
          api->last_error(prior));
-  EXPECT(api->get_param != NULL && api->get_param(prior, "kp", &kp) == AIDRL_OK && isfinite(kp), "kp after tune");
+  EXPECT(api->get_param != NULL && api->get_param(prior, "kp", &kp) == AIDRL_OK && isfinite(kp),
+         "kp after tune");
   printf("pi_controller: tuned on a %u-byte aidrl_tuning_plant, kp = %.4f\n", (unsigned)tp.struct_size, kp);
   api->destroy(prior);
 }
@@ -304,7 +307,8 @@ static void collect(const aidrl_learner_api *api, aidrl_learner *l, int n) {
   for (t = 0; t < n; ++t) {
     EXPECT(api->act(l, obs, 3, 1, &action, 1) == AIDRL_OK, "act at %d: %s", t, api->last_error(l));
     obs[0] = 0.9 * obs[0] + 0.1 * action;
-    EXPECT(api->observe(l, -fabs(obs[0] - obs[2]), obs, 3, 0, (t + 1) % 50 == 0) == AIDRL_OK, "observe at %d", t);
+    EXPECT(api->observe(l, -fabs(obs[0] - obs[2]), obs, 3, 0, (t + 1) % 50 == 0) == AIDRL_OK, "observe at %d",
+           t);
   }
 }
 
@@ -336,10 +340,11 @@ static void run_learner(const aidrl_plugin_descriptor *d, const aidrl_host *host
   /* One member short of 1.0: refused. Exactly up to the last 1.0 member
    * (no tail padding, as a 32-bit 1.0 host declares): accepted. */
   config.struct_size = (uint32_t)offsetof(aidrl_learner_config, steps_per_update);
-  snprintf(expected, sizeof expected, "aidrl_learner_config has struct_size %u, below the %u bytes of ABI 1.0",
+  snprintf(expected, sizeof expected,
+           "aidrl_learner_config has struct_size %u, below the %u bytes of ABI 1.0",
            (unsigned)config.struct_size, (unsigned)END_OF(aidrl_learner_config, steps_per_update));
-  expect_refused("create with a short aidrl_learner_config", api->create(host, &config, &l, err, sizeof err), err,
-                 expected);
+  expect_refused("create with a short aidrl_learner_config", api->create(host, &config, &l, err, sizeof err),
+                 err, expected);
   EXPECT(l == NULL, "a refused create returned an instance");
   config.struct_size = (uint32_t)END_OF(aidrl_learner_config, steps_per_update);
   EXPECT(api->create(host, &config, &l, err, sizeof err) == AIDRL_OK, "create with struct_size %u: %s",
@@ -362,7 +367,8 @@ static void run_learner(const aidrl_plugin_descriptor *d, const aidrl_host *host
   EXPECT(api->update(l, &later.v1_0) == AIDRL_OK, "update: %s", api->last_error(l));
   EXPECT(later.v1_0.struct_size == sizeof later, "the plugin rewrote the host's stats struct_size %u to %u",
          (unsigned)sizeof later, (unsigned)later.v1_0.struct_size);
-  EXPECT(later.v1_0.count == 10 && strcmp(later.v1_0.names[0], "policy_loss") == 0 && later.v1_0.values[8] == 200.0,
+  EXPECT(later.v1_0.count == 10 && strcmp(later.v1_0.names[0], "policy_loss") == 0 &&
+             later.v1_0.values[8] == 200.0,
          "stats: count %u", (unsigned)later.v1_0.count);
   for (i = 0; i < sizeof later.appended; ++i)
     EXPECT(later.appended[i] == 0xA5, "the plugin wrote byte %u past the 1.0 stats", (unsigned)i);
@@ -375,12 +381,14 @@ static void run_learner(const aidrl_plugin_descriptor *d, const aidrl_host *host
   EXPECT(short_stats.struct_size == END_OF(aidrl_learner_stats, count), "struct_size rewritten to %u",
          (unsigned)short_stats.struct_size);
   EXPECT(short_stats.count == 10, "count %u", (unsigned)short_stats.count);
-  EXPECT(short_stats.names == NULL && short_stats.values == NULL, "the plugin wrote names or values past struct_size %u",
+  EXPECT(short_stats.names == NULL && short_stats.values == NULL,
+         "the plugin wrote names or values past struct_size %u",
          (unsigned)END_OF(aidrl_learner_stats, count));
 
   EXPECT(api->state_size(l, &size) == AIDRL_OK && size > 0, "state_size");
   blob = (unsigned char *)malloc((size_t)size);
-  EXPECT(blob != NULL && api->save_state(l, blob, size, &written) == AIDRL_OK && written == size, "save_state");
+  EXPECT(blob != NULL && api->save_state(l, blob, size, &written) == AIDRL_OK && written == size,
+         "save_state");
   EXPECT(blob != NULL && api->load_state(l, blob, written) == AIDRL_OK, "load_state: %s", api->last_error(l));
   free(blob);
   printf("ppo: created from a %u-byte aidrl_learner_config, 2 updates, state of %llu bytes\n",

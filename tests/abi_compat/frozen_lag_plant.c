@@ -12,12 +12,39 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const aidrl_param_info p_tau = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "tau", 10.0, NULL, 0.01, 1e6, "s",
-                                       "Time constant of the lag.", NULL, 0};
-static const aidrl_param_info p_gain = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "gain", 1.0, NULL, 0.0, 100.0,
-                                        "cm/V", "Steady-state level per volt.", NULL, 0};
-static const aidrl_param_info p_ts = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "sample_time", 1.0, NULL, 0.001,
-                                      3600.0, "s", "Sample period.", NULL, 0};
+static const aidrl_param_info p_tau = {sizeof(aidrl_param_info),
+                                       AIDRL_PARAM_REAL,
+                                       "tau",
+                                       10.0,
+                                       NULL,
+                                       0.01,
+                                       1e6,
+                                       "s",
+                                       "Time constant of the lag.",
+                                       NULL,
+                                       0};
+static const aidrl_param_info p_gain = {sizeof(aidrl_param_info),
+                                        AIDRL_PARAM_REAL,
+                                        "gain",
+                                        1.0,
+                                        NULL,
+                                        0.0,
+                                        100.0,
+                                        "cm/V",
+                                        "Steady-state level per volt.",
+                                        NULL,
+                                        0};
+static const aidrl_param_info p_ts = {sizeof(aidrl_param_info),
+                                      AIDRL_PARAM_REAL,
+                                      "sample_time",
+                                      1.0,
+                                      NULL,
+                                      0.001,
+                                      3600.0,
+                                      "s",
+                                      "Sample period.",
+                                      NULL,
+                                      0};
 static const aidrl_param_info *const schema[] = {&p_tau, &p_gain, &p_ts};
 
 static const double u_min[1] = {0.0}, u_max[1] = {10.0}, u_safe[1] = {0.0};
@@ -36,7 +63,8 @@ static aidrl_status lag_create(const aidrl_host *host, aidrl_plant **out, char *
   aidrl_plant *p;
   if (out == NULL) return AIDRL_E_INVALID_ARG;
   *out = NULL;
-  if (host->param_real(host->ctx, "tau", &tau) != AIDRL_OK || host->param_real(host->ctx, "gain", &gain) != AIDRL_OK ||
+  if (host->param_real(host->ctx, "tau", &tau) != AIDRL_OK ||
+      host->param_real(host->ctx, "gain", &gain) != AIDRL_OK ||
       host->param_real(host->ctx, "sample_time", &ts) != AIDRL_OK) {
     if (err != NULL && err_cap > 0) snprintf(err, err_cap, "frozen_lag: cannot read the parameters");
     return AIDRL_E_INVALID_ARG;
@@ -68,7 +96,8 @@ static void lag_destroy(aidrl_plant *p) { free(p); }
 static const char *lag_last_error(aidrl_plant *p) { return p->error; }
 static const aidrl_plant_info *lag_info(aidrl_plant *p) { return &p->info; }
 
-static aidrl_status lag_reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x, double *y) {
+static aidrl_status lag_reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x,
+                              double *y) {
   p->error[0] = '\0';
   if (x0 != NULL && nx != 1) {
     snprintf(p->error, sizeof p->error, "frozen_lag: reset: nx = %u, expected 1", (unsigned)nx);
@@ -80,7 +109,8 @@ static aidrl_status lag_reset(aidrl_plant *p, uint64_t seed, const double *x0, u
   return AIDRL_OK;
 }
 
-static aidrl_status lag_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y, double *u_applied) {
+static aidrl_status lag_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y,
+                             double *u_applied) {
   double v;
   if (nu != 1) {
     snprintf(p->error, sizeof p->error, "frozen_lag: step: nu = %u, expected 1", (unsigned)nu);
@@ -93,13 +123,26 @@ static aidrl_status lag_step(aidrl_plant *p, const double *u, uint32_t nu, doubl
   return AIDRL_OK;
 }
 
-static const aidrl_plant_api api = {sizeof(aidrl_plant_api), lag_create, lag_destroy, lag_last_error, lag_info,
-                                    lag_reset, lag_step, NULL, NULL};
+static const aidrl_plant_api api = {sizeof(aidrl_plant_api),
+                                    lag_create,
+                                    lag_destroy,
+                                    lag_last_error,
+                                    lag_info,
+                                    lag_reset,
+                                    lag_step,
+                                    NULL,
+                                    NULL};
 
-static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor), AIDRL_ABI_MAJOR, AIDRL_ABI_MINOR,
-                                                   AIDRL_KIND_PLANT, "frozen_lag", "1.0.0",
+static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor),
+                                                   AIDRL_ABI_MAJOR,
+                                                   AIDRL_ABI_MINOR,
+                                                   AIDRL_KIND_PLANT,
+                                                   "frozen_lag",
+                                                   "1.0.0",
                                                    "First-order lag built against the frozen ABI 1.0 header",
-                                                   sizeof schema / sizeof schema[0], schema, &api};
+                                                   sizeof schema / sizeof schema[0],
+                                                   schema,
+                                                   &api};
 
 const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) {
   (void)host_abi_minor;

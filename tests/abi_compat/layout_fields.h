@@ -68,16 +68,16 @@
  * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant: expanded against the current
  * header only (the frozen one has neither reserved members nor the
  * constants). When a minor appends a member, it becomes the last one here. */
-#define AIDRL_CURRENT_STRUCT_ENDS(END)                                                                    \
-  END(aidrl_param_info, reserved0, AIDRL_PARAM_INFO_SIZE_V1_0)                                             \
-  END(aidrl_host, stop_requested, AIDRL_HOST_SIZE_V1_0)                                                    \
-  END(aidrl_plant_info, input_units, AIDRL_PLANT_INFO_SIZE_V1_0)                                           \
-  END(aidrl_plant_api, set_param, AIDRL_PLANT_API_SIZE_V1_0)                                               \
-  END(aidrl_tuning_plant, seed, AIDRL_TUNING_PLANT_SIZE_V1_0)                                              \
-  END(aidrl_prior_api, get_param, AIDRL_PRIOR_API_SIZE_V1_0)                                               \
-  END(aidrl_learner_config, reserved0, AIDRL_LEARNER_CONFIG_SIZE_V1_0)                                     \
-  END(aidrl_learner_stats, values, AIDRL_LEARNER_STATS_SIZE_V1_0)                                          \
-  END(aidrl_learner_api, load_state, AIDRL_LEARNER_API_SIZE_V1_0)                                          \
+#define AIDRL_CURRENT_STRUCT_ENDS(END)                                 \
+  END(aidrl_param_info, reserved0, AIDRL_PARAM_INFO_SIZE_V1_0)         \
+  END(aidrl_host, stop_requested, AIDRL_HOST_SIZE_V1_0)                \
+  END(aidrl_plant_info, input_units, AIDRL_PLANT_INFO_SIZE_V1_0)       \
+  END(aidrl_plant_api, set_param, AIDRL_PLANT_API_SIZE_V1_0)           \
+  END(aidrl_tuning_plant, seed, AIDRL_TUNING_PLANT_SIZE_V1_0)          \
+  END(aidrl_prior_api, get_param, AIDRL_PRIOR_API_SIZE_V1_0)           \
+  END(aidrl_learner_config, reserved0, AIDRL_LEARNER_CONFIG_SIZE_V1_0) \
+  END(aidrl_learner_stats, values, AIDRL_LEARNER_STATS_SIZE_V1_0)      \
+  END(aidrl_learner_api, load_state, AIDRL_LEARNER_API_SIZE_V1_0)      \
   END(aidrl_plugin_descriptor, api, AIDRL_PLUGIN_DESCRIPTOR_SIZE_V1_0)
 
 /* One row per struct of the current header: its last member, where that

@@ -111,7 +111,8 @@ TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0
   }
   // Spelled out for the two structs that had tail padding in 1.0.
   CHECK(AIDRL_PARAM_INFO_SIZE_V1_0 == offsetof(aidrl_param_info, flags) + sizeof(uint32_t));
-  CHECK(AIDRL_LEARNER_CONFIG_SIZE_V1_0 == offsetof(aidrl_learner_config, steps_per_update) + sizeof(uint32_t));
+  CHECK(AIDRL_LEARNER_CONFIG_SIZE_V1_0 ==
+        offsetof(aidrl_learner_config, steps_per_update) + sizeof(uint32_t));
 }
 
 TEST_CASE("AIDRL_STRUCT_HAS covers exactly the members inside struct_size", "[abi_compat]") {
@@ -216,7 +217,8 @@ TEST_CASE("a plant built against a future 1.1 header runs in today's host and fi
       "[task]\nepisode_steps = 60\n\n"
       "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/tests/abi_compat/eval_episodes.csv\"\n";
   KeepLogger logger;
-  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
+                         future_first(&logger));
   CHECK(session.plant().library().descriptor().abi_minor == 1);
   CHECK(session.plant().library().abi_minor() == 0);  // the lower: today's host is 1.0
   const auto *table = static_cast<const aidrl_plant_api *>(session.plant().library().descriptor().api);
@@ -246,13 +248,16 @@ TEST_CASE("a plant built against a future 1.1 header runs in today's host and fi
   CHECK(seen);
 }
 
-TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in today's host", "[abi_compat][future]") {
+TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in today's host",
+          "[abi_compat][future]") {
   KeepLogger logger;
-  const std::string text = std::string(kTankWithP) + "\n[learner]\nplugin = \"ppo\"\nhidden_sizes = [16, 16]\n\n"
-                                                     "[training]\nepisodes_per_update = 1\n";
+  const std::string text = std::string(kTankWithP) +
+                           "\n[learner]\nplugin = \"ppo\"\nhidden_sizes = [16, 16]\n\n"
+                           "[training]\nepisodes_per_update = 1\n";
   // Before the fix: PluginCallError "aidrl_learner_config is too small
   // (struct_size 32)", as the rebuilt plugin's sizeof is 40.
-  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
+                         future_first(&logger));
   REQUIRE(session.learner() != nullptr);
   CHECK(in_future_dir(session.learner()->library()));
   CHECK(session.learner()->library().descriptor().abi_minor == 1);
@@ -283,7 +288,8 @@ TEST_CASE("pi_controller rebuilt against a future 1.1 header tunes in today's ho
       "[task]\nepisode_steps = 100\n\n"
       "[tuning]\nseed = 1\nepisodes = 2\n\n"
       "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/examples/data/double_tank_eval_episodes.csv\"\n";
-  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR), future_first(&logger));
+  aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
+                         future_first(&logger));
   REQUIRE(session.prior() != nullptr);
   CHECK(in_future_dir(session.prior()->library()));
   // Before the fix: "the tuning plant's struct_size 72 is below 80".

@@ -37,8 +37,8 @@ int main(int argc, char **argv) {
   const int repeats = quick ? 1 : 3;
 
   try {
-    std::printf("aidrl benchmark (%s), manifest %s\n", quick ? "quick smoke run, figures not meaningful" : "full",
-                manifest_path.c_str());
+    std::printf("aidrl benchmark (%s), manifest %s\n",
+                quick ? "quick smoke run, figures not meaningful" : "full", manifest_path.c_str());
 
     // Training: the trainer as `aidrl train` runs it, without a run folder.
     double best_total = 0, best_train = 0, update_ms = 0;

@@ -12,8 +12,8 @@ typedef char host_codes_apart[(AIDRL_DONE >= 100 && AIDRL_E_INVALID_HANDLE <= -1
 int main(void) {
   /* Declarations only: taking addresses proves the prototypes are usable. */
   int32_t (*train)(uint64_t, uint64_t, uint64_t *) = aidrl_train;
-  int32_t (*step)(uint64_t, const double *, uint32_t, const double *, uint32_t, const double *, uint32_t, double *,
-                  uint32_t) = aidrl_control_step;
+  int32_t (*step)(uint64_t, const double *, uint32_t, const double *, uint32_t, const double *, uint32_t,
+                  double *, uint32_t) = aidrl_control_step;
   if (train == 0 || step == 0) return 1;
   if (AIDRL_OK != 0 || AIDRL_INCOMPLETE != 1 || AIDRL_E_INVALID_ARG != -2 || AIDRL_E_FATAL != -11) return 1;
   printf("aidrl.h as C89: C API %d.%d\n", AIDRL_C_API_MAJOR, AIDRL_C_API_MINOR);

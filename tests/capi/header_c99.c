@@ -2,9 +2,9 @@
  * with plugin.h in the same unit: the repeated status codes are identical
  * definitions, so a file may include both headers. */
 #include <aidrl/aidrl.h>
+#include <aidrl/aidrl.h> /* the include guard holds */
 #include <aidrl/aidrl_callbacks.h>
 #include <aidrl/plugin.h>
-#include <aidrl/aidrl.h> /* the include guard holds */
 
 #include <stdio.h>
 

@@ -97,8 +97,8 @@ std::string residual_manifest(long total_steps, long eval_every) {
   return "[plant]\nplugin = \"double_tank\"\n\n"
          "[prior]\nplugin = \"p_controller\"\n\n"
          "[learner]\nplugin = \"ppo\"\n\n"
-         "[training]\nseed = 1\ntotal_steps = " + std::to_string(total_steps) +
-         "\neval_every = " + std::to_string(eval_every) +
+         "[training]\nseed = 1\ntotal_steps = " +
+         std::to_string(total_steps) + "\neval_every = " + std::to_string(eval_every) +
          "\n\n[evaluation]\nepisodes = \"data/double_tank_eval_episodes.csv\"\n";
 }
 

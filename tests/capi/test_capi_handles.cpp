@@ -113,7 +113,8 @@ TEST_CASE("a failed open returns handle 0 and its message on the thread", "[capi
     CHECK(errmsg(0).rfind("aidrl_open_file: ", 0) == 0);
   }
   SECTION("a typo in a key names the line and the key") {
-    const std::string text = "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\nkpp = 2.0\n";
+    const std::string text =
+        "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\nkpp = 2.0\n";
     CHECK(aidrl_open_text(text.c_str(), example("").c_str(), &h) == AIDRL_E_INVALID_ARG);
     CHECK(h == 0);
     const std::string m = errmsg(0);

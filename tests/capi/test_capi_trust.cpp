@@ -37,7 +37,8 @@ struct PlantedFolder {
 
 }  // namespace
 
-TEST_CASE("aidrl_open_text does not load a plugin planted in base_dir; it uses the built-in one", "[capi][trust]") {
+TEST_CASE("aidrl_open_text does not load a plugin planted in base_dir; it uses the built-in one",
+          "[capi][trust]") {
   PlantedFolder w;
   uint64_t h = 0;
   const int32_t st = aidrl_open_text("[plant]\nplugin = \"double_tank\"\n", w.dir.path().c_str(), &h);
@@ -47,15 +48,17 @@ TEST_CASE("aidrl_open_text does not load a plugin planted in base_dir; it uses t
   CHECK(aidrl_close(h) == AIDRL_OK);
 }
 
-TEST_CASE("aidrl_open_text honours [plugins] path, and refuses the planted folder it names", "[capi][trust]") {
+TEST_CASE("aidrl_open_text honours [plugins] path, and refuses the planted folder it names",
+          "[capi][trust]") {
   PlantedFolder w;
   uint64_t h = 0;
-  const int32_t st =
-      aidrl_open_text("[plugins]\npath = [\".\"]\n\n[plant]\nplugin = \"double_tank\"\n", w.dir.path().c_str(), &h);
+  const int32_t st = aidrl_open_text("[plugins]\npath = [\".\"]\n\n[plant]\nplugin = \"double_tank\"\n",
+                                     w.dir.path().c_str(), &h);
   CHECK(st == AIDRL_E_IO);
   CHECK(h == 0);
-  CHECK_THAT(errmsg(0), Contains("refusing to load " + w.dir.file("aidrl_double_tank.so") + ": the folder " +
-                                 w.dir.path() + " is writable by others (mode 0777); chmod o-w " + w.dir.path()));
+  CHECK_THAT(errmsg(0),
+             Contains("refusing to load " + w.dir.file("aidrl_double_tank.so") + ": the folder " +
+                      w.dir.path() + " is writable by others (mode 0777); chmod o-w " + w.dir.path()));
   CHECK_FALSE(fs::exists(w.marker));
 }
 

@@ -44,24 +44,25 @@ TEST_CASE("the C example agrees with the CLI", "[capi][examples]") {
   capi_test::TempDir tmp;
   const std::string ckpt = tmp.file("c_example.ckpt");
   const capi_test::RunResult r =
-      run("cd " + quote(tmp.path()) + " && " + quote(AIDRL_TEST_C_EXAMPLE) + " " + quote(example("residual_ppo.toml")) +
-          " --steps 5000 --slice 1000 --save " + quote(ckpt) + " --prior " + quote(example("p_prior.toml")));
+      run("cd " + quote(tmp.path()) + " && " + quote(AIDRL_TEST_C_EXAMPLE) + " " +
+          quote(example("residual_ppo.toml")) + " --steps 5000 --slice 1000 --save " + quote(ckpt) +
+          " --prior " + quote(example("p_prior.toml")));
   INFO(r.out);
   REQUIRE(r.exit_code == 0);
   const auto kv = key_values(r.out);
   CHECK(at(kv, "trained_steps") == 5000);
 
   // The evaluation of the trained learner, through the checkpoint.
-  check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " + quote(ckpt) +
-                                " --csv ''"));
+  check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
+                                quote(ckpt) + " --csv ''"));
 
   // The caller-owned loop against the program's own plant model must track
   // exactly like the core's loop with the double_tank plugin.
   const nlohmann::json sim = cli_json("simulate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
                                       quote(ckpt) + " --out " + quote(tmp.file("sim.csv")));
   CHECK(at(kv, "tracking_mean_abs_error_cm") == Approx(sim["mean_abs_error_cm"].get<double>()).margin(1e-8));
-  const nlohmann::json prior = cli_json("simulate " + quote(example("p_prior.toml")) + " --out " +
-                                        quote(tmp.file("prior.csv")));
+  const nlohmann::json prior =
+      cli_json("simulate " + quote(example("p_prior.toml")) + " --out " + quote(tmp.file("prior.csv")));
   CHECK(at(kv, "prior_tracking_mean_abs_error_cm") ==
         Approx(prior["mean_abs_error_cm"].get<double>()).margin(1e-8));
 }
@@ -73,7 +74,8 @@ TEST_CASE("the Octave MEX demo agrees with the CLI", "[capi][examples][octave]")
   const std::string png = tmp.file("demo.png");
   const std::string script = "addpath(" + quote(AIDRL_TEST_MEX_DIR) + "); addpath(" +
                              quote(capi_test::source_dir() + "/examples/matlab") + "); aidrl_demo(" +
-                             quote(example("residual_ppo.toml")) + ", 3000, " + quote(ckpt) + ", " + quote(png) + ");";
+                             quote(example("residual_ppo.toml")) + ", 3000, " + quote(ckpt) + ", " +
+                             quote(png) + ");";
   // Octave quotes strings with ' as the shell does; the script is passed in
   // double quotes, so none of the paths may hold one.
   const capi_test::RunResult r =
@@ -82,8 +84,8 @@ TEST_CASE("the Octave MEX demo agrees with the CLI", "[capi][examples][octave]")
   REQUIRE(r.exit_code == 0);
   const auto kv = key_values(r.out);
   CHECK(at(kv, "trained_steps") == 3000);
-  check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " + quote(ckpt) +
-                                " --csv ''"));
+  check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
+                                quote(ckpt) + " --csv ''"));
   const nlohmann::json sim = cli_json("simulate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
                                       quote(ckpt) + " --out " + quote(tmp.file("sim.csv")));
   CHECK(at(kv, "tracking_mean_abs_error_cm") == Approx(sim["mean_abs_error_cm"].get<double>()).margin(1e-8));

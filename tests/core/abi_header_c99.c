@@ -13,8 +13,9 @@
 #define CHECK_SIZE(type, bytes) typedef char size_of_##type[(sizeof(type) == (bytes)) ? 1 : -1];
 #define CHECK_OFFSET(type, member, bytes) \
   typedef char offset_of_##type##_##member[(offsetof(type, member) == (bytes)) ? 1 : -1];
-#define CHECK_LAST(type, member) \
-  typedef char no_tail_padding_in_##type[(sizeof(type) == offsetof(type, member) + sizeof(((type *)0)->member)) ? 1 : -1];
+#define CHECK_LAST(type, member)         \
+  typedef char no_tail_padding_in_##type \
+      [(sizeof(type) == offsetof(type, member) + sizeof(((type *)0)->member)) ? 1 : -1];
 AIDRL_V1_LAYOUT
 #undef CHECK_SIZE
 #undef CHECK_OFFSET
@@ -26,8 +27,18 @@ typedef char plant_api_starts_with_size[(offsetof(aidrl_plant_api, struct_size) 
 typedef char descriptor_starts_with_size[(offsetof(aidrl_plugin_descriptor, struct_size) == 0) ? 1 : -1];
 
 /* A C plugin can declare its schema and descriptor statically. */
-static const aidrl_param_info gain = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "gain", 1.0, NULL, 0.0, 10.0,
-                                      "V/cm", "A gain.", NULL, AIDRL_PARAM_FLAG_VARIES, 0};
+static const aidrl_param_info gain = {sizeof(aidrl_param_info),
+                                      AIDRL_PARAM_REAL,
+                                      "gain",
+                                      1.0,
+                                      NULL,
+                                      0.0,
+                                      10.0,
+                                      "V/cm",
+                                      "A gain.",
+                                      NULL,
+                                      AIDRL_PARAM_FLAG_VARIES,
+                                      0};
 static const aidrl_param_info *const schema[] = {&gain};
 
 static aidrl_status no_reset(aidrl_prior *prior) {
@@ -36,9 +47,16 @@ static aidrl_status no_reset(aidrl_prior *prior) {
 }
 
 static const aidrl_prior_api api = {sizeof(aidrl_prior_api), NULL, NULL, NULL, no_reset, NULL, NULL, NULL};
-static const aidrl_plugin_descriptor descriptor = {
-    sizeof(aidrl_plugin_descriptor), AIDRL_ABI_MAJOR, AIDRL_ABI_MINOR, AIDRL_KIND_PRIOR, "c_check", "0.0.1",
-    "C99 header check", 1u, schema, &api};
+static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor),
+                                                   AIDRL_ABI_MAJOR,
+                                                   AIDRL_ABI_MINOR,
+                                                   AIDRL_KIND_PRIOR,
+                                                   "c_check",
+                                                   "0.0.1",
+                                                   "C99 header check",
+                                                   1u,
+                                                   schema,
+                                                   &api};
 
 int main(void) {
   int failures = 0;

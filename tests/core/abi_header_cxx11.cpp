@@ -14,7 +14,7 @@
 #define CHECK_SIZE(type, bytes) static_assert(sizeof(type) == (bytes), "ABI v1: sizeof(" #type ") changed");
 #define CHECK_OFFSET(type, member, bytes) \
   static_assert(offsetof(type, member) == (bytes), "ABI v1: offset of " #type "::" #member " changed");
-#define CHECK_LAST(type, member)                                                  \
+#define CHECK_LAST(type, member)                                                      \
   static_assert(sizeof(type) == offsetof(type, member) + sizeof(((type *)0)->member), \
                 "ABI v1: " #type " has tail padding after " #member);
 AIDRL_V1_LAYOUT
@@ -30,8 +30,8 @@ static_assert(std::is_trivial<aidrl_plant_info>::value, "plant info is not trivi
 static_assert(std::is_same<aidrl_status, std::int32_t>::value, "aidrl_status is not int32_t");
 
 int main() {
-  constexpr aidrl_param_info p = {sizeof(aidrl_param_info), AIDRL_PARAM_INT, "n", 3.0, nullptr, 1.0, 9.0,
-                                  "", "A count.", nullptr, 0u, 0};
+  constexpr aidrl_param_info p = {
+      sizeof(aidrl_param_info), AIDRL_PARAM_INT, "n", 3.0, nullptr, 1.0, 9.0, "", "A count.", nullptr, 0u, 0};
   static_assert(p.type == AIDRL_PARAM_INT, "constexpr schema entries work in C++11");
   aidrl_plugin_entry_fn fn = nullptr;
   (void)fn;

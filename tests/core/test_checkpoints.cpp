@@ -76,8 +76,17 @@ std::string with_crc(std::string body) {
 // The fields of a format-2 checkpoint in file order, so a test can damage
 // or drop one behind a valid checksum.
 enum Field {
-  kLearnerName, kManifestText, kSteps, kUpdates, kTrainSeconds, kNextEval, kNextCheckpoint, kGenerator,
-  kTrainingLog, kEvalLog, kLearnerState,
+  kLearnerName,
+  kManifestText,
+  kSteps,
+  kUpdates,
+  kTrainSeconds,
+  kNextEval,
+  kNextCheckpoint,
+  kGenerator,
+  kTrainingLog,
+  kEvalLog,
+  kLearnerState,
   kRecordFirst  // the setup record (format 2): 8 more fields
 };
 constexpr std::size_t kFieldWidth[] = {0, 0, 8, 8, 8, 8, 8, 0, 0, 0, 0, 0, 0, 0, 0, 4, 4, 8, 0};  // 0: string
@@ -289,11 +298,13 @@ TEST_CASE("resuming from a checkpoint that does not exist is an IoError naming i
   TrainingSetup setup(dir, kManifest);
   Trainer trainer(*setup.session, "");
   REQUIRE_THROWS_AS(trainer.resume(dir.file("none.ckpt")), IoError);
-  REQUIRE_THROWS_WITH(trainer.resume(dir.file("none.ckpt")), Contains("none.ckpt") && Contains("no such file"));
+  REQUIRE_THROWS_WITH(trainer.resume(dir.file("none.ckpt")),
+                      Contains("none.ckpt") && Contains("no such file"));
 }
 
-TEST_CASE("resuming under other settings is an error naming the first difference; --force warns and continues",
-          "[checkpoint]") {
+TEST_CASE(
+    "resuming under other settings is an error naming the first difference; --force warns and continues",
+    "[checkpoint]") {
   TempDir dir;
   const std::string out = dir.file("run");
   const std::string mid = checkpoint_after_two_updates(dir, out);
@@ -307,7 +318,8 @@ TEST_CASE("resuming under other settings is an error naming the first difference
     // The run folder's manifest, the one to resume with, is left alone.
     CHECK(read_text(out + "/manifest.toml") == run_manifest);
     REQUIRE_THROWS_WITH(trainer.resume(mid),
-                        Contains("'" + mid + "' was written by a run with other settings ([training] eval_every = "
+                        Contains("'" + mid +
+                                 "' was written by a run with other settings ([training] eval_every = "
                                  "1000 there, [training] eval_every = 500 here)") &&
                             Contains("--force"));
     CHECK(trainer.progress().steps == 0);
@@ -318,7 +330,8 @@ TEST_CASE("resuming under other settings is an error naming the first difference
   CHECK(trainer.progress().steps == 2000);
   const auto warnings = setup.log.messages(AIDRL_LOG_WARNING);
   REQUIRE(warnings.size() == 1);
-  CHECK_THAT(warnings[0], Contains("eval_every = 1000 there") && Contains("continuing with the current manifest"));
+  CHECK_THAT(warnings[0],
+             Contains("eval_every = 1000 there") && Contains("continuing with the current manifest"));
 }
 
 TEST_CASE("a higher total_steps is not other settings: a finished run trains on", "[checkpoint]") {
@@ -331,20 +344,23 @@ TEST_CASE("a higher total_steps is not other settings: a finished run trains on"
   CHECK(trainer.run().progress.updates == 6);
 }
 
-TEST_CASE("a plain learner's checkpoint is refused by a residual manifest and the reverse, naming the difference",
-          "[checkpoint]") {
+TEST_CASE(
+    "a plain learner's checkpoint is refused by a residual manifest and the reverse, naming the difference",
+    "[checkpoint]") {
   TempDir dir;
   const std::string plain = without_prior(kManifest);
   SECTION("plain checkpoint, residual manifest") {
     const std::string path = trained_checkpoint(dir, plain, "plain");
     for (const std::string &m : refusals(dir, kManifest, path))
-      CHECK_THAT(m, Contains("checkpoint '" + path + "' was written for a plain 'test_learner' learner (no prior); "
+      CHECK_THAT(m, Contains("checkpoint '" + path +
+                             "' was written for a plain 'test_learner' learner (no prior); "
                              "this manifest has prior 'p_controller' (residual)"));
   }
   SECTION("residual checkpoint, plain manifest") {
     const std::string path = trained_checkpoint(dir, kManifest, "residual");
     for (const std::string &m : refusals(dir, plain, path))
-      CHECK_THAT(m, Contains("checkpoint '" + path + "' was written for a residual 'test_learner' learner on prior "
+      CHECK_THAT(m, Contains("checkpoint '" + path +
+                             "' was written for a residual 'test_learner' learner on prior "
                              "'p_controller'; this manifest has no prior (plain)"));
   }
   SECTION("--force resumes anyway and warns with the difference") {
@@ -355,8 +371,9 @@ TEST_CASE("a plain learner's checkpoint is refused by a residual manifest and th
     CHECK(trainer.progress().steps == 4000);
     bool named = false;
     for (const std::string &w : setup.log.messages(AIDRL_LOG_WARNING))
-      named = named || (w.find("(no prior); this manifest has prior 'p_controller' (residual)") != std::string::npos &&
-                        w.find("--force") != std::string::npos);
+      named = named ||
+              (w.find("(no prior); this manifest has prior 'p_controller' (residual)") != std::string::npos &&
+               w.find("--force") != std::string::npos);
     CHECK(named);
   }
 }
@@ -369,19 +386,23 @@ TEST_CASE("a checkpoint of other sizes or another observation or action map is r
     std::string m = kManifest;
     m.replace(m.find("[task]\n"), 7, "[task]\nintegral_error = true\n");
     for (const std::string &msg : refusals(dir, m, path))
-      CHECK_THAT(msg, Contains("'" + path + "' was written for observation size 3 and action size 1; this manifest "
+      CHECK_THAT(msg, Contains("'" + path +
+                               "' was written for observation size 3 and action size 1; this manifest "
                                "gives 4 and 1"));
   }
   SECTION("another action scale") {
     std::string m = kManifest;
     m.replace(m.find("[task]\n"), 7, "[task]\naction_scale = 2.5\n");
     for (const std::string &msg : refusals(dir, m, path))
-      CHECK_THAT(msg, Contains("was written with other learner settings ([task] action_scale = 5 there, [task] "
-                               "action_scale = 2.5 here)"));
+      CHECK_THAT(msg,
+                 Contains("was written with other learner settings ([task] action_scale = 5 there, [task] "
+                          "action_scale = 2.5 here)"));
   }
   SECTION("another value in [learner]") {
-    for (const std::string &msg : refusals(dir, training_manifest(11, 4000, 1000, 5, "noise_std = 0.2\n"), path))
-      CHECK_THAT(msg, Contains("other learner settings ([learner] noise_std = ") && Contains("noise_std = 0.2 here"));
+    for (const std::string &msg :
+         refusals(dir, training_manifest(11, 4000, 1000, 5, "noise_std = 0.2\n"), path))
+      CHECK_THAT(msg, Contains("other learner settings ([learner] noise_std = ") &&
+                          Contains("noise_std = 0.2 here"));
   }
 }
 
@@ -400,8 +421,10 @@ TEST_CASE("a format-1 checkpoint still loads, with a warning; its prior is still
     CHECK(trainer.progress().steps == 4000);
   }
   for (const std::string &m : refusals(dir, without_prior(kManifest), v1))
-    CHECK_THAT(m, Contains("was written for a residual 'test_learner' learner on prior 'p_controller'; this manifest "
-                           "has no prior (plain)"));
+    CHECK_THAT(
+        m,
+        Contains("was written for a residual 'test_learner' learner on prior 'p_controller'; this manifest "
+                 "has no prior (plain)"));
 }
 
 TEST_CASE("a refused resume leaves the session as it was: it evaluates the same and trains as if fresh",
@@ -437,7 +460,8 @@ TEST_CASE("a refused resume leaves the session as it was: it evaluates the same 
   CHECK(read_text(dir.file("fresh") + "/evaluations.csv") == straight.evaluations);
 }
 
-TEST_CASE("a damaged log or count behind a valid checksum is refused before anything changes", "[checkpoint]") {
+TEST_CASE("a damaged log or count behind a valid checksum is refused before anything changes",
+          "[checkpoint]") {
   TempDir dir;
   const std::string mid = checkpoint_after_two_updates(dir, dir.file("run"));
   const std::string bad = dir.file("bad.ckpt");
@@ -523,7 +547,8 @@ namespace {
 // The files of a run folder's checkpoints/ and the run folder's own .ckpt.
 std::vector<std::string> checkpoint_files(const std::string &out) {
   std::vector<std::string> names;
-  for (const auto &e : fs::directory_iterator(out + "/checkpoints")) names.push_back("checkpoints/" + e.path().filename().string());
+  for (const auto &e : fs::directory_iterator(out + "/checkpoints"))
+    names.push_back("checkpoints/" + e.path().filename().string());
   for (const auto &e : fs::directory_iterator(out))
     if (e.path().extension() == ".ckpt") names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
@@ -577,8 +602,8 @@ TEST_CASE("an interrupted and resumed run ends with exactly the checkpoint files
       obs.stop_after_updates = 3;
       const TrainOutcome outcome = Trainer(*setup.session, out).run(&obs);
       REQUIRE(outcome.stopped);
-      CHECK(obs.checkpoints == std::vector<std::string>{out + "/checkpoints/step_0000002000.ckpt",
-                                                        out + "/interrupted.ckpt"});
+      CHECK(obs.checkpoints ==
+            std::vector<std::string>{out + "/checkpoints/step_0000002000.ckpt", out + "/interrupted.ckpt"});
     }
     REQUIRE(find_latest_checkpoint(out) == out + "/interrupted.ckpt");
     finish(out);
@@ -586,13 +611,14 @@ TEST_CASE("an interrupted and resumed run ends with exactly the checkpoint files
   }
 }
 
-TEST_CASE("find_latest_checkpoint prefers a step file with more steps than interrupted.ckpt", "[checkpoint]") {
+TEST_CASE("find_latest_checkpoint prefers a step file with more steps than interrupted.ckpt",
+          "[checkpoint]") {
   TempDir dir;
   const std::string out = dir.file("run");
   TrainingSetup setup(dir, every_2000());
   Trainer trainer(*setup.session, out);
   REQUIRE(trainer.run(nullptr, 1).progress.steps == 1000);
-  trainer.save_checkpoint(out + "/interrupted.ckpt");  // a stop at 1000, resumed ...
+  trainer.save_checkpoint(out + "/interrupted.ckpt");       // a stop at 1000, resumed ...
   REQUIRE(trainer.run(nullptr, 1).progress.steps == 2000);  // ... and cut off after the step file at 2000
   CHECK(find_latest_checkpoint(out) == out + "/checkpoints/step_0000002000.ckpt");
 }

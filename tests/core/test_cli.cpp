@@ -22,8 +22,8 @@ std::string p_prior_manifest() { return shell_quote(source_dir() + "/examples/p_
 TEST_CASE("aidrl evaluate --json prints the reference figure and exits 0", "[cli]") {
   TempDir dir;
   const std::string csv = dir.file("per_episode.csv");
-  const CommandResult r =
-      run_command(aidrl_command("evaluate " + p_prior_manifest() + " --json --csv " + shell_quote(csv)), false);
+  const CommandResult r = run_command(
+      aidrl_command("evaluate " + p_prior_manifest() + " --json --csv " + shell_quote(csv)), false);
   REQUIRE(r.exit_status == 0);
   const nlohmann::json j = nlohmann::json::parse(r.output);
   CHECK(j.at("mean_return").get<double>() == Approx(-371.6515).margin(0.01));
@@ -49,16 +49,17 @@ TEST_CASE("aidrl simulate writes one row per sample plus the header", "[cli]") {
   const auto rows = lines_of(read_text(out));
   REQUIRE(rows.size() == 1002);  // header + steps 0..1000
   CHECK(rows[0].rfind("time_s,step,setpoint_", 0) == 0);
-  CHECK(rows[1].rfind("0,0,2,0,0,", 0) == 0);  // empty tanks, first set point
+  CHECK(rows[1].rfind("0,0,2,0,0,", 0) == 0);       // empty tanks, first set point
   CHECK(rows[1001].rfind("2000,1000,1,", 0) == 0);  // t = 1000 * 2 s, last set point
-  CHECK(rows[201].rfind("400,200,2,", 0) == 0);  // the first set point is held 200 steps
+  CHECK(rows[201].rfind("400,200,2,", 0) == 0);     // the first set point is held 200 steps
   CHECK(rows[202].rfind("402,201,6,", 0) == 0);
 }
 
 TEST_CASE("aidrl reports a manifest error with file, line and hint, and exits 1", "[cli]") {
   TempDir dir;
   const std::string manifest = dir.file("typo.toml");
-  write_text(manifest, "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\nkpp = 2.0\n");
+  write_text(manifest,
+             "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\nkpp = 2.0\n");
   const CommandResult r = run_command(aidrl_command("evaluate " + shell_quote(manifest) + " --csv ''"), true);
   CHECK(r.exit_status == 1);
   CHECK_THAT(r.output, Catch::Contains("aidrl: error:"));
@@ -67,8 +68,8 @@ TEST_CASE("aidrl reports a manifest error with file, line and hint, and exits 1"
 }
 
 TEST_CASE("aidrl --set with a value of the wrong type fails naming the override", "[cli]") {
-  const CommandResult r =
-      run_command(aidrl_command("evaluate " + p_prior_manifest() + " --csv '' --set 'prior.kp=\"two\"'"), true);
+  const CommandResult r = run_command(
+      aidrl_command("evaluate " + p_prior_manifest() + " --csv '' --set 'prior.kp=\"two\"'"), true);
   CHECK(r.exit_status == 1);
   CHECK_THAT(r.output, Catch::Contains("command-line override"));
   CHECK_THAT(r.output, Catch::Contains("kp"));
@@ -76,7 +77,8 @@ TEST_CASE("aidrl --set with a value of the wrong type fails naming the override"
 }
 
 TEST_CASE("aidrl plugins lists broken plugins with their error instead of failing", "[cli]") {
-  const CommandResult r = run_command(aidrl_command("plugins --json --plugin-path " + shell_quote(fixture_dir())), false);
+  const CommandResult r =
+      run_command(aidrl_command("plugins --json --plugin-path " + shell_quote(fixture_dir())), false);
   REQUIRE(r.exit_status == 0);
   const nlohmann::json j = nlohmann::json::parse(r.output);
   std::map<std::string, nlohmann::json> by_file;
@@ -100,8 +102,9 @@ struct CliTraining {
     write_small_eval_set(dir.path());
     const std::string manifest = dir.file("train.toml");
     write_text(manifest, training_manifest(3, 2000, 1000));
-    command = aidrl_command("train " + shell_quote(manifest) + " --plugin-path " + shell_quote(fixture_dir()) +
-                            " --out " + shell_quote(out) + " --json --no-progress");
+    command =
+        aidrl_command("train " + shell_quote(manifest) + " --plugin-path " + shell_quote(fixture_dir()) +
+                      " --out " + shell_quote(out) + " --json --no-progress");
     first = run_command(command, false);
   }
   std::string out, command;

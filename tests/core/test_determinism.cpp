@@ -22,7 +22,8 @@ RunOutput train(uint64_t seed, const std::string &name) {
   const std::string out = dir.file(name);
   Trainer trainer(*setup.session, out);
   REQUIRE(trainer.run().completed);
-  return {read_text(out + "/evaluations.csv"), read_text(out + "/training.csv"), setup.session->learner()->save()};
+  return {read_text(out + "/evaluations.csv"), read_text(out + "/training.csv"),
+          setup.session->learner()->save()};
 }
 
 EvalResult evaluate_noisy_plant(uint64_t eval_seed) {

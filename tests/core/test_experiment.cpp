@@ -25,9 +25,10 @@ namespace {
 // five-episode evaluation set, and an experiment file over it.
 std::string write_experiment(const TempDir &dir, const std::string &experiment_body) {
   const std::string eval = aidrl_test::write_small_eval_set(dir.path());
-  aidrl_test::write_text(dir.file("method.toml"), "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
-                                                  "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
-                                                      eval + "\"\n");
+  aidrl_test::write_text(dir.file("method.toml"),
+                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
+                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
+                             eval + "\"\n");
   aidrl_test::write_text(dir.file("experiment.toml"), experiment_body);
   return dir.file("experiment.toml");
 }
@@ -78,7 +79,8 @@ grid = { "learner.noise_std" = [0.1, 0.2], "learner.update_rule" = ["reinforce",
 
 TEST_CASE("experiment: bad files name the line and the key", "[experiment]") {
   TempDir dir;
-  const std::string typo = write_experiment(dir, "[experiment]\nseedz = [1]\n[[method]]\nname = \"M\"\nmanifest = \"method.toml\"\n");
+  const std::string typo = write_experiment(
+      dir, "[experiment]\nseedz = [1]\n[[method]]\nname = \"M\"\nmanifest = \"method.toml\"\n");
   try {
     ExperimentSpec::load(typo);
     FAIL("no error");
@@ -86,7 +88,8 @@ TEST_CASE("experiment: bad files name the line and the key", "[experiment]") {
     CHECK(std::string(e.what()).find("experiment.toml:2") != std::string::npos);
     CHECK(std::string(e.what()).find("'seeds'") != std::string::npos);
   }
-  const std::string missing = write_experiment(dir, "[[method]]\nname = \"M\"\nmanifest = \"nowhere.toml\"\n");
+  const std::string missing =
+      write_experiment(dir, "[[method]]\nname = \"M\"\nmanifest = \"nowhere.toml\"\n");
   CHECK_THROWS_AS(ExperimentSpec::load(missing), ManifestError);
   const std::string empty = write_experiment(dir, "[experiment]\nname = \"x\"\n");
   CHECK_THROWS_AS(ExperimentSpec::load(empty), ManifestError);
@@ -146,8 +149,9 @@ TEST_CASE("experiment: a run folder made with other settings is refused, not mix
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
-  const std::string body = "[experiment]\nseeds = [1]\ntotal_steps = 1000\neval_every = 0\n"
-                           "[[method]]\nname = \"M\"\nmanifest = \"method.toml\"\n";
+  const std::string body =
+      "[experiment]\nseeds = [1]\ntotal_steps = 1000\neval_every = 0\n"
+      "[[method]]\nname = \"M\"\nmanifest = \"method.toml\"\n";
   const ExperimentSpec first = ExperimentSpec::load(write_experiment(dir, body));
   REQUIRE(run_experiment(first, quiet_options(dir.file("out"), &log)).failures.empty());
   std::string longer = body;

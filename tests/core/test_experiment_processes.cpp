@@ -24,15 +24,17 @@ namespace {
 // The fixture learner (fast, no timing in its statistics) on the double tank.
 std::string write_experiment(const TempDir &dir, uint64_t steps) {
   const std::string eval = aidrl_test::write_small_eval_set(dir.path());
-  aidrl_test::write_text(dir.file("method.toml"), "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
-                                                  "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
-                                                      eval + "\"\n");
-  aidrl_test::write_text(dir.file("experiment.toml"),
-                         "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(steps) +
-                             "\neval_every = " + std::to_string(steps / 4) +
-                             "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
-                             "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n"
-                             "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
+  aidrl_test::write_text(dir.file("method.toml"),
+                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
+                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
+                             eval + "\"\n");
+  aidrl_test::write_text(
+      dir.file("experiment.toml"),
+      "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(steps) +
+          "\neval_every = " + std::to_string(steps / 4) +
+          "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
+          "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n"
+          "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
   return dir.file("experiment.toml");
 }
 
@@ -51,7 +53,8 @@ std::vector<std::string> result_files(const std::string &out) {
 
 }  // namespace
 
-TEST_CASE("experiment: killed with SIGKILL and run again, it ends as if never interrupted", "[experiment][process]") {
+TEST_CASE("experiment: killed with SIGKILL and run again, it ends as if never interrupted",
+          "[experiment][process]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   const std::string file = write_experiment(dir, 200000);
@@ -82,7 +85,8 @@ TEST_CASE("experiment: killed with SIGKILL and run again, it ends as if never in
   REQUIRE(WIFSIGNALED(status));
   std::size_t finished = 0;
   for (const char *m : {"A", "B"})
-    for (int seed = 1; seed <= 3; ++seed) finished += fs::exists(fs::path(cut) / m / ("seed_" + std::to_string(seed)) / "final.ckpt");
+    for (int seed = 1; seed <= 3; ++seed)
+      finished += fs::exists(fs::path(cut) / m / ("seed_" + std::to_string(seed)) / "final.ckpt");
   REQUIRE(finished < 6);  // it really was interrupted
 
   REQUIRE(run("experiment " + file + " --jobs 2 --out " + cut) == 0);
@@ -99,10 +103,12 @@ TEST_CASE("experiment: shards in separate processes report the same as one run",
   const std::string file = write_experiment(dir, 4000);
   REQUIRE(run("experiment " + file + " --jobs 1 --out " + dir.file("whole")) == 0);
   for (int i = 0; i < 2; ++i)
-    REQUIRE(run("experiment " + file + " --jobs 1 --shard " + std::to_string(i) + "/2 --out " + dir.file("shard" + std::to_string(i))) == 0);
+    REQUIRE(run("experiment " + file + " --jobs 1 --shard " + std::to_string(i) + "/2 --out " +
+                dir.file("shard" + std::to_string(i))) == 0);
   // Shard 1 holds no baseline (shard 0 runs those), so report both shards together.
   REQUIRE(run("report " + dir.file("whole") + " --out " + dir.file("r_whole") + " --no-plots") == 0);
-  REQUIRE(run("report " + dir.file("shard0") + " " + dir.file("shard1") + " --out " + dir.file("r_sharded") + " --no-plots") == 0);
+  REQUIRE(run("report " + dir.file("shard0") + " " + dir.file("shard1") + " --out " + dir.file("r_sharded") +
+              " --no-plots") == 0);
   for (const char *f : {"summary.csv", "summary_methods.csv", "tracking_segments.csv"}) {
     INFO(f);
     CHECK(aidrl_test::read_text(dir.file(std::string("r_whole/") + f)) ==

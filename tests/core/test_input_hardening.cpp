@@ -145,8 +145,8 @@ CommandResult run_cli(const std::string &args, const std::string &cwd) {
 #else
   const std::string limit = "ulimit -v 4194304; ";
 #endif
-  return run_command("cd " + shell_quote(cwd) + " && (" + limit + "exec timeout -k 5 60 " + shell_quote(cli_path()) +
-                         " " + args + ")",
+  return run_command("cd " + shell_quote(cwd) + " && (" + limit + "exec timeout -k 5 60 " +
+                         shell_quote(cli_path()) + " " + args + ")",
                      true);
 }
 
@@ -171,10 +171,13 @@ TEST_CASE("printable() escapes what a terminal would act on and keeps UTF-8 text
   CHECK(printable("a\tb\nc\rd\x7f\x07") == "a\\tb\\nc\\rd\\x7F\\x07");
   CHECK(printable(std::string("nul\0here", 8)) == "nul\\x00here");
   CHECK(printable("back\\slash") == "back\\\\slash");
-  CHECK(printable("caf\xc3\xa9 10 \xe2\x82\xac \xf0\x9f\x92\xa7") == "caf\xc3\xa9 10 \xe2\x82\xac \xf0\x9f\x92\xa7");
+  CHECK(printable("caf\xc3\xa9 10 \xe2\x82\xac \xf0\x9f\x92\xa7") ==
+        "caf\xc3\xa9 10 \xe2\x82\xac \xf0\x9f\x92\xa7");
   // C1 controls (the 8-bit CSI) and bidirectional overrides act invisibly.
-  CHECK(printable("\xc2\x9b" "2J") == "\\u009B2J");
-  CHECK(printable("\xe2\x80\xae" "gpj.exe") == "\\u202Egpj.exe");
+  CHECK(printable("\xc2\x9b"
+                  "2J") == "\\u009B2J");
+  CHECK(printable("\xe2\x80\xae"
+                  "gpj.exe") == "\\u202Egpj.exe");
   CHECK(printable("\xe2\x81\xa6x") == "\\u2066x");
   // Not UTF-8: a stray byte, an overlong '/', a cut sequence, a surrogate.
   CHECK(printable("\xff\xfe") == "\\xFF\\xFE");
@@ -200,7 +203,8 @@ TEST_CASE("printable() cuts long text after whole characters and says how long i
 
 // ------------------------------------------------------------ files that are not regular files
 
-TEST_CASE("read_file refuses a FIFO, a device and a folder at once, and a file over its bound", "[input][io]") {
+TEST_CASE("read_file refuses a FIFO, a device and a folder at once, and a file over its bound",
+          "[input][io]") {
   TempDir dir;
   SECTION("a FIFO without a writer") {
     const std::string fifo = make_fifo(dir, "pipe");
@@ -215,7 +219,8 @@ TEST_CASE("read_file refuses a FIFO, a device and a folder at once, and a file o
                Contains("'/dev/null'") && Contains("is a character device, not a regular file"));
   }
   SECTION("a folder") {
-    CHECK_THAT(message_of<IoError>([&] { read_file(dir.path()); }), Contains("is a folder, not a regular file"));
+    CHECK_THAT(message_of<IoError>([&] { read_file(dir.path()); }),
+               Contains("is a folder, not a regular file"));
   }
   SECTION("a missing file") {
     CHECK_THAT(message_of<IoError>([&] { read_file(dir.file("absent")); }), Contains("no such file"));
@@ -244,8 +249,8 @@ TEST_CASE("an evaluation set that is a FIFO, a device or a folder is a DataError
     const std::string session = eval_set_error(dir, fifo);
     watchdog.cancel();
     CHECK_FALSE(watchdog.fired());
-    CHECK_THAT(direct,
-               Contains(fifo) && Contains("is a FIFO, not a regular file") && Contains("[evaluation] episodes"));
+    CHECK_THAT(direct, Contains(fifo) && Contains("is a FIFO, not a regular file") &&
+                           Contains("[evaluation] episodes"));
     CHECK_THAT(session, Contains(fifo) && Contains("is a FIFO, not a regular file"));
   }
   SECTION("a device") {
@@ -256,7 +261,8 @@ TEST_CASE("an evaluation set that is a FIFO, a device or a folder is a DataError
   }
 }
 
-TEST_CASE("a manifest that is a FIFO, a device or a folder is an IoError, without blocking", "[input][manifest]") {
+TEST_CASE("a manifest that is a FIFO, a device or a folder is an IoError, without blocking",
+          "[input][manifest]") {
   TempDir dir;
   SECTION("a FIFO") {
     const std::string fifo = make_fifo(dir, "manifest.toml");
@@ -264,18 +270,21 @@ TEST_CASE("a manifest that is a FIFO, a device or a folder is an IoError, withou
     const std::string m = message_of<IoError>([&] { Manifest::load(fifo); });
     watchdog.cancel();
     CHECK_FALSE(watchdog.fired());
-    CHECK_THAT(m, Contains("cannot read manifest '" + fifo + "'") && Contains("is a FIFO, not a regular file"));
+    CHECK_THAT(m,
+               Contains("cannot read manifest '" + fifo + "'") && Contains("is a FIFO, not a regular file"));
   }
   SECTION("a device") {
     CHECK_THAT(message_of<IoError>([] { Manifest::load("/dev/null"); }),
                Contains("is a character device, not a regular file"));
   }
   SECTION("a folder") {
-    CHECK_THAT(message_of<IoError>([&] { Manifest::load(dir.path()); }), Contains("is a folder, not a regular file"));
+    CHECK_THAT(message_of<IoError>([&] { Manifest::load(dir.path()); }),
+               Contains("is a folder, not a regular file"));
   }
 }
 
-TEST_CASE("aidrl fails at once on a FIFO or /dev/zero as manifest, evaluation set or checkpoint", "[input][cli]") {
+TEST_CASE("aidrl fails at once on a FIFO or /dev/zero as manifest, evaluation set or checkpoint",
+          "[input][cli]") {
   TempDir dir;
   SECTION("the manifest is a FIFO") {
     const std::string fifo = make_fifo(dir, "manifest.toml");
@@ -343,13 +352,16 @@ TEST_CASE("set points and initial states in the evaluation CSV must be ones the 
     write_text(path, std::string(kTankHeader) + "0,5,1,1\n" + row + "\n");
     return eval_set_error(dir, path);
   };
-  CHECK_THAT(error_for("1,-50,1,1"),
-             Contains(path + ":3: column 2 (setpoint_cm): set point -50 cm of output x2 is outside [-10, 20] cm") &&
-                 Contains("nominal range [0, 10] cm"));
+  CHECK_THAT(
+      error_for("1,-50,1,1"),
+      Contains(path + ":3: column 2 (setpoint_cm): set point -50 cm of output x2 is outside [-10, 20] cm") &&
+          Contains("nominal range [0, 10] cm"));
   CHECK_THAT(error_for("1,1e300,1,1"), Contains(path + ":3: column 2 (setpoint_cm): set point 1e+300 cm"));
-  CHECK_THAT(error_for("1,5,1000000,1"),
-             Contains(path + ":3: column 3 (x1_0_cm): initial value 1e+06 cm of state x1 is outside [-10, 20] cm"));
-  CHECK_THAT(error_for("1,5,1,20.5"), Contains(path + ":3: column 4 (x2_0_cm): initial value 20.5 cm of state x2"));
+  CHECK_THAT(
+      error_for("1,5,1000000,1"),
+      Contains(path + ":3: column 3 (x1_0_cm): initial value 1e+06 cm of state x1 is outside [-10, 20] cm"));
+  CHECK_THAT(error_for("1,5,1,20.5"),
+             Contains(path + ":3: column 4 (x2_0_cm): initial value 20.5 cm of state x2"));
 
   // The limits themselves are admitted, and so is the shipped set.
   write_text(path, std::string(kTankHeader) + "0,20,-10,20\n1,-10,20,-10\n");
@@ -362,9 +374,10 @@ TEST_CASE("set points and initial states in the evaluation CSV must be ones the 
 
 TEST_CASE("[task] set-point and initial-state limits must be ones the plant admits", "[input][task]") {
   const std::string plant = "[plant]\nplugin = \"double_tank\"\n\n[task]\n";  // [task] is line 4
-  CHECK_THAT(session_error(plant + "setpoint_min = -50\n"),
-             Contains("test.toml:5: [task] setpoint_min: set point -50 cm of output x2 is outside [-10, 20] cm") &&
-                 Contains("leave setpoint_min out"));
+  CHECK_THAT(
+      session_error(plant + "setpoint_min = -50\n"),
+      Contains("test.toml:5: [task] setpoint_min: set point -50 cm of output x2 is outside [-10, 20] cm") &&
+          Contains("leave setpoint_min out"));
   CHECK_THAT(session_error(plant + "episode_steps = 10\nsetpoint_max = 1e300\n"),
              Contains("test.toml:6: [task] setpoint_max: set point 1e+300 cm of output x2 is outside"));
   CHECK_THAT(session_error(plant + "setpoint_max = inf\n"),
@@ -380,24 +393,27 @@ TEST_CASE("[task] set-point and initial-state limits must be ones the plant admi
   Manifest m = parse_manifest(plant, ".");
   m.set_override("task", "setpoint_min", "-50");
   CapturingLogger log;
-  const std::string overridden = message_of<ManifestError>([&] { Session s(std::move(m), fixture_options(&log)); });
-  CHECK_THAT(overridden, Contains("test.toml (command-line override): [task] setpoint_min: set point -50 cm"));
+  const std::string overridden =
+      message_of<ManifestError>([&] { Session s(std::move(m), fixture_options(&log)); });
+  CHECK_THAT(overridden,
+             Contains("test.toml (command-line override): [task] setpoint_min: set point -50 cm"));
 }
 
 TEST_CASE("aidrl simulate refuses set points and initial levels the plant does not admit", "[input][cli]") {
   TempDir dir;
   const std::string manifest = shell_quote(source_dir() + "/examples/p_prior.toml");
-  const CommandResult setpoint = run_cli("simulate " + manifest + " --setpoints 2,-50 --steps-each 5", dir.path());
+  const CommandResult setpoint =
+      run_cli("simulate " + manifest + " --setpoints 2,-50 --steps-each 5", dir.path());
   CHECK(setpoint.exit_status == 1);
   CHECK_THAT(setpoint.output, Contains("--setpoints: set point -50 cm of output x2 is outside [-10, 20] cm"));
-  const CommandResult level = run_cli("simulate " + manifest + " --setpoints 2 --initial 1e6,1 --steps-each 5",
-                                      dir.path());
+  const CommandResult level =
+      run_cli("simulate " + manifest + " --setpoints 2 --initial 1e6,1 --steps-each 5", dir.path());
   CHECK(level.exit_status == 1);
   CHECK_THAT(level.output, Contains("--initial: initial value 1e+06 cm of state x1 is outside [-10, 20] cm"));
   CHECK_FALSE(std::filesystem::exists(dir.file("simulation.csv")));
   // Inside the admitted range, beyond the nominal one: runs.
-  const CommandResult high = run_cli("simulate " + manifest + " --setpoints 12 --initial 15,15 --steps-each 5",
-                                     dir.path());
+  const CommandResult high =
+      run_cli("simulate " + manifest + " --setpoints 12 --initial 15,15 --steps-each 5", dir.path());
   CHECK(high.exit_status == 0);
 }
 
@@ -410,12 +426,14 @@ TEST_CASE("user strings in errors are escaped: no raw ESC byte reaches the termi
     CHECK_THAT(m, Contains("'\\x1B[2Jdouble_tank'"));
   }
   SECTION("a key") {
-    const std::string m = session_error("[plant]\nplugin = \"double_tank\"\n\"\\u001b]0;owned\\u0007\" = 1\n");
+    const std::string m =
+        session_error("[plant]\nplugin = \"double_tank\"\n\"\\u001b]0;owned\\u0007\" = 1\n");
     CHECK_FALSE(has_escape_byte(m));
     CHECK_THAT(m, Contains("test.toml:3: [plant] unknown key '\\x1B]0;owned\\x07'"));
   }
   SECTION("a string value") {
-    const std::string m = session_error("[plant]\nplugin = \"double_tank\"\n[task]\nreward = \"\\u001b[31mabs\"\n");
+    const std::string m =
+        session_error("[plant]\nplugin = \"double_tank\"\n[task]\nreward = \"\\u001b[31mabs\"\n");
     CHECK_FALSE(has_escape_byte(m));
     CHECK_THAT(m, Contains("[task] reward: '\\x1B[31mabs' is not one of abs_error|squared_error"));
   }
@@ -442,7 +460,8 @@ TEST_CASE("a 200 KB value, key or cell is cut in the message", "[input][quote]")
   const std::string huge(200 * 1024, 'a');
   const std::string tail = "... (204800 bytes)";
   SECTION("a string value") {
-    const std::string m = session_error("[plant]\nplugin = \"double_tank\"\n[task]\nreward = \"" + huge + "\"\n");
+    const std::string m =
+        session_error("[plant]\nplugin = \"double_tank\"\n[task]\nreward = \"" + huge + "\"\n");
     CHECK(m.size() < 300);
     CHECK_THAT(m, Contains("[task] reward: 'aaaa") && Contains(tail) && Contains("is not one of"));
   }
@@ -479,11 +498,13 @@ TEST_CASE("an override does not hide an invalid value in the manifest", "[input]
   CHECK_THAT(overridden_error("\"abc\""),
              Contains("test.toml:5: [training] total_steps: wrong type: expected an integer, got a string") &&
                  Contains("replaces this value, but the manifest's own value must be valid too"));
-  CHECK_THAT(overridden_error("nan"), Contains("test.toml:5: [training] total_steps: wrong type: expected an integer, "
-                                               "got a real (nan)"));
-  CHECK_THAT(overridden_error("[1, 2]"), Contains("test.toml:5: [training] total_steps: wrong type") &&
-                                            Contains("got a list"));
-  CHECK_THAT(overridden_error("-3"), Contains("test.toml:5: [training] total_steps: value -3 is out of range"));
+  CHECK_THAT(overridden_error("nan"),
+             Contains("test.toml:5: [training] total_steps: wrong type: expected an integer, "
+                      "got a real (nan)"));
+  CHECK_THAT(overridden_error("[1, 2]"),
+             Contains("test.toml:5: [training] total_steps: wrong type") && Contains("got a list"));
+  CHECK_THAT(overridden_error("-3"),
+             Contains("test.toml:5: [training] total_steps: value -3 is out of range"));
 
   // A valid manifest value is replaced by the override, and overriding twice
   // keeps the last.
@@ -505,8 +526,8 @@ TEST_CASE("aidrl train --steps does not hide an invalid total_steps in the manif
     text.replace(text.find(good), good.size(), "total_steps = " + bad);
     write_text(manifest, text);
     const int line = line_of(text, "total_steps");
-    const CommandResult r = run_cli("train " + shell_quote(manifest) + " --steps 10 --out run --plugin-path " +
-                                        shell_quote(fixture_dir()),
+    const CommandResult r = run_cli("train " + shell_quote(manifest) +
+                                        " --steps 10 --out run --plugin-path " + shell_quote(fixture_dir()),
                                     dir.path());
     INFO("total_steps = " << bad << ": " << r.output);
     CHECK(r.exit_status == 1);

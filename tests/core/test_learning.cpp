@@ -34,13 +34,14 @@ TEST_CASE("learning: PPO without a prior learns a simpler set-point task", "[lea
   std::string csv = "episode,setpoint_cm,x1_0_cm,x2_0_cm\n";
   for (int i = 0; i < 20; ++i) {
     char row[96];
-    std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%.3f\n", i, 4.0 + 0.1 * i, 6.0 - 0.1 * i, 4.0 + 0.1 * ((i * 7) % 20));
+    std::snprintf(row, sizeof row, "%d,%.3f,%.3f,%.3f\n", i, 4.0 + 0.1 * i, 6.0 - 0.1 * i,
+                  4.0 + 0.1 * ((i * 7) % 20));
     csv += row;
   }
   aidrl_test::write_text(dir.file("simple.csv"), csv);
   Manifest m = Manifest::load(aidrl_test::source_dir() + "/examples/ppo.toml");
-  for (const char *kv : {"setpoint_min=4.0", "setpoint_max=6.0", "initial_state_min=4.0", "initial_state_max=6.0",
-                         "episode_steps=50"}) {
+  for (const char *kv : {"setpoint_min=4.0", "setpoint_max=6.0", "initial_state_min=4.0",
+                         "initial_state_max=6.0", "episode_steps=50"}) {
     const std::string s(kv);
     m.set_override("task", s.substr(0, s.find('=')), s.substr(s.find('=') + 1));
   }

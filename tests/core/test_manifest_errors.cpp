@@ -15,10 +15,10 @@ using Catch::Contains;
 namespace {
 
 const char *const kPlantAndPrior =
-    "[plant]\n"              // 1
-    "plugin = \"double_tank\"\n"  // 2
-    "\n"                     // 3
-    "[prior]\n"              // 4
+    "[plant]\n"                     // 1
+    "plugin = \"double_tank\"\n"    // 2
+    "\n"                            // 3
+    "[prior]\n"                     // 4
     "plugin = \"p_controller\"\n";  // 5
 
 // Opens a session over text (as test.toml in dir) with the fixtures on the path.
@@ -32,14 +32,16 @@ void open_session(const std::string &text, const std::string &dir = ".") {
 TEST_CASE("an unknown key names file, line and key and suggests the closest known key", "[manifest]") {
   const std::string text = std::string(kPlantAndPrior) + "kpp = 2.0\n";  // line 6
   REQUIRE_THROWS_MATCHES(open_session(text), ManifestError,
-                         Catch::Matchers::Predicate<ManifestError>([](const ManifestError &e) {
-                           const std::string m = e.what();
-                           return m.find("test.toml:6:") != std::string::npos &&
-                                  m.find("[prior]") != std::string::npos &&
-                                  m.find("unknown key 'kpp'") != std::string::npos &&
-                                  m.find("did you mean 'kp'?") != std::string::npos &&
-                                  m.find("Known keys: kp, u0, clamp") != std::string::npos;
-                         }, "names test.toml:6, [prior], 'kpp' and suggests 'kp'"));
+                         Catch::Matchers::Predicate<ManifestError>(
+                             [](const ManifestError &e) {
+                               const std::string m = e.what();
+                               return m.find("test.toml:6:") != std::string::npos &&
+                                      m.find("[prior]") != std::string::npos &&
+                                      m.find("unknown key 'kpp'") != std::string::npos &&
+                                      m.find("did you mean 'kp'?") != std::string::npos &&
+                                      m.find("Known keys: kp, u0, clamp") != std::string::npos;
+                             },
+                             "names test.toml:6, [prior], 'kpp' and suggests 'kp'"));
 }
 
 TEST_CASE("an unknown key in a core section is caught the same way", "[manifest]") {
@@ -101,17 +103,21 @@ TEST_CASE("a string outside its choices suggests the closest choice", "[manifest
 }
 
 TEST_CASE("a plugin's string choices are checked against its schema", "[manifest]") {
-  const std::string text = std::string(kPlantAndPrior) + "\n[learner]\nplugin = \"test_learner\"\nupdate_rule = \"reinforc\"\n";
+  const std::string text =
+      std::string(kPlantAndPrior) + "\n[learner]\nplugin = \"test_learner\"\nupdate_rule = \"reinforc\"\n";
   REQUIRE_THROWS_AS(open_session(text), ManifestError);
   REQUIRE_THROWS_WITH(open_session(text), Contains("test.toml:9:") && Contains("[learner] update_rule") &&
-                                              Contains("reinforce|none") && Contains("did you mean 'reinforce'?"));
-  REQUIRE_NOTHROW(open_session(std::string(kPlantAndPrior) + "\n[learner]\nplugin = \"test_learner\"\nupdate_rule = \"none\"\n"));
+                                              Contains("reinforce|none") &&
+                                              Contains("did you mean 'reinforce'?"));
+  REQUIRE_NOTHROW(open_session(std::string(kPlantAndPrior) +
+                               "\n[learner]\nplugin = \"test_learner\"\nupdate_rule = \"none\"\n"));
 }
 
 TEST_CASE("an unknown section is refused when the manifest is parsed, with a suggestion", "[manifest]") {
   const std::string text = std::string(kPlantAndPrior) + "\n[trainig]\nseed = 3\n";  // line 7
   REQUIRE_THROWS_AS(parse_manifest(text, "."), ManifestError);
-  REQUIRE_THROWS_WITH(parse_manifest(text, "."), Contains("test.toml:7") && Contains("unknown section [trainig]") &&
+  REQUIRE_THROWS_WITH(parse_manifest(text, "."), Contains("test.toml:7") &&
+                                                     Contains("unknown section [trainig]") &&
                                                      Contains("did you mean [training]?"));
 }
 
@@ -170,7 +176,8 @@ TEST_CASE("a --set override is validated like the manifest and named as an overr
   SECTION("a value that is not TOML") {
     Manifest m = parse_manifest(kPlantAndPrior, ".");
     REQUIRE_THROWS_AS(m.set_override("prior", "kp", "two"), ManifestError);
-    REQUIRE_THROWS_WITH(m.set_override("prior", "kp", "two"), Contains("prior.kp") && Contains("not a TOML value"));
+    REQUIRE_THROWS_WITH(m.set_override("prior", "kp", "two"),
+                        Contains("prior.kp") && Contains("not a TOML value"));
   }
   SECTION("an unknown section") {
     Manifest m = parse_manifest(kPlantAndPrior, ".");

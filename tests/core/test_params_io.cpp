@@ -71,14 +71,15 @@ TEST_CASE("closest_match suggests only close candidates", "[params]") {
 }
 
 TEST_CASE("format_value of a real reads back to the same double", "[params]") {
-  const double values[] = {0.1,     1.0 / 3.0, 0.0019, 981.0, -2.5e10, 1e-300, 5e-324, DBL_MAX, -DBL_MIN,
-                           0.0,     -0.0,      123456789.123456789, 2.0, 1e21, 3.0e-5};
+  const double values[] = {0.1,    1.0 / 3.0, 0.0019,   981.0, -2.5e10, 1e-300,
+                           5e-324, DBL_MAX,   -DBL_MIN, 0.0,   -0.0,    123456789.123456789,
+                           2.0,    1e21,      3.0e-5};
   for (double x : values) {
     const std::string text = format_value(value_of(AIDRL_PARAM_REAL, x));
     INFO(text);
     CHECK(std::strtod(text.c_str(), nullptr) == x);
     const double back = read_back_real(text);
-    CHECK(std::memcmp(&back, &x, sizeof x) == 0);  // bit for bit, the sign of zero too
+    CHECK(std::memcmp(&back, &x, sizeof x) == 0);             // bit for bit, the sign of zero too
     CHECK(text.find_first_of(".eEin") != std::string::npos);  // TOML reads it as a real
   }
   CHECK(format_value(value_of(AIDRL_PARAM_REAL, 2.0)) == "2.0");

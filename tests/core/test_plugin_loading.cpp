@@ -108,11 +108,13 @@ TEST_CASE("a plugin of the wrong kind in a section is refused", "[plugins]") {
 
 TEST_CASE("PluginLibrary::open of a file that does not exist says so", "[plugins]") {
   REQUIRE_THROWS_AS(PluginLibrary::open("/nonexistent/aidrl_x.so"), PluginError);
-  REQUIRE_THROWS_WITH(PluginLibrary::open("/nonexistent/aidrl_x.so"),
-                      Contains("cannot load plugin '/nonexistent/aidrl_x.so': its folder /nonexistent does not exist"));
+  REQUIRE_THROWS_WITH(
+      PluginLibrary::open("/nonexistent/aidrl_x.so"),
+      Contains("cannot load plugin '/nonexistent/aidrl_x.so': its folder /nonexistent does not exist"));
   TempDir dir;
-  REQUIRE_THROWS_WITH(PluginLibrary::open(dir.file("aidrl_x.so")),
-                      Contains("cannot load plugin '" + dir.file("aidrl_x.so") + "': the file does not exist"));
+  REQUIRE_THROWS_WITH(
+      PluginLibrary::open(dir.file("aidrl_x.so")),
+      Contains("cannot load plugin '" + dir.file("aidrl_x.so") + "': the file does not exist"));
 }
 
 TEST_CASE("a plugin's failing calls surface as PluginCallError with the plugin's message", "[plugins]") {

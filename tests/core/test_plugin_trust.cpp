@@ -61,8 +61,9 @@ struct WritableByOthers {
 };
 
 std::string p_prior_manifest_text(const std::string &extra = "") {
-  return extra + "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
-                 "[task]\nepisode_steps = 20\n\n[evaluation]\nepisodes = \"eval5.csv\"\n";
+  return extra +
+         "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
+         "[task]\nepisode_steps = 20\n\n[evaluation]\nepisodes = \"eval5.csv\"\n";
 }
 
 // `aidrl ARGS` run in folder cwd with AIDRL_TEST_MARKER set and no
@@ -113,7 +114,8 @@ TEST_CASE("aidrl evaluate does not run a plugin planted beside the manifest, and
   CHECK(j.at("episodes").get<int>() == 5);
 }
 
-TEST_CASE("aidrl plugins and describe in a folder others can write do not load what is there", "[plugins][trust]") {
+TEST_CASE("aidrl plugins and describe in a folder others can write do not load what is there",
+          "[plugins][trust]") {
   WritableByOthers w;
   SECTION("plugins") {
     const CommandResult r = aidrl_in(w.dir.path(), w.marker, "plugins --json");
@@ -131,7 +133,8 @@ TEST_CASE("aidrl plugins and describe in a folder others can write do not load w
   }
 }
 
-TEST_CASE("a report does not load plugins from a run folder, even one its manifest names", "[plugins][trust]") {
+TEST_CASE("a report does not load plugins from a run folder, even one its manifest names",
+          "[plugins][trust]") {
   // A run folder's manifest.toml (here with [plugins] path = ["."]) is data
   // the report reads, not a say in which code it runs.
   WritableByOthers w;
@@ -157,32 +160,33 @@ TEST_CASE("aidrl report on run folders holding a planted plugin does not load it
   WritableByOthers w;
   write_text(w.dir.file("train.toml"), training_manifest(3, 1000, 1000));
   const std::string run = w.dir.file("run");
-  const CommandResult trained = aidrl_in(w.dir.path(), w.marker,
-                                         "train train.toml --no-progress --out run --plugin-path " +
-                                             shell_quote(fixture_dir()));
+  const CommandResult trained =
+      aidrl_in(w.dir.path(), w.marker,
+               "train train.toml --no-progress --out run --plugin-path " + shell_quote(fixture_dir()));
   INFO(trained.output);
   REQUIRE(trained.exit_status == 0);
   plant_copy(run);
   fs::create_directories(w.dir.file("baseline"));
   plant_copy(w.dir.file("baseline"));
   write_small_eval_set(w.dir.file("baseline"));
-  write_text(w.dir.file("baseline/manifest.toml"),
-             p_prior_manifest_text("[plugins]\npath = [\".\"]\n\n"));
+  write_text(w.dir.file("baseline/manifest.toml"), p_prior_manifest_text("[plugins]\npath = [\".\"]\n\n"));
   write_text(w.dir.file("baseline/baseline.json"),
              "{\"name\": \"p\", \"label\": \"P\", \"episodes\": 5, \"mean_return\": -1.0, "
              "\"mean_abs_error_cm\": 1.0}\n");
   REQUIRE_FALSE(w.planted_code_ran());
   TempDir out;
-  const CommandResult r = aidrl_in(out.path(), w.marker,
-                                   "report " + shell_quote(w.dir.path()) + " --no-plots --out " +
-                                       shell_quote(out.file("r")) + " --plugin-path " + shell_quote(fixture_dir()));
+  const CommandResult r =
+      aidrl_in(out.path(), w.marker,
+               "report " + shell_quote(w.dir.path()) + " --no-plots --out " + shell_quote(out.file("r")) +
+                   " --plugin-path " + shell_quote(fixture_dir()));
   INFO(r.output);
   CHECK(r.exit_status == 0);
   CHECK_THAT(r.output, !Contains("closed-loop runs failed"));
   CHECK_FALSE(w.planted_code_ran());
 }
 
-TEST_CASE("a plugin name that is not an identifier is refused before any file is looked at", "[plugins][trust]") {
+TEST_CASE("a plugin name that is not an identifier is refused before any file is looked at",
+          "[plugins][trust]") {
   // The old loader joined the name into a path: with a folder aidrl_x beside
   // the manifest, "x/../../elsewhere/evil" reached any file.
   TempDir dir, elsewhere;
@@ -197,32 +201,36 @@ TEST_CASE("a plugin name that is not an identifier is refused before any file is
   SessionOptions o;
   o.logger = &log;
   o.plugin_dirs = {dir.path()};
-  const std::string m = refusal([&] {
-    Session s(parse_manifest("[plant]\nplugin = \"" + evil + "\"\n", dir.path()), o);
-  });
+  const std::string m =
+      refusal([&] { Session s(parse_manifest("[plant]\nplugin = \"" + evil + "\"\n", dir.path()), o); });
   CHECK_THAT(m, Contains("test.toml:2: [plant] plugin: plugin name '" + evil + "' is not an identifier"));
   CHECK_THAT(m, Contains("lower case letters, digits and '_'"));
   CHECK_FALSE(fs::exists(marker));
   SECTION("a control byte in the name is shown escaped") {
-    const std::string e = refusal([&] { load_plugin(PluginSearchPath::standard(), "a\x1b[31m", 0, "describe"); });
-    CHECK_THAT(e, Contains("describe: plugin name 'a\\x1b[31m' is not an identifier", Catch::CaseSensitive::No));
+    const std::string e =
+        refusal([&] { load_plugin(PluginSearchPath::standard(), "a\x1b[31m", 0, "describe"); });
+    CHECK_THAT(e,
+               Contains("describe: plugin name 'a\\x1b[31m' is not an identifier", Catch::CaseSensitive::No));
     CHECK(e.find('\x1b') == std::string::npos);
   }
   SECTION("on the command line") {
-    const CommandResult r = aidrl_in(dir.path(), marker, "describe " + shell_quote(evil) + " --plugin-path .");
+    const CommandResult r =
+        aidrl_in(dir.path(), marker, "describe " + shell_quote(evil) + " --plugin-path .");
     CHECK(r.exit_status == 1);
     CHECK_THAT(r.output, Contains("plugin name '" + evil + "' is not an identifier"));
     CHECK_FALSE(fs::exists(marker));
   }
   SECTION("the identifier rule") {
     for (const char *good : {"double_tank", "_x", "ppo2", "a"}) CHECK(is_plugin_name(good));
-    for (const char *bad : {"", "2x", "Double", "a-b", "a.b", "a/b", "..", "a b"}) CHECK_FALSE(is_plugin_name(bad));
+    for (const char *bad : {"", "2x", "Double", "a-b", "a.b", "a/b", "..", "a b"})
+      CHECK_FALSE(is_plugin_name(bad));
     CHECK(is_plugin_name(std::string(kMaxPluginName, 'a')));
     CHECK_FALSE(is_plugin_name(std::string(kMaxPluginName + 1, 'a')));
   }
 }
 
-TEST_CASE("a --plugin-path folder others can write is refused the way ssh refuses a key", "[plugins][trust]") {
+TEST_CASE("a --plugin-path folder others can write is refused the way ssh refuses a key",
+          "[plugins][trust]") {
   TempDir dir, elsewhere;
   const std::string so = plant_copy(dir.path());
   const std::string marker = elsewhere.file("marker");
@@ -240,8 +248,8 @@ TEST_CASE("a --plugin-path folder others can write is refused the way ssh refuse
   SECTION("from the command line, no other folder is tried instead") {
     write_small_eval_set(elsewhere.path());
     write_text(elsewhere.file("p.toml"), p_prior_manifest_text());
-    const CommandResult r =
-        aidrl_in(elsewhere.path(), marker, "evaluate p.toml --csv '' --plugin-path " + shell_quote(dir.path()));
+    const CommandResult r = aidrl_in(elsewhere.path(), marker,
+                                     "evaluate p.toml --csv '' --plugin-path " + shell_quote(dir.path()));
     CHECK(r.exit_status == 1);
     CHECK_THAT(r.output, Contains("is writable by others (mode 0777); chmod o-w " + dir.path()));
   }
@@ -277,8 +285,9 @@ TEST_CASE("a plugin file others can write, or another user owns, or a link, is r
   EnvGuard guard("AIDRL_TEST_MARKER", marker.c_str());
   SECTION("writable by others") {
     chmod_or_fail(so, 0757);
-    CHECK_THAT(refusal([&] { PluginLibrary::open(so); }),
-               Contains("refusing to load " + so + ": the file is writable by others (mode 0757); chmod o-w " + so));
+    CHECK_THAT(
+        refusal([&] { PluginLibrary::open(so); }),
+        Contains("refusing to load " + so + ": the file is writable by others (mode 0757); chmod o-w " + so));
   }
   SECTION("writable by a group that is not the owner's own") {
     chmod_or_fail(so, 0775);
@@ -295,7 +304,8 @@ TEST_CASE("a plugin file others can write, or another user owns, or a link, is r
       return;
     }
     const std::string m = refusal([&] { PluginLibrary::open(so); });
-    CHECK_THAT(m, Contains("refusing to load " + so + ": the file is owned by uid 54321, not by you (root) or root"));
+    CHECK_THAT(m, Contains("refusing to load " + so +
+                           ": the file is owned by uid 54321, not by you (root) or root"));
     CHECK_THAT(m, Contains("move the plugin to a folder you own"));
   }
   SECTION("a symbolic link") {
@@ -322,8 +332,9 @@ TEST_CASE("a manifest's [plugins] path is searched, relative to the manifest, ah
   // The resolved manifest records the folder, absolute.
   CHECK_THAT(s.resolved_manifest(), Contains("[plugins]\npath = [\"" + dir.file("plugins") + "\"]\n"));
   SECTION("without it, the same manifest finds no lag_plant") {
-    REQUIRE_THROWS_WITH(Session(parse_manifest("[plant]\nplugin = \"lag_plant\"\n", dir.path()), o),
-                        Contains("plugin 'lag_plant' not found") && Contains("The manifest's folder is not searched"));
+    REQUIRE_THROWS_WITH(
+        Session(parse_manifest("[plant]\nplugin = \"lag_plant\"\n", dir.path()), o),
+        Contains("plugin 'lag_plant' not found") && Contains("The manifest's folder is not searched"));
   }
   SECTION("--plugin-path comes first, then [plugins] path, each shown with its origin") {
     const PluginSearchPath p = PluginSearchPath::standard({fixture_dir()}, {dir.file("plugins")});
@@ -346,8 +357,10 @@ TEST_CASE("a bad [plugins] section is a manifest error naming the line", "[plugi
   REQUIRE_THROWS_AS(open("pth = [\"x\"]\n"), ManifestError);
   REQUIRE_THROWS_WITH(open("pth = [\"x\"]\n"),
                       Contains("test.toml:2: [plugins] unknown key 'pth'; did you mean 'path'?"));
-  REQUIRE_THROWS_WITH(open("path = \"x\"\n"), Contains("test.toml:2: [plugins] path must be a list of strings"));
-  REQUIRE_THROWS_WITH(open("path = [\"x\", 3]\n"), Contains("test.toml:2: [plugins] path: every entry must be a string"));
+  REQUIRE_THROWS_WITH(open("path = \"x\"\n"),
+                      Contains("test.toml:2: [plugins] path must be a list of strings"));
+  REQUIRE_THROWS_WITH(open("path = [\"x\", 3]\n"),
+                      Contains("test.toml:2: [plugins] path: every entry must be a string"));
   REQUIRE_THROWS_WITH(open("path = [\"\"]\n"), Contains("test.toml:2: [plugins] path: an entry is empty"));
 }
 

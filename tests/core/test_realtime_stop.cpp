@@ -78,7 +78,8 @@ TEST_CASE("a real-time plant's training stops within one sample of a request, mi
 
   const TrainOutcome outcome = trainer.run(&observer);
   const auto returned_at = std::chrono::steady_clock::now();
-  const double seconds_after_request = std::chrono::duration<double>(returned_at - observer.requested_at()).count();
+  const double seconds_after_request =
+      std::chrono::duration<double>(returned_at - observer.requested_at()).count();
 
   CHECK(outcome.stopped);
   CHECK_FALSE(outcome.completed);
@@ -124,7 +125,8 @@ TEST_CASE("a stop during a real-time plant's evaluation ends the run stopped; re
   CHECK(outcome.stopped);
   CHECK(std::chrono::duration<double>(returned_at - requested_at).count() < kSampleTime + 1.0);
   CHECK(outcome.final_checkpoint == out + "/interrupted.ckpt");
-  CHECK(lines_of(read_text(out + "/evaluations.csv")).size() == 1);  // the header: no row for a cut-off evaluation
+  CHECK(lines_of(read_text(out + "/evaluations.csv")).size() ==
+        1);  // the header: no row for a cut-off evaluation
   bool stopped_safely = false;
   for (const std::string &m : setup.log.messages(AIDRL_LOG_INFO))
     stopped_safely = stopped_safely || m.find("lag_plant: safe_stop") != std::string::npos;

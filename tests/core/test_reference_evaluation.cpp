@@ -14,7 +14,8 @@
 using namespace aidrl;
 using namespace aidrl_test;
 
-TEST_CASE("P prior on examples/p_prior.toml gives the docs/canonical-task.md reference figure", "[reference]") {
+TEST_CASE("P prior on examples/p_prior.toml gives the docs/canonical-task.md reference figure",
+          "[reference]") {
   CapturingLogger log;
   SessionOptions options;
   options.logger = &log;
@@ -32,7 +33,8 @@ TEST_CASE("P prior on examples/p_prior.toml gives the docs/canonical-task.md ref
   CHECK(log.messages(AIDRL_LOG_WARNING).empty());
 }
 
-TEST_CASE("the closed loop reproduces the reference trajectory of episode 0 under the P prior", "[reference]") {
+TEST_CASE("the closed loop reproduces the reference trajectory of episode 0 under the P prior",
+          "[reference]") {
   CapturingLogger log;
   SessionOptions options;
   options.logger = &log;

@@ -42,26 +42,32 @@ namespace {
 // evaluated at 0, 1/4, 1/2, 3/4 and all of total_steps.
 std::string write_experiment(const TempDir &dir, uint64_t total_steps, const std::string &method_a_set = "") {
   const std::string eval = aidrl_test::write_small_eval_set(dir.path());
-  aidrl_test::write_text(dir.file("method.toml"), "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
-                                                  "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
-                                                      eval + "\"\n");
-  aidrl_test::write_text(dir.file("experiment.toml"),
-                         "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(total_steps) +
-                             "\neval_every = " + std::to_string(total_steps / 4) +
-                             "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
-                             "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n" + method_a_set +
-                             "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
+  aidrl_test::write_text(dir.file("method.toml"),
+                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
+                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
+                             eval + "\"\n");
+  aidrl_test::write_text(
+      dir.file("experiment.toml"),
+      "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(total_steps) +
+          "\neval_every = " + std::to_string(total_steps / 4) +
+          "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
+          "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n" +
+          method_a_set +
+          "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
   return dir.file("experiment.toml");
 }
 
 std::vector<fs::path> unit_dirs(const std::string &out) {
   std::vector<fs::path> dirs;
   for (const char *m : {"A", "B"})
-    for (int seed = 1; seed <= 3; ++seed) dirs.push_back(fs::path(out) / m / ("seed_" + std::to_string(seed)));
+    for (int seed = 1; seed <= 3; ++seed)
+      dirs.push_back(fs::path(out) / m / ("seed_" + std::to_string(seed)));
   return dirs;
 }
 
-nlohmann::json run_json(const fs::path &unit) { return nlohmann::json::parse(aidrl_test::read_text((unit / "run.json").string())); }
+nlohmann::json run_json(const fs::path &unit) {
+  return nlohmann::json::parse(aidrl_test::read_text((unit / "run.json").string()));
+}
 
 // Every unit says finished, and holds every evaluation of its schedule
 // (steps 0, 1/4, 1/2, 3/4 and all of total_steps), the last at total_steps.
@@ -69,7 +75,8 @@ void check_all_finished_with_all_evaluations(const std::string &out, uint64_t to
   for (const fs::path &unit : unit_dirs(out)) {
     INFO(unit.string());
     REQUIRE(run_json(unit)["status"] == "finished");
-    const std::vector<std::string> rows = aidrl_test::lines_of(aidrl_test::read_text((unit / "evaluations.csv").string()));
+    const std::vector<std::string> rows =
+        aidrl_test::lines_of(aidrl_test::read_text((unit / "evaluations.csv").string()));
     REQUIRE(rows.size() == 1 + 5);
     CHECK(rows.back().rfind(std::to_string(total_steps) + ",", 0) == 0);
   }
@@ -80,7 +87,9 @@ struct FileState {
   uintmax_t size = 0;
   long long mtime_ns = 0;
   std::string bytes;
-  bool operator==(const FileState &o) const { return size == o.size && mtime_ns == o.mtime_ns && bytes == o.bytes; }
+  bool operator==(const FileState &o) const {
+    return size == o.size && mtime_ns == o.mtime_ns && bytes == o.bytes;
+  }
 };
 
 std::map<std::string, FileState> snapshot(const std::string &root) {
@@ -208,7 +217,7 @@ class LockInOtherThread {
 // The planted leftovers of interrupted writes, and look-alikes that are not ours.
 const std::vector<std::string> kLeftovers = {".evaluations.csv.tmp.Ab3xZ9", ".run.json.tmp.000000",
                                              "checkpoints/.latest.ckpt.tmp.q1W2e3"};
-const std::vector<std::string> kNotOurs = {"notes.tmp.Ab3xZ9",         // no leading dot
+const std::vector<std::string> kNotOurs = {"notes.tmp.Ab3xZ9",          // no leading dot
                                            ".evaluations.csv.tmp.Ab3",  // not six characters
                                            ".x.tmp.Ab3xZ!",             // not letters and digits
                                            ".x.tmp.Ab3xZ9.keep",        // something after them
@@ -224,7 +233,8 @@ void plant(const fs::path &dir, const std::vector<std::string> &names) {
 }
 
 // Options for an in-process experiment into dir/out, logging to `log`.
-ExperimentOptions experiment_options(const TempDir &dir, aidrl_test::CapturingLogger &log, unsigned jobs = 1) {
+ExperimentOptions experiment_options(const TempDir &dir, aidrl_test::CapturingLogger &log,
+                                     unsigned jobs = 1) {
   ExperimentOptions o;
   o.out_dir = dir.file("out");
   o.jobs = jobs;
@@ -253,7 +263,8 @@ TEST_CASE("run lock: a second Trainer on a run folder fails at once, naming this
     std::unique_lock<std::mutex> l(mutex);
     changed.wait(l, [&] { return holding; });
   }
-  const std::string expected = "another session of this process (pid " + std::to_string(::getpid()) + ") is writing " + out;
+  const std::string expected =
+      "another session of this process (pid " + std::to_string(::getpid()) + ") is writing " + out;
   CHECK_THROWS_AS(Trainer(*second.session, out), RunLockedError);
   CHECK_THROWS_WITH(Trainer(*second.session, out), Contains(expected));
   {
@@ -267,7 +278,8 @@ TEST_CASE("run lock: a second Trainer on a run folder fails at once, naming this
   CHECK(again.run().completed);
 }
 
-TEST_CASE("run lock: nests on one thread, names its holder in the lock file, and says nothing once released", "[locks]") {
+TEST_CASE("run lock: nests on one thread, names its holder in the lock file, and says nothing once released",
+          "[locks]") {
   TempDir dir;
   const std::string folder = dir.file("a/b");
   const std::string lock_file = (fs::path(folder) / kRunLockFile).string();
@@ -291,7 +303,8 @@ TEST_CASE("run lock: a lock file left by a dead holder does not block", "[locks]
   TempDir dir;
   const std::string folder = dir.file("run");
   fs::create_directories(folder);
-  aidrl_test::write_text((fs::path(folder) / kRunLockFile).string(), "pid=999999\nhost=elsewhere\ncommand=aidrl train x\n");
+  aidrl_test::write_text((fs::path(folder) / kRunLockFile).string(),
+                         "pid=999999\nhost=elsewhere\ncommand=aidrl train x\n");
   const RunLock lock(folder);
   CHECK_THAT(aidrl_test::read_text((fs::path(folder) / kRunLockFile).string()),
              Contains("pid=" + std::to_string(::getpid())));
@@ -303,11 +316,13 @@ TEST_CASE("run lock: a lock file that is a symbolic link is refused, not followe
   fs::create_directories(folder);
   aidrl_test::write_text(dir.file("victim"), "keep me");
   fs::create_symlink(dir.file("victim"), fs::path(folder) / kRunLockFile);
-  CHECK_THROWS_WITH(RunLock(folder), Contains("cannot lock folder '" + folder + "': cannot open its lock file"));
+  CHECK_THROWS_WITH(RunLock(folder),
+                    Contains("cannot lock folder '" + folder + "': cannot open its lock file"));
   CHECK(aidrl_test::read_text(dir.file("victim")) == "keep me");
 }
 
-TEST_CASE("run lock: a Trainer removes what interrupted atomic writes left in its run folder, nothing else", "[locks]") {
+TEST_CASE("run lock: a Trainer removes what interrupted atomic writes left in its run folder, nothing else",
+          "[locks]") {
   TempDir dir;
   const fs::path run = dir.file("run");
   plant(run, kLeftovers);
@@ -321,14 +336,16 @@ TEST_CASE("run lock: a Trainer removes what interrupted atomic writes left in it
   CHECK_FALSE(is_atomic_write_temp_name("x.csv"));
 }
 
-TEST_CASE("run lock: an experiment removes leftovers in its unit and baseline folders at its next start", "[locks][experiment]") {
+TEST_CASE("run lock: an experiment removes leftovers in its unit and baseline folders at its next start",
+          "[locks][experiment]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
   const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 4000));
   ExperimentOptions o = experiment_options(dir, log);
   REQUIRE(run_experiment(spec, o).failures.empty());
-  const fs::path unit = fs::path(o.out_dir) / "B" / "seed_2", baseline = fs::path(o.out_dir) / "baselines" / "P_prior";
+  const fs::path unit = fs::path(o.out_dir) / "B" / "seed_2",
+                 baseline = fs::path(o.out_dir) / "baselines" / "P_prior";
   plant(unit, kLeftovers);
   plant(baseline, {".baseline.json.tmp.Zz09aB"});
   const ExperimentOutcome again = run_experiment(spec, o);  // every unit is skipped
@@ -338,7 +355,8 @@ TEST_CASE("run lock: an experiment removes leftovers in its unit and baseline fo
   CHECK_FALSE(fs::exists(baseline / ".baseline.json.tmp.Zz09aB"));
 }
 
-TEST_CASE("run lock: an experiment whose out folder another session writes fails at once and writes nothing", "[locks][experiment]") {
+TEST_CASE("run lock: an experiment whose out folder another session writes fails at once and writes nothing",
+          "[locks][experiment]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
@@ -352,7 +370,8 @@ TEST_CASE("run lock: an experiment whose out folder another session writes fails
   CHECK(entries == std::vector<std::string>{kRunLockFile});
 }
 
-TEST_CASE("run lock: the shards of an array share the out folder; one shard twice does not", "[locks][experiment]") {
+TEST_CASE("run lock: the shards of an array share the out folder; one shard twice does not",
+          "[locks][experiment]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
@@ -374,7 +393,8 @@ TEST_CASE("run lock: a unit that fails says so in run.json, with the reason", "[
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   aidrl_test::CapturingLogger log;
   // Method A's learner fails its third update; B trains normally.
-  const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, 8000, "set = { \"learner.fail_on_update\" = 3 }\n"));
+  const ExperimentSpec spec =
+      ExperimentSpec::load(write_experiment(dir, 8000, "set = { \"learner.fail_on_update\" = 3 }\n"));
   ExperimentOptions o = experiment_options(dir, log, 2);
   const ExperimentOutcome r = run_experiment(spec, o);
   CHECK(r.failures.size() == 3);
@@ -395,8 +415,9 @@ TEST_CASE("run lock: a unit that fails says so in run.json, with the reason", "[
   }
 }
 
-TEST_CASE("run lock: a second `aidrl experiment` on the same --out fails at once and touches no file; the first loses nothing",
-          "[locks][process]") {
+TEST_CASE(
+    "run lock: a second `aidrl experiment` on the same --out fails at once and touches no file; the first loses nothing",
+    "[locks][process]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   const uint64_t steps = 16000;
@@ -407,27 +428,30 @@ TEST_CASE("run lock: a second `aidrl experiment` on the same --out fails at once
   REQUIRE(count_finished(out) < 6);
   const auto before = snapshot(out);
 
-  const aidrl_test::CommandResult second = aidrl_test::run_command(
-      aidrl_test::cli_path() + " experiment " + aidrl_test::shell_quote(file) + " --jobs 1 --out " + aidrl_test::shell_quote(out),
-      true);
+  const aidrl_test::CommandResult second =
+      aidrl_test::run_command(aidrl_test::cli_path() + " experiment " + aidrl_test::shell_quote(file) +
+                                  " --jobs 1 --out " + aidrl_test::shell_quote(out),
+                              true);
   const auto after = snapshot(out);
   ::kill(first, SIGCONT);
   CHECK(second.exit_status == 1);
-  CHECK_THAT(second.output, Contains("aidrl: error: another aidrl (pid " + std::to_string(first) + ", 'aidrl experiment " +
-                                     file + " --jobs 1 --out " + out + "') is writing " + out +
-                                     "; wait for it or stop it"));
+  CHECK_THAT(second.output,
+             Contains("aidrl: error: another aidrl (pid " + std::to_string(first) + ", 'aidrl experiment " +
+                      file + " --jobs 1 --out " + out + "') is writing " + out + "; wait for it or stop it"));
   CHECK(before == after);
 
   REQUIRE(wait_exit_status(first) == 0);
   check_all_finished_with_all_evaluations(out, steps);
 }
 
-TEST_CASE("run lock: a second `aidrl train` into a run folder being trained fails at once, naming the first", "[locks][process]") {
+TEST_CASE("run lock: a second `aidrl train` into a run folder being trained fails at once, naming the first",
+          "[locks][process]") {
   TempDir dir;
   aidrl_test::write_small_eval_set(dir.path());
   aidrl_test::write_text(dir.file("train.toml"), aidrl_test::training_manifest(1, 100000000, 1000000));
   const std::string manifest = dir.file("train.toml"), run = dir.file("run");
-  const pid_t first = spawn_aidrl({"train", manifest, "--out", run, "--no-progress", "--plugin-path", aidrl_test::fixture_dir()});
+  const pid_t first = spawn_aidrl(
+      {"train", manifest, "--out", run, "--no-progress", "--plugin-path", aidrl_test::fixture_dir()});
   const std::string holder = "pid=" + std::to_string(first) + "\n";
   for (int i = 0; i < 100000; ++i) {
     std::error_code ec;
@@ -439,22 +463,25 @@ TEST_CASE("run lock: a second `aidrl train` into a run folder being trained fail
   freeze(first);
   const auto before = snapshot(run);
   const aidrl_test::CommandResult second = aidrl_test::run_command(
-      aidrl_test::cli_path() + " train " + aidrl_test::shell_quote(manifest) + " --out " + aidrl_test::shell_quote(run) +
-          " --resume --no-progress --plugin-path " + aidrl_test::shell_quote(aidrl_test::fixture_dir()),
+      aidrl_test::cli_path() + " train " + aidrl_test::shell_quote(manifest) + " --out " +
+          aidrl_test::shell_quote(run) + " --resume --no-progress --plugin-path " +
+          aidrl_test::shell_quote(aidrl_test::fixture_dir()),
       true);
   const auto after = snapshot(run);
   ::kill(first, SIGKILL);
   ::kill(first, SIGCONT);
   wait_exit_status(first);
   CHECK(second.exit_status == 1);
-  CHECK_THAT(second.output, Contains("aidrl: error: another aidrl (pid " + std::to_string(first) + ", 'aidrl train " + manifest +
-                                     " --out " + run + " --no-progress --plugin-path " + aidrl_test::fixture_dir() +
-                                     "') is writing " + run + "; wait for it or stop it"));
+  CHECK_THAT(second.output,
+             Contains("aidrl: error: another aidrl (pid " + std::to_string(first) + ", 'aidrl train " +
+                      manifest + " --out " + run + " --no-progress --plugin-path " +
+                      aidrl_test::fixture_dir() + "') is writing " + run + "; wait for it or stop it"));
   CHECK(before == after);
 }
 
-TEST_CASE("run lock: after kill -9 of an `aidrl experiment` the next one is not blocked and completes every unit",
-          "[locks][process]") {
+TEST_CASE(
+    "run lock: after kill -9 of an `aidrl experiment` the next one is not blocked and completes every unit",
+    "[locks][process]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
   const uint64_t steps = 16000;
@@ -465,13 +492,15 @@ TEST_CASE("run lock: after kill -9 of an `aidrl experiment` the next one is not 
   REQUIRE(wait_exit_status(killed) == -1);
   REQUIRE(count_finished(out) < 6);
   // What it leaves: lock files naming a dead process, and half-written files.
-  CHECK_THAT(aidrl_test::read_text((fs::path(out) / kRunLockFile).string()), Contains("pid=" + std::to_string(killed) + "\n"));
+  CHECK_THAT(aidrl_test::read_text((fs::path(out) / kRunLockFile).string()),
+             Contains("pid=" + std::to_string(killed) + "\n"));
   const fs::path unit = fs::path(out) / "A" / "seed_1";
   plant(unit, kLeftovers);
 
-  const aidrl_test::CommandResult next = aidrl_test::run_command(
-      aidrl_test::cli_path() + " experiment " + aidrl_test::shell_quote(file) + " --jobs 1 --out " + aidrl_test::shell_quote(out),
-      true);
+  const aidrl_test::CommandResult next =
+      aidrl_test::run_command(aidrl_test::cli_path() + " experiment " + aidrl_test::shell_quote(file) +
+                                  " --jobs 1 --out " + aidrl_test::shell_quote(out),
+                              true);
   INFO(next.output);
   REQUIRE(next.exit_status == 0);
   check_all_finished_with_all_evaluations(out, steps);

@@ -35,7 +35,8 @@ PlantInfo rig_like_plant() {
   return p;
 }
 
-ParamSet safety_values(std::initializer_list<std::pair<const char *, double>> reals, const char *enabled = "auto") {
+ParamSet safety_values(std::initializer_list<std::pair<const char *, double>> reals,
+                       const char *enabled = "auto") {
   ParamSet s = ParamSet::defaults(safety_schema());
   ParamValue mode = s.at("enabled");
   mode.text = enabled;
@@ -72,7 +73,8 @@ TEST_CASE("safety: on by default for a real-time plant, off for a simulator", "[
 
 TEST_CASE("safety: clamp, rate limit and level cut-off, counted", "[safety]") {
   CapturingLogger log;
-  SafetySupervisor s(safety_values({{"input_max", 8.0}, {"max_rate", 1.5}, {"cutoff_level", 9.0}}), rig_like_plant(), &log);
+  SafetySupervisor s(safety_values({{"input_max", 8.0}, {"max_rate", 1.5}, {"cutoff_level", 9.0}}),
+                     rig_like_plant(), &log);
   double x[2] = {1.0, 1.0};
   double u = 12.0;
   s.filter(x, &u);  // clamped to 8; no previous input, so no rate limit yet
@@ -83,7 +85,7 @@ TEST_CASE("safety: clamp, rate limit and level cut-off, counted", "[safety]") {
   u = 6.0;
   s.filter(x, &u);  // within the rate
   CHECK(u == 6.0);
-  x[0] = 9.0;        // the upper tank at the cut-off level
+  x[0] = 9.0;  // the upper tank at the cut-off level
   u = 7.0;
   s.filter(x, &u);
   CHECK(u == 0.0);  // the safe input, whatever the rate limit
@@ -95,7 +97,8 @@ TEST_CASE("safety: clamp, rate limit and level cut-off, counted", "[safety]") {
   CHECK(s.counts().rate_limited == 1);
   CHECK(s.counts().cutoffs == 1);
   bool warned_cutoff = false;
-  for (const std::string &m : log.messages(AIDRL_LOG_WARNING)) warned_cutoff |= m.find("cut-off") != std::string::npos;
+  for (const std::string &m : log.messages(AIDRL_LOG_WARNING))
+    warned_cutoff |= m.find("cut-off") != std::string::npos;
   CHECK(warned_cutoff);
   s.reset();  // a new episode: no rate limit against the last episode's input
   u = 5.0;
@@ -105,10 +108,12 @@ TEST_CASE("safety: clamp, rate limit and level cut-off, counted", "[safety]") {
 
 TEST_CASE("safety: bad [safety] values are manifest errors", "[safety]") {
   CapturingLogger log;
-  CHECK_THROWS_AS(SafetySupervisor(safety_values({{"input_min", 5.0}, {"input_max", 1.0}}), rig_like_plant(), &log),
-                  ManifestError);
-  CHECK_THROWS_AS(SafetySupervisor(safety_values({{"cutoff_level", 9.0}, {"cutoff_state", 7}}), rig_like_plant(), &log),
-                  ManifestError);
+  CHECK_THROWS_AS(
+      SafetySupervisor(safety_values({{"input_min", 5.0}, {"input_max", 1.0}}), rig_like_plant(), &log),
+      ManifestError);
+  CHECK_THROWS_AS(
+      SafetySupervisor(safety_values({{"cutoff_level", 9.0}, {"cutoff_state", 7}}), rig_like_plant(), &log),
+      ManifestError);
 }
 
 TEST_CASE("safety: a non-finite learner action falls back to the prior's input", "[safety]") {
@@ -120,7 +125,9 @@ plugin = "test_learner"
 init_bias = inf
 [safety]
 enabled = "on"
-)", dir.path()), aidrl_test::fixture_options(&log));
+)",
+                                       dir.path()),
+            aidrl_test::fixture_options(&log));
   const double x0[2] = {1.0, 2.0}, r[1] = {5.0};
   s.loop().start(1, x0, r);
   s.loop().step(false, false, false);
@@ -141,7 +148,9 @@ plugin = "test_learner"
 integral_error = true
 integral_scale = 50.0
 integral_clip = 2.0
-)", dir.path()), aidrl_test::fixture_options(&log));
+)",
+                                       dir.path()),
+            aidrl_test::fixture_options(&log));
   REQUIRE(s.task().n_obs(s.plant().info()) == 4);
   const double x0[2] = {0.0, 0.0}, r[1] = {5.0};
   ClosedLoop &loop = s.loop();
@@ -170,7 +179,9 @@ TEST_CASE("ensemble: names must be parameters the plant lets vary", "[task]") {
     Session s(aidrl_test::parse_manifest(std::string(kPriorManifest) + R"(
 [task]
 ensemble = { u_max = [8.0, 10.0] }
-)", dir.path()), aidrl_test::fixture_options(&log));
+)",
+                                         dir.path()),
+              aidrl_test::fixture_options(&log));
     FAIL("no error");
   } catch (const ManifestError &e) {
     const std::string m = e.what();
@@ -181,7 +192,9 @@ ensemble = { u_max = [8.0, 10.0] }
   CHECK_THROWS_AS(Session(aidrl_test::parse_manifest(std::string(kPriorManifest) + R"(
 [task]
 ensemble = { k = [0.2, 0.1] }
-)", dir.path()), aidrl_test::fixture_options(&log)),
+)",
+                                                     dir.path()),
+                          aidrl_test::fixture_options(&log)),
                   ManifestError);
 }
 
@@ -198,7 +211,9 @@ update_rule = "none"
 total_steps = 2000
 eval_every = 0
 [evaluation]
-episodes = ")" + eval + "\"\n" + extra, dir.path()), aidrl_test::fixture_options(&log));
+episodes = ")" + eval + "\"\n" + extra,
+                                                                dir.path()),
+                                     aidrl_test::fixture_options(&log));
   };
   auto nominal = make("");
   auto ensemble = make("[task]\nensemble = { k = [0.07, 0.17], c1 = [0.0015, 0.0024] }\n");
@@ -245,7 +260,9 @@ tune_u0 = true
 tune_max_evaluations = 40
 [tuning]
 episodes = 5
-)", dir.path()), aidrl_test::fixture_options(&log));
+)",
+                                       dir.path()),
+            aidrl_test::fixture_options(&log));
   const TuneReport r = tune_prior(s);
   CHECK(r.before.at("kp") == 2.0);
   CHECK(r.cost_after < r.cost_before);

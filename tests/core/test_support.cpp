@@ -122,8 +122,7 @@ std::string training_manifest(uint64_t seed, uint64_t total_steps, uint64_t eval
          "[training]\nseed = " +
          std::to_string(seed) + "\ntotal_steps = " + std::to_string(total_steps) +
          "\nepisodes_per_update = " + std::to_string(episodes_per_update) +
-         "\neval_every = " + std::to_string(eval_every) +
-         "\n\n[evaluation]\nepisodes = \"eval5.csv\"\n";
+         "\neval_every = " + std::to_string(eval_every) + "\n\n[evaluation]\nepisodes = \"eval5.csv\"\n";
 }
 
 std::string shell_quote(const std::string &word) {

@@ -80,8 +80,9 @@ TEST_CASE("the observation follows [task] set-point ranges and the plant's decla
   CHECK(obs[2] == Approx(0.5).margin(1e-15));  // 2 * (3.5 - 2) / 2 - 1
 
   // A plant that declares [-10, 30]: obs = 2 (v + 10) / 40 - 1, through the learner.
-  FixtureSession fs("[plant]\nplugin = \"lag_plant\"\nrange_min = -10.0\nrange_max = 30.0\n\n"
-                    "[learner]\nplugin = \"test_learner\"\ninit_weight = 1.0\n");
+  FixtureSession fs(
+      "[plant]\nplugin = \"lag_plant\"\nrange_min = -10.0\nrange_max = 30.0\n\n"
+      "[learner]\nplugin = \"test_learner\"\ninit_weight = 1.0\n");
   ClosedLoop &loop = fs.session.loop();
   const double x0[2] = {0.0, 20.0}, r0[1] = {30.0};
   loop.start(0, x0, r0);
@@ -112,7 +113,8 @@ TEST_CASE("an empty set-point range is a ManifestError", "[task]") {
   p.set("setpoint_min", real_value(4.0));
   p.set("setpoint_max", real_value(4.0));
   REQUIRE_THROWS_AS(Task::from_params(p, tank_info()), ManifestError);
-  REQUIRE_THROWS_WITH(Task::from_params(p, tank_info()), Catch::Contains("setpoint_min must be below setpoint_max"));
+  REQUIRE_THROWS_WITH(Task::from_params(p, tank_info()),
+                      Catch::Contains("setpoint_min must be below setpoint_max"));
 }
 
 TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared, summed over outputs", "[task]") {
@@ -130,8 +132,9 @@ TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared, summed ove
   CHECK(sq_task.reward_of(y, r, 2) == -6.25);
 
   // In the loop: the reward of a step is that of the output it reached.
-  FixtureSession fs("[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
-                    "[task]\nreward = \"squared_error\"\n");
+  FixtureSession fs(
+      "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
+      "[task]\nreward = \"squared_error\"\n");
   ClosedLoop &loop = fs.session.loop();
   const double x0[2] = {8.276772, 0.767284}, r0[1] = {3.797369};
   loop.start(0, x0, r0);
@@ -144,8 +147,9 @@ TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared, summed ove
 
 TEST_CASE("with a prior the plant gets u = u_prior + 5 a", "[task]") {
   // lag_plant does not saturate, so the input asked for is the input applied.
-  FixtureSession fs("[plant]\nplugin = \"lag_plant\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
-                    "[learner]\nplugin = \"test_learner\"\ninit_bias = 0.1\n");
+  FixtureSession fs(
+      "[plant]\nplugin = \"lag_plant\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
+      "[learner]\nplugin = \"test_learner\"\ninit_bias = 0.1\n");
   ClosedLoop &loop = fs.session.loop();
   const double x0[2] = {1.0, 2.0}, r[1] = {3.0};
   loop.start(0, x0, r);
@@ -162,7 +166,8 @@ TEST_CASE("with a prior the plant gets u = u_prior + 5 a", "[task]") {
 }
 
 TEST_CASE("without a prior the plant gets u = 5 + 5 a, or offset + scale * a from [task]", "[task]") {
-  const std::string base = "[plant]\nplugin = \"lag_plant\"\n\n[learner]\nplugin = \"test_learner\"\ninit_bias = -0.3\n";
+  const std::string base =
+      "[plant]\nplugin = \"lag_plant\"\n\n[learner]\nplugin = \"test_learner\"\ninit_bias = -0.3\n";
   const double x0[2] = {1.0, 2.0}, r[1] = {3.0};
   {
     FixtureSession fs(base);
@@ -180,8 +185,9 @@ TEST_CASE("without a prior the plant gets u = 5 + 5 a, or offset + scale * a fro
 }
 
 TEST_CASE("the plant saturates u_prior + 5 a and reports the applied input", "[task]") {
-  FixtureSession fs("[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
-                    "[learner]\nplugin = \"test_learner\"\ninit_bias = 2.0\n");
+  FixtureSession fs(
+      "[plant]\nplugin = \"double_tank\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
+      "[learner]\nplugin = \"test_learner\"\ninit_bias = 2.0\n");
   ClosedLoop &loop = fs.session.loop();
   const double x0[2] = {1.0, 2.0}, r[1] = {3.0};
   loop.start(0, x0, r);

@@ -100,8 +100,8 @@ TEST_CASE("the run folder holds the resolved manifest, the logs and the checkpoi
   CHECK(fs::is_regular_file(out + "/checkpoints/step_0000003000.ckpt"));
   CHECK(outcome.final_checkpoint == out + "/final.ckpt");
   CHECK(fs::is_regular_file(out + "/final.ckpt"));
-  CHECK(obs.checkpoints ==
-        std::vector<std::string>{out + "/checkpoints/step_0000002000.ckpt", out + "/checkpoints/step_0000003000.ckpt"});
+  CHECK(obs.checkpoints == std::vector<std::string>{out + "/checkpoints/step_0000002000.ckpt",
+                                                    out + "/checkpoints/step_0000003000.ckpt"});
   for (const auto &entry : fs::directory_iterator(out))  // atomic writes leave no temporary behind
     CHECK(entry.path().filename().string().find(".tmp.") == std::string::npos);
 

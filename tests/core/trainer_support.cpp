@@ -6,7 +6,8 @@
 
 namespace aidrl_test {
 
-TrainingSetup::TrainingSetup(const TempDir &dir, const std::string &manifest_text, const aidrl::StopFlag *stop) {
+TrainingSetup::TrainingSetup(const TempDir &dir, const std::string &manifest_text,
+                             const aidrl::StopFlag *stop) {
   write_small_eval_set(dir.path());
   aidrl::SessionOptions options = fixture_options(&log);
   options.stop = stop;

@@ -34,8 +34,8 @@ std::map<std::string, std::vector<ReferenceRow>> read_reference_trajectories(con
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto &c = rows[i];
     if (c.size() != header.size())
-      throw std::runtime_error(path + ": row " + std::to_string(i) + " has " +
-                               std::to_string(c.size()) + " cells");
+      throw std::runtime_error(path + ": row " + std::to_string(i) + " has " + std::to_string(c.size()) +
+                               " cells");
     ReferenceRow r;
     r.t = std::stoi(c[1]);
     r.setpoint = std::stod(c[2]);
@@ -45,8 +45,7 @@ std::map<std::string, std::vector<ReferenceRow>> read_reference_trajectories(con
     r.reward = c[6].empty() ? std::nan("") : std::stod(c[6]);
     auto &rows_of_case = cases[c[0]];
     if (r.t != static_cast<int>(rows_of_case.size()))
-      throw std::runtime_error(path + ": case " + c[0] + " is not in time order at row " +
-                               std::to_string(i));
+      throw std::runtime_error(path + ": case " + c[0] + " is not in time order at row " + std::to_string(i));
     rows_of_case.push_back(r);
   }
   return cases;

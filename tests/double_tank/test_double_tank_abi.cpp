@@ -229,8 +229,7 @@ TEST_CASE("double_tank: rejected calls return a code and a message", "[double_ta
     CHECK(plant.last_error() == "u = nan V is not finite; state unchanged");
     CHECK(plant.step(std::numeric_limits<double>::infinity()) == AIDRL_E_INVALID_ARG);
     const double two[2] = {1.0, 1.0};
-    CHECK(plant.api().step(plant.get(), two, 2, plant.x, plant.y, plant.u_applied) ==
-          AIDRL_E_INVALID_ARG);
+    CHECK(plant.api().step(plant.get(), two, 2, plant.x, plant.y, plant.u_applied) == AIDRL_E_INVALID_ARG);
     CHECK(plant.last_error() == "u: length 2, expected 1");
     const double three[3] = {1.0, 1.0, 1.0};
     CHECK(plant.reset(1, three, 3) == AIDRL_E_INVALID_ARG);
@@ -251,8 +250,7 @@ TEST_CASE("double_tank: rejected calls return a code and a message", "[double_ta
   }
 }
 
-TEST_CASE("double_tank: set_param changes c1, c2, g, k from the next reset",
-          "[double_tank][abi]") {
+TEST_CASE("double_tank: set_param changes c1, c2, g, k from the next reset", "[double_tank][abi]") {
   PluginHost host(AIDRL_DOUBLE_TANK_PLUGIN);
   Plant plant(host);
   REQUIRE(plant.create_status() == AIDRL_OK);

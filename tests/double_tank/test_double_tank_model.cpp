@@ -85,8 +85,7 @@ TEST_CASE("constant input reaches the steady state (k*u/c)^2/(2g)", "[double_tan
   }
 }
 
-TEST_CASE("the input is saturated to [u_min, u_max] and the applied input reported",
-          "[double_tank][model]") {
+TEST_CASE("the input is saturated to [u_min, u_max] and the applied input reported", "[double_tank][model]") {
   const DoubleTankModel model;
   SeededRandom unused(0);
   const Levels x0{4.0, 3.0};
@@ -176,8 +175,7 @@ TEST_CASE("RK4 with 10 substeps agrees with a much finer integration", "[double_
   }
 }
 
-TEST_CASE("process noise is reproducible for a seed and differs across seeds",
-          "[double_tank][model]") {
+TEST_CASE("process noise is reproducible for a seed and differs across seeds", "[double_tank][model]") {
   Parameters p;
   p.process_noise_std = 0.05;
   const DoubleTankModel noisy(p);
@@ -311,8 +309,7 @@ TEST_CASE("initial levels are drawn uniformly in the nominal range", "[double_ta
   CHECK(highest > 9.95);
 }
 
-TEST_CASE("invalid parameters are rejected with a message naming the key",
-          "[double_tank][model]") {
+TEST_CASE("invalid parameters are rejected with a message naming the key", "[double_tank][model]") {
   const auto message_of = [](Parameters p) {
     try {
       DoubleTankModel model(p);

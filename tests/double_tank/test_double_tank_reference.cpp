@@ -14,8 +14,8 @@
 using aidrl::double_tank::DoubleTankModel;
 using aidrl::double_tank::Levels;
 using aidrl::sdk::SeededRandom;
-using aidrl_test::ReferenceRow;
 using aidrl_test::read_csv;
+using aidrl_test::ReferenceRow;
 
 namespace {
 
@@ -40,8 +40,7 @@ void check_case(const std::vector<ReferenceRow> &rows, Law law) {
 
 }  // namespace
 
-TEST_CASE("the model reproduces the reference trajectories to 1e-9 cm",
-          "[double_tank][reference]") {
+TEST_CASE("the model reproduces the reference trajectories to 1e-9 cm", "[double_tank][reference]") {
   const auto cases = aidrl_test::read_reference_trajectories(AIDRL_REFERENCE_TRAJECTORIES_CSV);
   REQUIRE(cases.size() == 3);
   SECTION("P prior u = 2*(r - y) + 5") {

@@ -92,7 +92,8 @@ void check_round_trip(const std::vector<ResolvedSection> &sections) {
     try {
       return Manifest::parse(text, "resolved.toml", "/nonexistent");
     } catch (const ManifestError &e) {
-      std::fprintf(stderr, "the resolved manifest does not parse: %s\n--- text\n%s\n", e.what(), text.c_str());
+      std::fprintf(stderr, "the resolved manifest does not parse: %s\n--- text\n%s\n", e.what(),
+                   text.c_str());
       std::abort();
     }
   }();
@@ -101,8 +102,8 @@ void check_round_trip(const std::vector<ResolvedSection> &sections) {
     if (s.name == "task") reserved = {"ensemble"};
     const ParamSet values = again.resolve(s.name, *s.schema, reserved);
     if (!same_values(values, s.values)) {
-      std::fprintf(stderr, "[%s] resolves to other values after the round trip\n--- text\n%s\n", s.name.c_str(),
-                   text.c_str());
+      std::fprintf(stderr, "[%s] resolves to other values after the round trip\n--- text\n%s\n",
+                   s.name.c_str(), text.c_str());
       std::abort();
     }
     if (!s.plugin.empty()) FUZZ_CHECK(again.plugin_of(s.name) == s.plugin);

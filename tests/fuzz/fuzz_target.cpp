@@ -10,10 +10,12 @@ namespace aidrl::fuzz {
 
 ScratchFile::ScratchFile(const char *tag) {
   const char *tmp = std::getenv("TMPDIR");
-  std::string pattern = std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/aidrl-fuzz-" + tag + "-XXXXXX";
+  std::string pattern =
+      std::string(tmp != nullptr && *tmp != '\0' ? tmp : "/tmp") + "/aidrl-fuzz-" + tag + "-XXXXXX";
   const int fd = mkstemp(pattern.data());
   if (fd < 0) {
-    std::fprintf(stderr, "aidrl fuzz: cannot create a scratch file %s: %s (set TMPDIR to a writable folder)\n",
+    std::fprintf(stderr,
+                 "aidrl fuzz: cannot create a scratch file %s: %s (set TMPDIR to a writable folder)\n",
                  pattern.c_str(), std::strerror(errno));
     std::abort();
   }
@@ -38,7 +40,8 @@ void ScratchFile::write(const void *bytes, std::size_t size) {
   }
   if (fd >= 0 && ::close(fd) != 0) ok = false;
   if (!ok) {
-    std::fprintf(stderr, "aidrl fuzz: cannot write the scratch file %s: %s\n", path_.c_str(), std::strerror(errno));
+    std::fprintf(stderr, "aidrl fuzz: cannot write the scratch file %s: %s\n", path_.c_str(),
+                 std::strerror(errno));
     std::abort();
   }
 }

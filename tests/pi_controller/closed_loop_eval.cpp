@@ -9,8 +9,7 @@
 
 namespace pi_test {
 
-ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &episodes,
-                           uint32_t steps) {
+ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &episodes, uint32_t steps) {
   const aidrl::double_tank::DoubleTankModel model;
   aidrl::sdk::SeededRandom unused_noise(0);  // noise-free: never drawn
   ClosedLoopFigures f;
@@ -21,8 +20,7 @@ ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &epi
     double abs_error = 0.0, variation = 0.0, overshoot = 0.0, u_previous = 0.0;
     for (uint32_t t = 0; t < steps; ++t) {
       const double u = prior.compute(x.x2, e.setpoint);
-      if (prior.last_status() != AIDRL_OK)
-        throw std::runtime_error("compute: " + prior.last_error());
+      if (prior.last_status() != AIDRL_OK) throw std::runtime_error("compute: " + prior.last_error());
       const aidrl::double_tank::SampleResult s = model.step(x, u, unused_noise);
       x = s.levels;
       abs_error += std::fabs(e.setpoint - x.x2);

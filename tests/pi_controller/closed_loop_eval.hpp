@@ -25,12 +25,10 @@ struct ClosedLoopFigures {
 
 /** Runs the prior on the noise-free double tank. Throws std::runtime_error
  *  if a prior call fails. */
-ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &episodes,
-                           uint32_t steps = 200);
+ClosedLoopFigures evaluate(PriorInstance &prior, const std::vector<Episode> &episodes, uint32_t steps = 200);
 
 /** evaluate(...).mean_abs_error: the task's "mean |e| per step". */
-double mean_abs_error(PriorInstance &prior, const std::vector<Episode> &episodes,
-                      uint32_t steps = 200);
+double mean_abs_error(PriorInstance &prior, const std::vector<Episode> &episodes, uint32_t steps = 200);
 
 }  // namespace pi_test
 

@@ -33,9 +33,7 @@ std::vector<Episode> read_eval_episodes(const std::string &path) {
 
 std::vector<Episode> draw_episodes(uint32_t n, uint64_t seed) {
   std::mt19937_64 engine(seed);
-  const auto uniform10 = [&engine] {
-    return 10.0 * static_cast<double>(engine() >> 11) * 0x1.0p-53;
-  };
+  const auto uniform10 = [&engine] { return 10.0 * static_cast<double>(engine() >> 11) * 0x1.0p-53; };
   std::vector<Episode> episodes(n);
   for (Episode &e : episodes) {
     e.setpoint = uniform10();

@@ -2,8 +2,7 @@
 
 namespace pi_test {
 
-TankTuningPlant::TankTuningPlant(const std::vector<Episode> &episodes, uint32_t steps,
-                                 uint64_t seed) {
+TankTuningPlant::TankTuningPlant(const std::vector<Episode> &episodes, uint32_t steps, uint64_t seed) {
   for (const Episode &e : episodes) {
     setpoints_.push_back(e.setpoint);
     initial_states_.push_back(e.x1);
@@ -39,8 +38,7 @@ TankTuningPlant::TankTuningPlant(const std::vector<Episode> &episodes, uint32_t 
   plant_.seed = seed;
 }
 
-aidrl_status TankTuningPlant::on_reset(void *ctx, uint64_t seed, const double *x0, double *x,
-                                       double *y) {
+aidrl_status TankTuningPlant::on_reset(void *ctx, uint64_t seed, const double *x0, double *x, double *y) {
   auto *self = static_cast<TankTuningPlant *>(ctx);
   ++self->resets_;
   self->noise_ = aidrl::sdk::SeededRandom(seed);
@@ -51,8 +49,7 @@ aidrl_status TankTuningPlant::on_reset(void *ctx, uint64_t seed, const double *x
   return AIDRL_OK;
 }
 
-aidrl_status TankTuningPlant::on_step(void *ctx, const double *u, double *x, double *y,
-                                      double *u_applied) {
+aidrl_status TankTuningPlant::on_step(void *ctx, const double *u, double *x, double *y, double *u_applied) {
   auto *self = static_cast<TankTuningPlant *>(ctx);
   if (++self->steps_taken_ == self->fail_at_) return AIDRL_E_IO;
   const aidrl::double_tank::SampleResult s = self->model_.step(self->levels_, u[0], self->noise_);

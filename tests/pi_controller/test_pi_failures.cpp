@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
+using aidrl::PluginHost;
 using pi_test::Episode;
 using pi_test::FakePlantInfo;
 using pi_test::PriorInstance;
 using pi_test::TankTuningPlant;
-using aidrl::PluginHost;
 
 namespace {
 
@@ -42,8 +42,8 @@ std::vector<Episode> eval_subset(std::size_t n) {
  *  levels otherwise follow the double-tank model. */
 class BrokenPlant {
  public:
-  BrokenPlant(const std::vector<Episode> &episodes, uint32_t steps, double bad_value,
-              int64_t bad_after, double u_limit = std::numeric_limits<double>::infinity())
+  BrokenPlant(const std::vector<Episode> &episodes, uint32_t steps, double bad_value, int64_t bad_after,
+              double u_limit = std::numeric_limits<double>::infinity())
       : bad_value_(bad_value), bad_after_(bad_after), u_limit_(u_limit) {
     for (const Episode &e : episodes) {
       setpoints_.push_back(e.setpoint);
@@ -88,12 +88,11 @@ class BrokenPlant {
     y[0] = self->levels_.x2;
     return AIDRL_OK;
   }
-  static aidrl_status on_step(void *ctx, const double *u, double *x, double *y,
-                              double *u_applied) {
+  static aidrl_status on_step(void *ctx, const double *u, double *x, double *y, double *u_applied) {
     auto *self = static_cast<BrokenPlant *>(ctx);
     ++self->step_in_episode_;
-    const bool bad = self->bad_after_ > 0 ? self->step_in_episode_ >= self->bad_after_
-                                          : u[0] > self->u_limit_;
+    const bool bad =
+        self->bad_after_ > 0 ? self->step_in_episode_ >= self->bad_after_ : u[0] > self->u_limit_;
     // A NaN request (after a NaN level) is simulated as the safe 0 V, so the
     // trajectory itself stays finite; only the reported levels are broken.
     const double request = std::isnan(u[0]) ? 0.0 : u[0];
@@ -175,9 +174,8 @@ TEST_CASE("pi_controller failures: non-finite closed-loop costs never become the
     REQUIRE(prior.create_status() == AIDRL_OK);
     CHECK(prior.tune(plant.get()) == AIDRL_E_INTERNAL);
     INFO(host.log().text());
-    CHECK_THAT(prior.last_error(),
-               Catch::StartsWith("the closed-loop cost was not finite at any of the ") &&
-                   Catch::Contains("the gains are unchanged"));
+    CHECK_THAT(prior.last_error(), Catch::StartsWith("the closed-loop cost was not finite at any of the ") &&
+                                       Catch::Contains("the gains are unchanged"));
     CHECK(plant.bad_steps() > 0);
     CHECK(finite_gains(prior));
     CHECK(prior.param("kp") == 1.7);
@@ -267,7 +265,7 @@ struct WindupRun {
   double overshoot = 0.0;
 };
 
-constexpr double kUMax = 3.0;         // V: the pump is capped at 3 V
+constexpr double kUMax = 3.0;          // V: the pump is capped at 3 V
 constexpr double kUnreachable = 30.0;  // cm: steady state at 3 V is about 18.3 cm
 constexpr double kReachable = 10.0;    // cm
 constexpr int kHold = 40;              // steps at the unreachable set point
@@ -316,15 +314,12 @@ TEST_CASE("pi_controller failures: anti-windup bounds the integral at an unreach
   const WindupRun none = run_windup("none");
   const WindupRun conditional = run_windup("conditional");
   const WindupRun back = run_windup("back_calculation");
-  WARN("anti-windup: y at switch none " << none.y_at_switch << ", conditional "
-                                        << conditional.y_at_switch << ", back_calculation "
-                                        << back.y_at_switch << " cm; max |q| none "
-                                        << none.max_abs_integral << ", conditional "
-                                        << conditional.max_abs_integral << ", back_calculation "
-                                        << back.max_abs_integral << " V; overshoot none "
-                                        << none.overshoot << ", conditional "
-                                        << conditional.overshoot << ", back_calculation "
-                                        << back.overshoot << " cm");
+  WARN("anti-windup: y at switch none "
+       << none.y_at_switch << ", conditional " << conditional.y_at_switch << ", back_calculation "
+       << back.y_at_switch << " cm; max |q| none " << none.max_abs_integral << ", conditional "
+       << conditional.max_abs_integral << ", back_calculation " << back.max_abs_integral
+       << " V; overshoot none " << none.overshoot << ", conditional " << conditional.overshoot
+       << ", back_calculation " << back.overshoot << " cm");
 
   // The set point is out of reach and the loop saturated throughout, so
   // every run reaches the same level at the switch, below the new set point.

@@ -13,9 +13,9 @@
 #include <limits>
 #include <string>
 
+using aidrl::PluginHost;
 using pi_test::FakePlantInfo;
 using pi_test::PriorInstance;
-using aidrl::PluginHost;
 
 namespace {
 
@@ -35,8 +35,7 @@ void set_hand_gains(PluginHost &host, const char *scheme) {
 
 }  // namespace
 
-TEST_CASE("pi_controller: the integrator sums ki*e*Ts and reset() empties it",
-          "[pi_controller][law]") {
+TEST_CASE("pi_controller: the integrator sums ki*e*Ts and reset() empties it", "[pi_controller][law]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   const char *scheme = GENERATE("none", "conditional", "back_calculation");
@@ -191,8 +190,7 @@ TEST_CASE("pi_controller: clamp limits the output, anti-windup or not", "[pi_con
   CHECK(prior.compute(3.0, 5.0) == near(4.4));
 }
 
-TEST_CASE("pi_controller: start_input gives a bumpless start after each reset",
-          "[pi_controller][law]") {
+TEST_CASE("pi_controller: start_input gives a bumpless start after each reset", "[pi_controller][law]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "conditional");
@@ -263,8 +261,7 @@ TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][la
   }
 }
 
-TEST_CASE("pi_controller: a rejected compute() leaves the integrator unchanged",
-          "[pi_controller][law]") {
+TEST_CASE("pi_controller: a rejected compute() leaves the integrator unchanged", "[pi_controller][law]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const FakePlantInfo plant;
   set_hand_gains(host, "conditional");

@@ -16,9 +16,9 @@
 #include <utility>
 #include <vector>
 
+using aidrl::PluginHost;
 using pi_test::FakePlantInfo;
 using pi_test::PriorInstance;
-using aidrl::PluginHost;
 
 namespace {
 
@@ -192,8 +192,7 @@ TEST_CASE("pi_controller: the host refuses, before create(), the values the plug
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   const auto refused = [&](const char *name, const char *text, const std::string &why) {
     INFO(name << " = " << text);
-    CHECK_THROWS_WITH(host.set(name, text),
-                      Catch::Contains(std::string("[prior] ") + name + ": " + why));
+    CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(std::string("[prior] ") + name + ": " + why));
   };
   refused("kp_max", "inf", "value inf is out of range [-1e+12, 1e+12] V/cm");
   refused("ki", "-inf", "value -inf is out of range [-1e+12, 1e+12] V/(cm*s)");
@@ -206,8 +205,7 @@ TEST_CASE("pi_controller: the host refuses, before create(), the values the plug
   refused("tune_u0", "0.5", "wrong type: expected true or false");
   refused("anti_windup", "clamping", "'clamping' is not one of conditional|back_calculation|none");
   refused("tune_algorithm", "lbfgs", "'lbfgs' is not one of sbplx|");
-  refused("tune_polish_algorithm", "direct",
-          "'direct' is not one of sbplx|neldermead|bobyqa|cobyla|none");
+  refused("tune_polish_algorithm", "direct", "'direct' is not one of sbplx|neldermead|bobyqa|cobyla|none");
 }
 
 TEST_CASE("pi_controller: an empty or reversed search range is refused, naming both ends",
@@ -225,20 +223,17 @@ TEST_CASE("pi_controller: an empty or reversed search range is refused, naming b
     host.set("kp_min", 5.0);
     host.set("kp_max", 1.0);
     // No "pi_controller:" in front: the host names the plugin once.
-    CHECK(refused() ==
-          "kp_min (5) must be below kp_max (1): the tuner searches in [kp_min, kp_max]");
+    CHECK(refused() == "kp_min (5) must be below kp_max (1): the tuner searches in [kp_min, kp_max]");
   }
   SECTION("an empty search range for ki") {
     host.set("ki_min", 0.1);
     host.set("ki_max", 0.1);
-    CHECK(refused() ==
-          "ki_min (0.1) must be below ki_max (0.1): the tuner searches in [ki_min, ki_max]");
+    CHECK(refused() == "ki_min (0.1) must be below ki_max (0.1): the tuner searches in [ki_min, ki_max]");
   }
   SECTION("u0_min > u0_max") {
     host.set("u0_min", 3.0);
     host.set("u0_max", 2.5);
-    CHECK(refused() ==
-          "u0_min (3) must be below u0_max (2.5): the tuner searches in [u0_min, u0_max]");
+    CHECK(refused() == "u0_min (3) must be below u0_max (2.5): the tuner searches in [u0_min, u0_max]");
   }
 }
 
@@ -298,8 +293,7 @@ TEST_CASE("pi_controller: plants it cannot control are refused", "[pi_controller
     plant.u_max[0] = 0.0;
     PriorInstance prior(host, plant.info);
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
-    CHECK(prior.create_error() ==
-          "the plant's input 0 has bounds [10, 0]; need input_min < input_max");
+    CHECK(prior.create_error() == "the plant's input 0 has bounds [10, 0]; need input_min < input_max");
   }
   SECTION("no plant info") {
     const FakePlantInfo plant;
@@ -307,8 +301,7 @@ TEST_CASE("pi_controller: plants it cannot control are refused", "[pi_controller
     REQUIRE(lender.create_status() == AIDRL_OK);
     char err[256] = "";
     aidrl_prior *p = nullptr;
-    CHECK(host.prior_api().create(lender.host(), nullptr, &p, err, sizeof err) ==
-          AIDRL_E_INVALID_ARG);
+    CHECK(host.prior_api().create(lender.host(), nullptr, &p, err, sizeof err) == AIDRL_E_INVALID_ARG);
     CHECK(p == nullptr);
     CHECK(std::string(err) == "plant info is NULL");
   }

@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
+using aidrl::PluginHost;
 using pi_test::Episode;
 using pi_test::PriorInstance;
 using pi_test::TankTuningPlant;
-using aidrl::PluginHost;
 
 namespace {
 
@@ -82,8 +82,7 @@ TEST_CASE("pi_controller: the evaluation CSV holds the 100 episodes of docs/cano
   CHECK(eval_episodes()[0].x2 == 0.767284);
 }
 
-TEST_CASE("pi_controller: the default gains score the figure their doc gives",
-          "[pi_controller][tune]") {
+TEST_CASE("pi_controller: the default gains score the figure their doc gives", "[pi_controller][tune]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   TankTuningPlant plant(first_episodes(1), kSteps, 1);  // only for its plant info
   PriorInstance prior(host, plant.info());
@@ -92,9 +91,8 @@ TEST_CASE("pi_controller: the default gains score the figure their doc gives",
   CHECK(pi_test::mean_abs_error(prior, eval_episodes()) == Approx(0.444).margin(5e-4));
 }
 
-TEST_CASE(
-    "pi_controller: tune() lowers the cost and the tuned PI beats 0.55 cm on the evaluation set",
-    "[pi_controller][tune]") {
+TEST_CASE("pi_controller: tune() lowers the cost and the tuned PI beats 0.55 cm on the evaluation set",
+          "[pi_controller][tune]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   const std::vector<Episode> tuning_set = first_episodes(20);
@@ -165,8 +163,8 @@ TEST_CASE("pi_controller: a global algorithm with a local polish improves on the
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   INFO(host.log().text());
   CHECK(pi_test::mean_abs_error(prior, tuning_set) < 0.6 * before);
-  CHECK_THAT(host.log().text(), Catch::Contains("direct_l + sbplx") &&
-                                  Catch::Contains("direct_l: ") && Catch::Contains("; sbplx: "));
+  CHECK_THAT(host.log().text(), Catch::Contains("direct_l + sbplx") && Catch::Contains("direct_l: ") &&
+                                    Catch::Contains("; sbplx: "));
 }
 
 TEST_CASE("pi_controller: every algorithm runs and never returns worse gains than it started from",
@@ -241,8 +239,7 @@ TEST_CASE("pi_controller: a stop request ends tuning early with the best gains s
     CHECK(warned);
     // The best of the six full evaluations, not the abandoned seventh.
     CHECK(pi_test::mean_abs_error(prior, tuning_set) < before);
-    CHECK(logged_mean_abs_error(host) ==
-          Approx(pi_test::mean_abs_error(prior, tuning_set)).epsilon(1e-5));
+    CHECK(logged_mean_abs_error(host) == Approx(pi_test::mean_abs_error(prior, tuning_set)).epsilon(1e-5));
   }
   SECTION("before the first evaluation: the gains stay") {
     host.stop_after_polls(1);
@@ -267,8 +264,7 @@ TEST_CASE("pi_controller: a stop request ends tuning early with the best gains s
   }
 }
 
-TEST_CASE("pi_controller: progress is logged every tune_log_every evaluations",
-          "[pi_controller][tune]") {
+TEST_CASE("pi_controller: progress is logged every tune_log_every evaluations", "[pi_controller][tune]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   start_from_p_prior(host);
   host.set("tune_max_evaluations", 30.0);
@@ -281,8 +277,8 @@ TEST_CASE("pi_controller: progress is logged every tune_log_every evaluations",
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
   const std::string log = host.log().text();
   INFO(log);
-  CHECK_THAT(log, Catch::Contains("10/30 evaluations, best cost") &&
-                      Catch::Contains("20/30 evaluations") && Catch::Contains("30/30 evaluations"));
+  CHECK_THAT(log, Catch::Contains("10/30 evaluations, best cost") && Catch::Contains("20/30 evaluations") &&
+                      Catch::Contains("30/30 evaluations"));
   CHECK_THAT(log, Catch::Contains("tuning starts from kp 2 V/cm, ki 0 V/(cm*s), u0 5 V, cost "));
   CHECK_THAT(log, Catch::Contains("done (sbplx: evaluation budget used, 30 evaluations"));
   CHECK_THAT(log, Catch::Contains("kp 2 V/cm, ki 0 V/(cm*s), u0 5 V -> kp "));
@@ -323,8 +319,7 @@ TEST_CASE("pi_controller: the penalties trade tracking for a calmer input and le
   CHECK(plain.mean_abs_error <= damped.mean_abs_error);
 }
 
-TEST_CASE("pi_controller: a broken tuning plant is refused and the gains stay",
-          "[pi_controller][tune]") {
+TEST_CASE("pi_controller: a broken tuning plant is refused and the gains stay", "[pi_controller][tune]") {
   PluginHost host(AIDRL_PI_CONTROLLER_PLUGIN);
   TankTuningPlant plant(first_episodes(2), kSteps, 1);
   PriorInstance prior(host, plant.info());
@@ -384,14 +379,12 @@ TEST_CASE("pi_controller: a failing plant fails tune() with its status and keeps
   SECTION("while measuring the start") {
     plant.fail_at_step(2 * kSteps + 100);  // episode 2, step 99 of the first evaluation
     CHECK(prior.tune(plant.get()) == AIDRL_E_IO);
-    CHECK(prior.last_error() ==
-          "the tuning plant's step failed with status -6 in episode 2, step 99");
+    CHECK(prior.last_error() == "the tuning plant's step failed with status -6 in episode 2, step 99");
   }
   SECTION("during the search") {
     plant.fail_at_step(4 * kSteps * 5 + 1);  // first step of the 5th search evaluation
     CHECK(prior.tune(plant.get()) == AIDRL_E_IO);
-    CHECK(prior.last_error() ==
-          "the tuning plant's step failed with status -6 in episode 0, step 0");
+    CHECK(prior.last_error() == "the tuning plant's step failed with status -6 in episode 0, step 0");
   }
   CHECK(prior.param("kp") == 1.7);
   CHECK(prior.param("ki") == 0.012);
@@ -415,15 +408,13 @@ TEST_CASE("pi_controller: full tuning run with the default budget", "[.full]") {
   REQUIRE(prior.create_status() == AIDRL_OK);
   const auto t0 = std::chrono::steady_clock::now();
   REQUIRE(prior.tune(plant.get()) == AIDRL_OK);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const pi_test::ClosedLoopFigures full = pi_test::evaluate(prior, eval_episodes());
   for (const aidrl::LogLine &line : host.log().lines()) WARN(line.text);
-  WARN("tune took " << seconds << " s; kp " << prior.param("kp") << " V/cm, ki "
-                    << prior.param("ki") << " V/(cm*s), u0 " << prior.param("u0")
-                    << " V; evaluation set: mean |e| " << full.mean_abs_error
-                    << " cm, input variation " << full.input_variation << " V/step, overshoot "
-                    << full.overshoot << " cm");
+  WARN("tune took " << seconds << " s; kp " << prior.param("kp") << " V/cm, ki " << prior.param("ki")
+                    << " V/(cm*s), u0 " << prior.param("u0") << " V; evaluation set: mean |e| "
+                    << full.mean_abs_error << " cm, input variation " << full.input_variation
+                    << " V/step, overshoot " << full.overshoot << " cm");
   CHECK(full.mean_abs_error < 0.5);
 }
 

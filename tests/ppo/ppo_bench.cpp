@@ -44,7 +44,7 @@ Summary summarize(std::vector<double> v) {
 
 /** Times f: rounds of reps calls each, per-call seconds. */
 template <class F>
-Summary time_calls(F&& f, int reps, int rounds) {
+Summary time_calls(F &&f, int reps, int rounds) {
   for (int i = 0; i < reps; ++i) f();  // warm-up
   std::vector<double> t;
   for (int r = 0; r < rounds; ++r) {
@@ -55,7 +55,7 @@ Summary time_calls(F&& f, int reps, int rounds) {
   return summarize(t);
 }
 
-const char* backend() {
+const char *backend() {
 #if defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_USE_BLAS)
   return "Eigen over BLAS (EIGEN_USE_BLAS)";
 #elif defined(AIDRL_NN_EIGEN_GEMM)
@@ -72,7 +72,7 @@ void bench_gemm() {
   Matrix<float> w = Matrix<float>::Random(m, k), x = Matrix<float>::Random(k, n);
   Matrix<float> dz = Matrix<float>::Random(m, n), z(m, n), dw(m, k), wt(k, m);
   const double flop = 2.0 * m * k * n;
-  const auto report = [&](const char* what, Summary s) {
+  const auto report = [&](const char *what, Summary s) {
     std::printf("  %-34s best %6.1f GFLOP/s  median %6.1f GFLOP/s\n", what, flop / s.best * 1e-9,
                 flop / s.median * 1e-9);
   };
@@ -102,7 +102,7 @@ void bench_networks() {
   const auto pass = [&] {
     for (int epoch = 0; epoch < 16; ++epoch)
       for (const Index b : {256, 256, 256, 232}) {
-        const float* p = net.params().data();
+        const float *p = net.params().data();
         net.actor().forward(p, obs.leftCols(b));
         net.critic().forward(p, obs.leftCols(b));
         net.critic().backward(p, d_out.leftCols(b), net.grads().data());
@@ -119,10 +119,10 @@ void bench_networks() {
 }
 
 /** Collects one rollout of 5 episodes x 200 steps on a 1-D toy task. */
-void collect(aidrl::ppo::PpoLearner& learner, aidrl::nn::Rng& env) {
+void collect(aidrl::ppo::PpoLearner &learner, aidrl::nn::Rng &env) {
   double obs[3], next[3], action[1];
   for (int episode = 0; episode < 5; ++episode) {
-    for (double& o : obs) o = env.uniform(-1, 1);
+    for (double &o : obs) o = env.uniform(-1, 1);
     for (int t = 0; t < 200; ++t) {
       learner.act(obs, true, action);
       for (int i = 0; i < 3; ++i) next[i] = 0.9 * obs[i] + 0.1 * std::tanh(action[0]);
@@ -134,12 +134,12 @@ void collect(aidrl::ppo::PpoLearner& learner, aidrl::nn::Rng& env) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   const int updates = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
   std::printf("ppo_bench: one thread, GEMM backend: %s\n", backend());
 #ifdef EIGEN_USE_BLAS
   // OpenBLAS starts its own threads unless told otherwise.
-  const char* threads = std::getenv("OPENBLAS_NUM_THREADS");
+  const char *threads = std::getenv("OPENBLAS_NUM_THREADS");
   std::printf("  OPENBLAS_NUM_THREADS=%s%s\n", threads ? threads : "(unset)",
               threads && std::string(threads) == "1" ? "" : "  (set it to 1 for a one-thread figure)");
 #endif
@@ -172,8 +172,8 @@ int main(int argc, char** argv) {
   std::printf(
       "PPO update (obs 3, action 1, 1000 samples, 16 epochs, minibatches 256/256/256/232, "
       "3x128 tanh):\n");
-  std::printf("  %d updates: best %.2f ms  median %.2f ms  (update_ms stat: best %.2f ms)\n",
-              updates, w.best, w.median, summarize(internal).best);
+  std::printf("  %d updates: best %.2f ms  median %.2f ms  (update_ms stat: best %.2f ms)\n", updates, w.best,
+              w.median, summarize(internal).best);
 
   const double obs[3] = {0.1, -0.4, 0.7};
   double action[1];
@@ -185,7 +185,6 @@ int main(int argc, char** argv) {
         learner.observe(0.0, obs, false, false);
       },
       1000, 15);
-  std::printf("exploring act() + observe(): best %.3f us  median %.3f us\n", e.best * 1e6,
-              e.median * 1e6);
+  std::printf("exploring act() + observe(): best %.3f us  median %.3f us\n", e.best * 1e6, e.median * 1e6);
   return 0;
 }

@@ -1,8 +1,8 @@
 // GAE on short sequences computed by hand, with a time-limit truncation
 // (bootstrap folded into the reward), a termination (no bootstrap) and an
 // unfinished last episode (bootstrap from its next observation).
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -73,7 +73,8 @@ TEST_CASE("GAE: a terminated last step never reads its next value", "[gae]") {
   CHECK(adv[0] == Approx(1 + 0.81));
 }
 
-TEST_CASE("explained variance: by hand, NaN for constant returns, and independent of memory alignment", "[gae]") {
+TEST_CASE("explained variance: by hand, NaN for constant returns, and independent of memory alignment",
+          "[gae]") {
   const double values[] = {1, 2, 3, 4}, returns[] = {2, 2, 4, 4};
   // Var(r) = 1; r - v = {1, 0, 1, 0}: Var = 0.25; 1 - 0.25 / 1.
   CHECK(aidrl::ppo::explained_variance(4, values, returns) == 0.75);

@@ -14,7 +14,7 @@ using aidrl::nn::Matrix;
 using aidrl::nn::Op;
 
 template <class S>
-double rel_error(const Matrix<S>& got, const Matrix<S>& want) {
+double rel_error(const Matrix<S> &got, const Matrix<S> &want) {
   return static_cast<double>((got - want).norm() / std::max(want.norm(), S(1e-30)));
 }
 
@@ -35,8 +35,8 @@ void check_shape(Index m, Index k, Index n, Op op, bool accumulate, bool bias, d
   o.accumulate = accumulate;
   o.row_bias = bias ? row_bias.data() : nullptr;
   aidrl::nn::gemm<S>(got, a, b, op, o);
-  INFO("m " << m << " k " << k << " n " << n << " transposed " << (op == Op::kTransposed)
-            << " accumulate " << accumulate << " bias " << bias);
+  INFO("m " << m << " k " << k << " n " << n << " transposed " << (op == Op::kTransposed) << " accumulate "
+            << accumulate << " bias " << bias);
   CHECK(rel_error(got, want) < tol);
 }
 
@@ -104,7 +104,7 @@ TEST_CASE("gemm writes only its output block", "[gemm]") {
 }
 
 TEST_CASE("transpose_into is an exact transpose", "[gemm]") {
-  for (const auto& [r, c] : {std::pair<Index, Index>{128, 128}, {128, 3}, {32, 48}, {7, 5}}) {
+  for (const auto &[r, c] : {std::pair<Index, Index>{128, 128}, {128, 3}, {32, 48}, {7, 5}}) {
     const Matrix<float> src = Matrix<float>::Random(r, c);
     Matrix<float> dst(c, r);
     aidrl::nn::transpose_into<float>(dst, src);

@@ -19,8 +19,7 @@ using aidrl::nn::Matrix;
 using aidrl::nn::Vector;
 
 /** Central differences of f at x, one coordinate at a time. */
-Vector<double> numeric_gradient(Vector<double>& x, const std::function<double()>& f,
-                                double h = 1e-6) {
+Vector<double> numeric_gradient(Vector<double> &x, const std::function<double()> &f, double h = 1e-6) {
   Vector<double> g(x.size());
   for (Index i = 0; i < x.size(); ++i) {
     const double keep = x[i];
@@ -35,11 +34,11 @@ Vector<double> numeric_gradient(Vector<double>& x, const std::function<double()>
 }
 
 /** max |analytic - numeric| / max |numeric|. */
-double rel_error(const Vector<double>& analytic, const Vector<double>& numeric) {
+double rel_error(const Vector<double> &analytic, const Vector<double> &numeric) {
   return (analytic - numeric).cwiseAbs().maxCoeff() / numeric.cwiseAbs().maxCoeff();
 }
 
-Matrix<double> random_matrix(aidrl::nn::Rng& rng, Index r, Index c) {
+Matrix<double> random_matrix(aidrl::nn::Rng &rng, Index r, Index c) {
   Matrix<double> m(r, c);
   for (Index i = 0; i < m.size(); ++i) m.data()[i] = rng.normal();
   return m;
@@ -69,8 +68,7 @@ TEST_CASE("dense layer: weight, bias and input gradients", "[gradcheck]") {
     x = Eigen::Map<Matrix<double>>(xv.data(), in, batch);
     return loss();
   };
-  CHECK(rel_error(Eigen::Map<Vector<double>>(dx.data(), dx.size()), numeric_gradient(xv, loss_x)) <
-        1e-8);
+  CHECK(rel_error(Eigen::Map<Vector<double>>(dx.data(), dx.size()), numeric_gradient(xv, loss_x)) < 1e-8);
 }
 
 TEST_CASE("activations: backward from the stored output", "[gradcheck]") {
@@ -90,8 +88,7 @@ TEST_CASE("activations: backward from the stored output", "[gradcheck]") {
     Matrix<double> d = weight;
     aidrl::nn::backprop_activation_in_place<double>(d, h, act);
     INFO(aidrl::nn::activation_name(act));
-    CHECK(rel_error(Eigen::Map<Vector<double>>(d.data(), d.size()), numeric_gradient(zv, loss)) <
-          1e-8);
+    CHECK(rel_error(Eigen::Map<Vector<double>>(d.data(), d.size()), numeric_gradient(zv, loss)) < 1e-8);
   }
 }
 
@@ -106,12 +103,10 @@ TEST_CASE("MLP: every parameter of a 3-hidden-layer network", "[gradcheck]") {
     init.output_gain = 0.7;
     aidrl::nn::init_mlp(net, params.data(), rng, init);
     // Nonzero biases, so their gradients are exercised away from zero.
-    for (const auto& l : net.layers())
+    for (const auto &l : net.layers())
       for (Index i = 0; i < l.out; ++i) params[l.b_offset + i] = 0.1 * rng.normal();
     const Matrix<double> x = random_matrix(rng, 3, 11), weight = random_matrix(rng, 2, 11);
-    const auto loss = [&] {
-      return (weight.array() * net.forward(params.data(), x).array()).sum();
-    };
+    const auto loss = [&] { return (weight.array() * net.forward(params.data(), x).array()).sum(); };
     loss();
     Vector<double> grads = Vector<double>::Zero(params.size());
     net.backward(params.data(), weight, grads.data());
@@ -134,7 +129,7 @@ TEST_CASE("PPO loss: gradient w.r.t. every parameter including log std", "[gradc
   init.policy_head_gain = 1.0;  // a visible policy, so the clip is reached
   init.log_std_init = 0.0;
   net.initialize(rng, init);
-  Vector<double>& params = net.params();
+  Vector<double> &params = net.params();
   params[net.log_std_offset()] = 0.3;
   params[net.log_std_offset() + 1] = -0.4;
 
@@ -143,8 +138,8 @@ TEST_CASE("PPO loss: gradient w.r.t. every parameter including log std", "[gradc
   // Old log-probs offset from the current ones so that ratios fall inside
   // and on both sides outside [0.8, 1.2], away from the kinks.
   Matrix<double> diff(2, batch), log_prob(1, batch);
-  aidrl::ppo::gaussian_log_prob<double>(actions, net.actor().forward(params.data(), obs),
-                                        net.log_std(), diff, log_prob);
+  aidrl::ppo::gaussian_log_prob<double>(actions, net.actor().forward(params.data(), obs), net.log_std(), diff,
+                                        log_prob);
   const double offsets[] = {-0.6, -0.1, 0.0, 0.1, 0.6};
   Matrix<double> old_log_prob(1, batch);
   for (Index j = 0; j < batch; ++j) old_log_prob(0, j) = log_prob(0, j) - offsets[j % 5];

@@ -27,11 +27,11 @@ struct ToyEnv {
 
   explicit ToyEnv(uint64_t seed) : rng(seed) { reset(); }
   void reset() {
-    for (double& o : obs) o = rng.uniform(-1, 1);
+    for (double &o : obs) o = rng.uniform(-1, 1);
     t = 0;
   }
   /** n steps of act(explore) + observe. */
-  void run(PpoLearner& learner, int n) {
+  void run(PpoLearner &learner, int n) {
     for (int i = 0; i < n; ++i) {
       double a = 0, next[3];
       learner.act(obs, true, &a);
@@ -64,28 +64,28 @@ LearnerSetup setup(uint64_t seed, bool residual = false, long steps = 200) {
   return s;
 }
 
-std::vector<uint8_t> save(const PpoLearner& l) {
+std::vector<uint8_t> save(const PpoLearner &l) {
   std::vector<uint8_t> blob(l.state_size());
   l.save_state(blob.data());
   return blob;
 }
 
-bool same_bits(const aidrl::nn::Vector<float>& a, const aidrl::nn::Vector<float>& b) {
+bool same_bits(const aidrl::nn::Vector<float> &a, const aidrl::nn::Vector<float> &b) {
   return a.size() == b.size() &&
          std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(float)) == 0;
 }
 
-aidrl_status load_code(PpoLearner& l, const std::vector<uint8_t>& blob, std::string* message) {
+aidrl_status load_code(PpoLearner &l, const std::vector<uint8_t> &blob, std::string *message) {
   try {
     l.load_state(blob.data(), blob.size());
     return AIDRL_OK;
-  } catch (const aidrl::sdk::Error& e) {
+  } catch (const aidrl::sdk::Error &e) {
     if (message) *message = e.what();
     return e.code();
   }
 }
 
-double det_action(PpoLearner& l, const double* obs) {
+double det_action(PpoLearner &l, const double *obs) {
   double a = 0;
   l.act(obs, false, &a);
   return a;
@@ -170,8 +170,7 @@ TEST_CASE("save/load: continuing from a state is bit-identical", "[learner][stat
   CHECK(save(a) == save(b));
 }
 
-TEST_CASE("load_state rejects corrupt, truncated and foreign blobs, unchanged",
-          "[learner][state]") {
+TEST_CASE("load_state rejects corrupt, truncated and foreign blobs, unchanged", "[learner][state]") {
   const PpoConfig c = small_config();
   PpoLearner l(c, setup(12));
   ToyEnv env(1);
@@ -201,15 +200,17 @@ TEST_CASE("load_state rejects corrupt, truncated and foreign blobs, unchanged",
   std::vector<uint8_t> version = good;
   version[8] = 2;  // format version 2
   CHECK(load_code(l, version, &msg) == AIDRL_E_VERSION);
-  CHECK(msg == "the state has format version 2, this build reads version 1; load it with the build "
-               "that saved it");
+  CHECK(msg ==
+        "the state has format version 2, this build reads version 1; load it with the build "
+        "that saved it");
 
   PpoConfig other = c;
   other.epochs = 5;
   PpoLearner foreign(other, setup(12));
   CHECK(load_code(foreign, good, &msg) == AIDRL_E_INVALID_ARG);
-  CHECK(msg == "the state was saved with other hyperparameters (saved epochs=4, this learner "
-               "epochs=5); load it into a learner with the same settings");
+  CHECK(msg ==
+        "the state was saved with other hyperparameters (saved epochs=4, this learner "
+        "epochs=5); load it into a learner with the same settings");
 
   // After all the failures the instance is exactly as it was.
   CHECK(save(l) == before);
@@ -244,9 +245,8 @@ TEST_CASE("update statistics: names, order and values", "[learner]") {
   ToyEnv env(4);
   env.run(l, 1000);
   const auto s = l.update();
-  const char* names[] = {"policy_loss",   "value_loss",         "entropy", "approx_kl",
-                         "clip_fraction", "explained_variance", "std",     "grad_norm",
-                         "n_samples",     "update_ms"};
+  const char *names[] = {"policy_loss",        "value_loss", "entropy",   "approx_kl", "clip_fraction",
+                         "explained_variance", "std",        "grad_norm", "n_samples", "update_ms"};
   for (std::size_t i = 0; i < aidrl::ppo::UpdateStats::kCount; ++i) {
     CHECK(std::string(aidrl::ppo::UpdateStats::kNames[i]) == names[i]);
     CHECK(std::isfinite(s.values[i]));
@@ -272,7 +272,7 @@ TEST_CASE("input validation: lengths are checked by the plugin, values here", "[
   try {
     l.act(nan_obs, true, &a);
     FAIL("no error for a NaN observation");
-  } catch (const aidrl::sdk::Error& e) {
+  } catch (const aidrl::sdk::Error &e) {
     CHECK(e.code() == AIDRL_E_INVALID_ARG);
     CHECK(std::string(e.what()) == "obs[1] = nan is not finite; observations must be finite numbers");
   }
@@ -280,15 +280,14 @@ TEST_CASE("input validation: lengths are checked by the plugin, values here", "[
   try {
     l.observe(0.0, obs, false, false);
     FAIL("observe without act");
-  } catch (const aidrl::sdk::Error& e) {
+  } catch (const aidrl::sdk::Error &e) {
     CHECK(e.code() == AIDRL_E_BAD_STATE);
-    CHECK(std::string(e.what()) ==
-          "no transition to complete: call act with explore before each observe");
+    CHECK(std::string(e.what()) == "no transition to complete: call act with explore before each observe");
   }
   try {
     l.update();
     FAIL("update without data");
-  } catch (const aidrl::sdk::Error& e) {
+  } catch (const aidrl::sdk::Error &e) {
     CHECK(e.code() == AIDRL_E_BAD_STATE);
     CHECK(std::string(e.what()) ==
           "no transitions collected since the last update: call act with explore and observe "
@@ -308,7 +307,7 @@ TEST_CASE("setup: the host's sizes need one observation and one action", "[learn
     try {
       PpoLearner l(small_config(), s);
       return "";
-    } catch (const aidrl::sdk::Error& e) {
+    } catch (const aidrl::sdk::Error &e) {
       CHECK(e.code() == AIDRL_E_INVALID_ARG);
       return e.what();
     }

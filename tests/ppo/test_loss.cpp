@@ -32,8 +32,7 @@ TEST_CASE("Gaussian log-probability and entropy match the closed forms", "[loss]
     CHECK(lp(0, j) == Approx(want).epsilon(1e-14));
   }
   double want_h = 0;
-  for (Index d = 0; d < 2; ++d)
-    want_h += 0.5 * std::log(2 * kPi * std::exp(1.0) * std::exp(2 * log_std[d]));
+  for (Index d = 0; d < 2; ++d) want_h += 0.5 * std::log(2 * kPi * std::exp(1.0) * std::exp(2 * log_std[d]));
   CHECK(aidrl::ppo::gaussian_entropy<double>(log_std) == Approx(want_h).epsilon(1e-14));
 }
 

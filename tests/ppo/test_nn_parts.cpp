@@ -69,8 +69,7 @@ TEST_CASE("orthogonal init: W W^T or W^T W is gain^2 I", "[init]") {
   const Matrix<double> head = aidrl::nn::orthogonal(rng, 1, 128, 0.01);  // policy head
   CHECK((head * head.transpose())(0, 0) == Approx(1e-4).epsilon(1e-12));
   // Not a fixed matrix: two draws differ.
-  CHECK((aidrl::nn::orthogonal(rng, 4, 4, 1.0) - aidrl::nn::orthogonal(rng, 4, 4, 1.0)).norm() >
-        0.1);
+  CHECK((aidrl::nn::orthogonal(rng, 4, 4, 1.0) - aidrl::nn::orthogonal(rng, 4, 4, 1.0)).norm() > 0.1);
 }
 
 TEST_CASE("init_mlp: gains per layer, zero biases, optional zero head", "[init]") {
@@ -81,13 +80,13 @@ TEST_CASE("init_mlp: gains per layer, zero biases, optional zero head", "[init]"
   init.hidden_gain = std::sqrt(2.0);
   init.output_gain = 0.01;
   aidrl::nn::init_mlp(net, params.data(), rng, init);
-  const auto& l = net.layers();
+  const auto &l = net.layers();
   const auto w = [&](std::size_t i) {
     return aidrl::nn::dense_weights(l[i], params.data()).cast<double>().eval();
   };
   CHECK((w(1) * w(1).transpose() - 2.0 * Matrix<double>::Identity(128, 128)).norm() < 1e-4);
   CHECK((w(2) * w(2).transpose())(0, 0) == Approx(1e-4).epsilon(1e-5));
-  for (const auto& layer : l)
+  for (const auto &layer : l)
     CHECK(aidrl::nn::ConstVectorMap<float>(params.data() + layer.b_offset, layer.out).isZero(0));
   init.zero_output = true;
   aidrl::nn::init_mlp(net, params.data(), rng, init);

@@ -11,20 +11,20 @@
 
 #include "ppo.hpp"
 
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void *__libc_malloc(std::size_t);
+extern "C" void *__libc_realloc(void *, std::size_t);
 
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-extern "C" void* malloc(std::size_t n) {
+extern "C" void *malloc(std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   return __libc_malloc(n);
 }
 
-extern "C" void* realloc(void* p, std::size_t n) {
+extern "C" void *realloc(void *p, std::size_t n) {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
   return __libc_realloc(p, n);
 }
@@ -33,7 +33,7 @@ namespace {
 
 /** Allocations made by f. */
 template <class F>
-long allocations_in(F&& f) {
+long allocations_in(F &&f) {
   g_allocations = 0;
   g_counting = true;
   f();
@@ -41,10 +41,10 @@ long allocations_in(F&& f) {
   return g_allocations.load();
 }
 
-void collect(aidrl::ppo::PpoLearner& learner, aidrl::nn::Rng& env) {
+void collect(aidrl::ppo::PpoLearner &learner, aidrl::nn::Rng &env) {
   double obs[3], next[3], action = 0;
   for (int episode = 0; episode < 5; ++episode) {
-    for (double& o : obs) o = env.uniform(-1, 1);
+    for (double &o : obs) o = env.uniform(-1, 1);
     for (int t = 0; t < 200; ++t) {
       learner.act(obs, true, &action);
       for (int i = 0; i < 3; ++i) next[i] = 0.9 * obs[i] + 0.1 * std::tanh(action);
@@ -65,7 +65,7 @@ TEST_CASE("act, observe and update allocate nothing once sized", "[learner][allo
   aidrl::ppo::PpoLearner learner(aidrl::ppo::PpoConfig{}, s);  // the paper's sizes
   aidrl::nn::Rng env(3);
   // The counter works (through a volatile pointer: new/delete pairs may be elided).
-  void* (*volatile alloc)(std::size_t) = std::malloc;
+  void *(*volatile alloc)(std::size_t) = std::malloc;
   CHECK(allocations_in([&] { std::free(alloc(16)); }) == 1);
   CHECK(allocations_in([] {
           aidrl::nn::Matrix<float> m(64, 64);

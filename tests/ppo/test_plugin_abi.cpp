@@ -18,7 +18,7 @@ namespace {
 
 using aidrl::PluginHost;
 
-std::vector<double> parse_list(const std::string& text) {
+std::vector<double> parse_list(const std::string &text) {
   std::vector<double> v;
   std::stringstream ss(text);
   std::string item;
@@ -41,41 +41,26 @@ aidrl_learner_config config(uint64_t seed = 3, int32_t residual = 1) {
 
 TEST_CASE("plugin: descriptor and parameter schema", "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
-  const aidrl_plugin_descriptor* d = &host.descriptor();
+  const aidrl_plugin_descriptor *d = &host.descriptor();
   CHECK(d->struct_size == sizeof(aidrl_plugin_descriptor));
   CHECK(d->abi_major == 1);
   CHECK(d->kind == AIDRL_KIND_LEARNER);
   CHECK(std::string(d->name) == "ppo");
   CHECK(std::string(d->description).size() > 10);
-  const std::set<std::string> expected = {"learning_rate",
-                                          "adam_eps",
-                                          "hidden_sizes",
-                                          "activation",
-                                          "gamma",
-                                          "gae_lambda",
-                                          "clip_range",
-                                          "value_coef",
-                                          "entropy_coef",
-                                          "max_grad_norm",
-                                          "epochs",
-                                          "minibatch_size",
-                                          "log_std_init",
-                                          "normalize_advantage",
-                                          "ortho_init",
-                                          "hidden_gain",
-                                          "policy_head_gain",
-                                          "value_head_gain",
-                                          "zero_init_mean_head",
-                                          "critic_warmup_updates"};
+  const std::set<std::string> expected = {
+      "learning_rate", "adam_eps",         "hidden_sizes",    "activation",          "gamma",
+      "gae_lambda",    "clip_range",       "value_coef",      "entropy_coef",        "max_grad_norm",
+      "epochs",        "minibatch_size",   "log_std_init",    "normalize_advantage", "ortho_init",
+      "hidden_gain",   "policy_head_gain", "value_head_gain", "zero_init_mean_head", "critic_warmup_updates"};
   std::set<std::string> seen;
   for (uint32_t i = 0; i < d->n_params; ++i) {
-    const aidrl_param_info& p = *d->params[i];
+    const aidrl_param_info &p = *d->params[i];
     INFO("parameter " << p.name);
     CHECK(p.struct_size == sizeof(aidrl_param_info));
     CHECK(seen.insert(p.name).second);
     CHECK(std::string(p.doc).size() > 20);
     CHECK(p.unit != nullptr);
-    for (const char* c = p.name; *c; ++c) CHECK(((*c >= 'a' && *c <= 'z') || *c == '_'));
+    for (const char *c = p.name; *c; ++c) CHECK(((*c >= 'a' && *c <= 'z') || *c == '_'));
     if (p.type == AIDRL_PARAM_REAL || p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_BOOL) {
       CHECK(p.default_text == nullptr);
       CHECK(p.min_value <= p.default_value);
@@ -94,7 +79,7 @@ TEST_CASE("plugin: descriptor and parameter schema", "[plugin]") {
   }
   CHECK(seen == expected);
   // The paper's values, as the host hands them to create().
-  const aidrl::ParamSet& defaults = host.params();
+  const aidrl::ParamSet &defaults = host.params();
   CHECK(defaults.real("learning_rate") == 3e-4);
   CHECK(defaults.real("gae_lambda") == 0.97);
   CHECK(defaults.real("entropy_coef") == 0.02);
@@ -107,14 +92,14 @@ TEST_CASE("plugin: descriptor and parameter schema", "[plugin]") {
 
 TEST_CASE("plugin: create, act, observe, update, save and load through the table", "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
-  const aidrl_learner_api& a = host.learner_api();
+  const aidrl_learner_api &a = host.learner_api();
   REQUIRE(a.struct_size == sizeof(aidrl_learner_api));
   host.set("hidden_sizes", "32, 32");  // keep the test fast
   host.set("epochs", 2.0);
   const aidrl_learner_config cfg = config();
   const aidrl::LearnerInstance first = host.create_learner(cfg);
   REQUIRE(first.status() == AIDRL_OK);
-  aidrl_learner* const l = first.get();
+  aidrl_learner *const l = first.get();
   REQUIRE(l != nullptr);
   CHECK(std::string(a.last_error(l)).empty());
 
@@ -161,7 +146,7 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   const aidrl_learner_config cfg2 = config(77);
   const aidrl::LearnerInstance second = host.create_learner(cfg2);
   REQUIRE(second.status() == AIDRL_OK);
-  aidrl_learner* const m = second.get();
+  aidrl_learner *const m = second.get();
   REQUIRE(a.load_state(m, blob.data(), blob.size()) == AIDRL_OK);
   double other = 0;
   a.act(m, obs, 3, 0, &other, 1);
@@ -171,12 +156,12 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
 
 TEST_CASE("plugin: wrong lengths and non-finite inputs are rejected with a message", "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
-  const aidrl_learner_api& a = host.learner_api();
+  const aidrl_learner_api &a = host.learner_api();
   host.set("hidden_sizes", "16");
   const aidrl_learner_config cfg = config();
   const aidrl::LearnerInstance learner = host.create_learner(cfg);
   REQUIRE(learner.status() == AIDRL_OK);
-  aidrl_learner* const l = learner.get();
+  aidrl_learner *const l = learner.get();
   double obs[3] = {0, 0, 0}, action[2];
   CHECK(a.act(l, obs, 2, 0, action, 1) == AIDRL_E_INVALID_ARG);
   CHECK(std::string(a.last_error(l)).find("obs: length 2, expected 3") != std::string::npos);
@@ -198,11 +183,11 @@ TEST_CASE("plugin: wrong lengths and non-finite inputs are rejected with a messa
 TEST_CASE("plugin: a bad parameter is refused by the host or fails create with its code and a message",
           "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
-  const aidrl_learner_api& a = host.learner_api();
+  const aidrl_learner_api &a = host.learner_api();
   const aidrl_learner_config cfg = config();
   // Values the schema rules out: the host refuses them as a manifest's,
   // naming the key, before any create().
-  const auto refused = [&](const char* name, const char* text) {
+  const auto refused = [&](const char *name, const char *text) {
     INFO(name << " = " << text);
     CHECK_THROWS_AS(host.set(name, text), aidrl::ManifestError);
     CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(name));
@@ -219,7 +204,7 @@ TEST_CASE("plugin: a bad parameter is refused by the host or fails create with i
     CHECK(failed.status() == AIDRL_E_DISCARD);  // passed on
     CHECK(failed.get() == nullptr);
     CHECK(failed.error().find("clip_range") != std::string::npos);
-    aidrl_learner* p = reinterpret_cast<aidrl_learner*>(&unresolved);  // must be reset to NULL
+    aidrl_learner *p = reinterpret_cast<aidrl_learner *>(&unresolved);  // must be reset to NULL
     char err[256] = "";
     CHECK(a.create(failed.host(), &cfg, &p, err, sizeof err) == AIDRL_E_DISCARD);
     CHECK(p == nullptr);
@@ -230,7 +215,7 @@ TEST_CASE("plugin: a bad parameter is refused by the host or fails create with i
     const aidrl::LearnerInstance failed = host.create_learner(zero);
     CHECK(failed.status() == AIDRL_E_INVALID_ARG);
     CHECK(failed.error().find("action size") != std::string::npos);
-    aidrl_learner* p = nullptr;
+    aidrl_learner *p = nullptr;
     char tiny[8];
     CHECK(a.create(failed.host(), nullptr, &p, tiny, sizeof tiny) == AIDRL_E_INVALID_ARG);
     CHECK(std::strlen(tiny) == 7);  // truncated into the caller's buffer

@@ -39,8 +39,8 @@ TEST_CASE("plugin messages: argument and value errors name the argument only", "
   SmallHost h;
   const aidrl::LearnerInstance learner = h.host.create_learner(small_config());
   REQUIRE(learner.status() == AIDRL_OK);
-  const aidrl_learner_api& a = learner.api();
-  aidrl_learner* const l = learner.get();
+  const aidrl_learner_api &a = learner.api();
+  aidrl_learner *const l = learner.get();
   double obs[3] = {0.1, 0.2, 0.3}, action = 0;
 
   CHECK(a.act(l, obs, 2, 1, &action, 1) == AIDRL_E_INVALID_ARG);
@@ -66,8 +66,8 @@ TEST_CASE("plugin messages: update, save_state and create refusals say how to fi
   SmallHost h;
   const aidrl::LearnerInstance learner = h.host.create_learner(small_config());
   REQUIRE(learner.status() == AIDRL_OK);
-  const aidrl_learner_api& a = learner.api();
-  aidrl_learner* const l = learner.get();
+  const aidrl_learner_api &a = learner.api();
+  aidrl_learner *const l = learner.get();
 
   CHECK(a.update(l, nullptr) == AIDRL_E_BAD_STATE);
   CHECK(learner.last_error() ==

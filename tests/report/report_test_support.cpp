@@ -21,8 +21,8 @@ std::string cli_path() { return AIDRL_TEST_CLI; }
 
 TempDir::TempDir() {
   static std::atomic<int> counter{0};
-  const fs::path p =
-      fs::temp_directory_path() / ("aidrl-report-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  const fs::path p = fs::temp_directory_path() /
+                     ("aidrl-report-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   fs::remove_all(p);
   fs::create_directories(p);
   path_ = p.string();
@@ -58,20 +58,24 @@ static std::string number(double v) {
   return buf;
 }
 
-void write_run(const std::string &dir, const std::string &method, uint64_t seed, const std::vector<Eval> &evals,
-               bool finished, const std::string &label) {
-  const nlohmann::json info{{"experiment", "synthetic"},   {"experiment_file", ""},
-                            {"method", method},            {"label", label.empty() ? method : label},
-                            {"manifest", "/nowhere.toml"}, {"seed", seed},
+void write_run(const std::string &dir, const std::string &method, uint64_t seed,
+               const std::vector<Eval> &evals, bool finished, const std::string &label) {
+  const nlohmann::json info{{"experiment", "synthetic"},
+                            {"experiment_file", ""},
+                            {"method", method},
+                            {"label", label.empty() ? method : label},
+                            {"manifest", "/nowhere.toml"},
+                            {"seed", seed},
                             {"total_steps", evals.empty() ? 0 : evals.back().steps},
-                            {"eval_every", 1000},          {"overrides", nlohmann::json::object()},
+                            {"eval_every", 1000},
+                            {"overrides", nlohmann::json::object()},
                             {"status", finished ? "finished" : "running"}};
   write_text(dir + "/run.json", info.dump(2));
   write_text(dir + "/manifest.toml", "[training]\nseed = " + std::to_string(seed) + "\n");
   std::string csv = "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n";
   for (const Eval &e : evals)
-    csv += std::to_string(e.steps) + "," + std::to_string(e.steps / 1000) + "," + number(-200.0 * e.mean_abs_error_cm) +
-           ",1," + number(e.mean_abs_error_cm) + ",0.005\n";
+    csv += std::to_string(e.steps) + "," + std::to_string(e.steps / 1000) + "," +
+           number(-200.0 * e.mean_abs_error_cm) + ",1," + number(e.mean_abs_error_cm) + ",0.005\n";
   write_text(dir + "/evaluations.csv", csv);
   if (finished) write_text(dir + "/final.ckpt", "");
 }

@@ -41,8 +41,8 @@ struct Eval {
 
 /// Writes an experiment run folder: run.json, manifest.toml, evaluations.csv
 /// and, if finished, an (empty) final.ckpt.
-void write_run(const std::string &dir, const std::string &method, uint64_t seed, const std::vector<Eval> &evals,
-               bool finished = true, const std::string &label = "");
+void write_run(const std::string &dir, const std::string &method, uint64_t seed,
+               const std::vector<Eval> &evals, bool finished = true, const std::string &label = "");
 
 /// Writes a baseline folder: baseline.json and manifest.toml.
 void write_baseline(const std::string &dir, const std::string &name, double mean_abs_error_cm);

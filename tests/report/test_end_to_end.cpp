@@ -51,16 +51,21 @@ std::vector<Row> rows_of(const std::string &path) {
 TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
   TempDir tmp;
   const std::string examples = source_dir() + "/examples";
-  write_text(tmp.at("tiny.toml"), "[experiment]\nname = \"tiny\"\nseeds = [1, 2]\ntotal_steps = 5000\neval_every = 2500\n"
-                                  "tracking_setpoints = [3, 7]\ntracking_steps_each = 100\n\n"
-                                  "[[baseline]]\nname = \"P prior\"\nmanifest = \"" + examples + "/p_prior.toml\"\n\n"
-                                  "[[method]]\nname = \"ResidualPPO\"\nmanifest = \"" + examples + "/residual_ppo.toml\"\n");
+  write_text(tmp.at("tiny.toml"),
+             "[experiment]\nname = \"tiny\"\nseeds = [1, 2]\ntotal_steps = 5000\neval_every = 2500\n"
+             "tracking_setpoints = [3, 7]\ntracking_steps_each = 100\n\n"
+             "[[baseline]]\nname = \"P prior\"\nmanifest = \"" +
+                 examples +
+                 "/p_prior.toml\"\n\n"
+                 "[[method]]\nname = \"ResidualPPO\"\nmanifest = \"" +
+                 examples + "/residual_ppo.toml\"\n");
   NullLogger quiet;
   aidrl::ExperimentOptions eo;
   eo.out_dir = tmp.at("out");
   eo.jobs = 2;
   eo.logger = &quiet;
-  const aidrl::ExperimentOutcome run = aidrl::run_experiment(aidrl::ExperimentSpec::load(tmp.at("tiny.toml")), eo);
+  const aidrl::ExperimentOutcome run =
+      aidrl::run_experiment(aidrl::ExperimentSpec::load(tmp.at("tiny.toml")), eo);
   REQUIRE(run.failures.empty());
 
   aidrl::ReportOptions o;
@@ -73,9 +78,11 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
   CHECK(r.data.warnings.empty());  // among them: the re-run evaluation differing from the logs
   for (const std::string &w : r.data.warnings) UNSCOPED_INFO(w);
 
-  std::vector<std::string> files{"summary.csv", "summary_methods.csv", "tracking_segments.csv", "summary.json", "report.md"};
+  std::vector<std::string> files{"summary.csv", "summary_methods.csv", "tracking_segments.csv",
+                                 "summary.json", "report.md"};
   if (o.plots)
-    for (const char *p : {"learning_curve_abs_error", "learning_curve_return", "tracking_output", "tracking_input"})
+    for (const char *p :
+         {"learning_curve_abs_error", "learning_curve_return", "tracking_output", "tracking_input"})
       for (const char *ext : {".png", ".svg"}) files.push_back(std::string(p) + ext);
   for (const std::string &f : files) {
     INFO(f);
@@ -86,8 +93,10 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
     // and height, big-endian, after the 8-byte signature and chunk header),
     // and carries more than a blank canvas would compress to.
     const std::pair<const char *, std::pair<uint32_t, uint32_t>> sizes[] = {
-        {"learning_curve_abs_error", {1000, 600}}, {"learning_curve_return", {1000, 600}},
-        {"tracking_output", {1000, 550}}, {"tracking_input", {1000, 550}}};
+        {"learning_curve_abs_error", {1000, 600}},
+        {"learning_curve_return", {1000, 600}},
+        {"tracking_output", {1000, 550}},
+        {"tracking_input", {1000, 550}}};
     for (const auto &[name, wh] : sizes) {
       INFO(name);
       const std::string png = read_text(tmp.at(std::string("report/") + name + ".png"));
@@ -124,8 +133,10 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
     const json &p = m["curve"][i];
     CHECK(p["steps"] == s1[i].steps);
     CHECK(p["seeds"] == 2);
-    CHECK(p["mean_abs_error_cm"].get<double>() == Approx((s1[i].mean_abs_error_cm + s2[i].mean_abs_error_cm) / 2));
-    CHECK(p["std_abs_error_cm"].get<double>() == Approx(std::fabs(s1[i].mean_abs_error_cm - s2[i].mean_abs_error_cm) / 2));
+    CHECK(p["mean_abs_error_cm"].get<double>() ==
+          Approx((s1[i].mean_abs_error_cm + s2[i].mean_abs_error_cm) / 2));
+    CHECK(p["std_abs_error_cm"].get<double>() ==
+          Approx(std::fabs(s1[i].mean_abs_error_cm - s2[i].mean_abs_error_cm) / 2));
     CHECK(p["mean_return"].get<double>() == Approx((s1[i].mean_return + s2[i].mean_return) / 2));
     CHECK(p["std_return"].get<double>() == Approx(std::fabs(s1[i].mean_return - s2[i].mean_return) / 2));
   }
@@ -153,7 +164,8 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
   // report's own trajectories is the logs' final figure.
   REQUIRE(m["evaluation_set"].is_object());
   CHECK(m["evaluation_set"]["episodes"] == 100);
-  CHECK(m["evaluation_set"]["mean_abs_error_cm"].get<double>() == Approx(m["mean_abs_error_cm"].get<double>()).epsilon(1e-12));
+  CHECK(m["evaluation_set"]["mean_abs_error_cm"].get<double>() ==
+        Approx(m["mean_abs_error_cm"].get<double>()).epsilon(1e-12));
   CHECK(m["evaluation_set"]["std_abs_error_cm"].get<double>() ==
         Approx(m["std_abs_error_cm"].get<double>()).epsilon(1e-9).margin(1e-12));
   CHECK(m["evaluation_set"]["seeds"] == json::array({1, 2}));
@@ -171,9 +183,10 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
 
   // The command line prints the same object with --json (from the logs alone, quickly).
   int status = -1;
-  const std::string out = run_command(cli_path() + " report '" + tmp.at("out") + "' --out '" + tmp.at("report2") +
-                                          "' --json --no-plots --no-closed-loop 2>/dev/null",
-                                      status);
+  const std::string out =
+      run_command(cli_path() + " report '" + tmp.at("out") + "' --out '" + tmp.at("report2") +
+                      "' --json --no-plots --no-closed-loop 2>/dev/null",
+                  status);
   REQUIRE(status == 0);
   const json cli = json::parse(out);
   CHECK(cli["methods"][0]["mean_abs_error_cm"] == m["mean_abs_error_cm"]);

@@ -117,12 +117,14 @@ TEST_CASE("the same run in two shards is kept once, with a warning", "[merge]") 
 
 TEST_CASE("a run folder of plain aidrl train is named by its folder or its manifest", "[merge]") {
   TempDir tmp;
-  const std::string csv = "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-400,1,2,0.1\n";
+  const std::string csv =
+      "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-400,1,2,0.1\n";
   // runs/ppo-seed7: the default --out of `aidrl train examples/ppo.toml --seed 7`.
   write_text(tmp.at("runs/ppo-seed7/evaluations.csv"), csv);
-  write_text(tmp.at("runs/ppo-seed7/manifest.toml"),
-             "# Resolved from /somewhere/examples/ppo.toml by aidrl: every value that ran, defaults included.\n"
-             "[training]\nseed = 7\ntotal_steps = 1000\n");
+  write_text(
+      tmp.at("runs/ppo-seed7/manifest.toml"),
+      "# Resolved from /somewhere/examples/ppo.toml by aidrl: every value that ran, defaults included.\n"
+      "[training]\nseed = 7\ntotal_steps = 1000\n");
   // runs/mine/seed_4: the method is the parent folder.
   write_text(tmp.at("runs/mine/seed_4/evaluations.csv"), csv);
   write_text(tmp.at("runs/mine/seed_4/manifest.toml"), "[training]\nseed = 4\n");
@@ -139,7 +141,8 @@ TEST_CASE("a run folder of plain aidrl train is named by its folder or its manif
 
 TEST_CASE("evaluations.csv problems name the file and line", "[merge]") {
   TempDir tmp;
-  write_text(tmp.at("e.csv"), "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-1,0,x,0\n");
+  write_text(tmp.at("e.csv"),
+             "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-1,0,x,0\n");
   try {
     aidrl::read_evaluations_csv(tmp.at("e.csv"));
     FAIL("no error");

@@ -68,7 +68,8 @@ TEST_CASE("first-order step response: no overshoot, 2 % settling at tau ln 50", 
   CHECK(m.iae == Approx(iae).epsilon(1e-12));
   CHECK(m.mean_abs_error == Approx(iae / (n * ts)).epsilon(1e-12));
   // Steady state: the last 10 periods, j = 91..100.
-  CHECK(s.steady_state_error == Approx(std::pow(q, 91) * (1 - std::pow(q, 10)) / (1 - q) / 10).epsilon(1e-12));
+  CHECK(s.steady_state_error ==
+        Approx(std::pow(q, 91) * (1 - std::pow(q, 10)) / (1 - q) / 10).epsilon(1e-12));
   // The input falls monotonically from 2q to 2q^100.
   CHECK(m.input_total_variation == Approx(2 * (q - std::pow(q, n))).epsilon(1e-12));
   CHECK(m.saturation_time_s == 0.0);
@@ -77,16 +78,18 @@ TEST_CASE("first-order step response: no overshoot, 2 % settling at tau ln 50", 
   CHECK(*m.settling_time_s_mean == Approx(40.0).margin(1e-12));
 }
 
-TEST_CASE("underdamped second-order response: overshoot exp(-pi zeta / sqrt(1 - zeta^2)), up and down", "[metrics]") {
+TEST_CASE("underdamped second-order response: overshoot exp(-pi zeta / sqrt(1 - zeta^2)), up and down",
+          "[metrics]") {
   // Peak time 10 s falls on a sample (Ts = 0.5 s), so the sampled peak is the true one.
   const double zeta = 0.5, tp = 10.0, ts = 0.5;
   const double wd = M_PI / tp, wn = wd / std::sqrt(1 - zeta * zeta);
   auto unit_step = [&](double t) {
-    return 1 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
+    return 1 - std::exp(-zeta * wn * t) *
+                   (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t));
   };
   Trajectory t;
   t.sample_time_s = ts;
-  for (int k = 0; k < 400; ++k) t.add(2.0, 5.0, 2.0 * unit_step((k + 1) * ts));         // 0 -> 2
+  for (int k = 0; k < 400; ++k) t.add(2.0, 5.0, 2.0 * unit_step((k + 1) * ts));        // 0 -> 2
   for (int k = 0; k < 400; ++k) t.add(0.5, 3.0, 2.0 - 1.5 * unit_step((k + 1) * ts));  // 2 -> 0.5
   const auto m = trajectory_metrics(t, kBounds);
   REQUIRE(m.segments.size() == 2);
@@ -110,16 +113,19 @@ TEST_CASE("underdamped second-order response: overshoot exp(-pi zeta / sqrt(1 - 
     const double band = 0.02 * std::fabs(s.step_size);
     const auto from = s.first + static_cast<std::size_t>(std::lround(*s.settling_time_s / ts)) - 1;
     CHECK(std::fabs(t.setpoint[from - 1] - t.output[from - 1]) > band);
-    for (std::size_t k = from; k < s.first + s.periods; ++k) CHECK(std::fabs(t.setpoint[k] - t.output[k]) <= band);
+    for (std::size_t k = from; k < s.first + s.periods; ++k)
+      CHECK(std::fabs(t.setpoint[k] - t.output[k]) <= band);
   }
 }
 
 TEST_CASE("piecewise trajectory: IAE, steady-state error, settling, total variation and saturation by hand",
           "[metrics]") {
   // Segment A: 0 -> 4 cm over 10 periods of 2 s; segment B: 4 -> 1 cm over 20.
-  std::vector<double> r(10, 4.0), y{1, 2, 3, 3.9, 4.3, 4.1, 4.05, 3.95, 4.02, 3.9}, u{10, 10, 10, 7, 3, 4, 4, 4, 4, 4};
+  std::vector<double> r(10, 4.0), y{1, 2, 3, 3.9, 4.3, 4.1, 4.05, 3.95, 4.02, 3.9},
+      u{10, 10, 10, 7, 3, 4, 4, 4, 4, 4};
   r.insert(r.end(), 20, 1.0);
-  const std::vector<double> yb{3.5, 2.5, 1.8, 1.3, 1.1, 0.95, 0.97, 1.03, 1.01, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1.02, 0.98};
+  const std::vector<double> yb{3.5, 2.5, 1.8, 1.3, 1.1, 0.95, 0.97, 1.03, 1.01, 1,
+                               1,   1,   1,   1,   1,   1,    1,    1,    1.02, 0.98};
   y.insert(y.end(), yb.begin(), yb.end());
   const std::vector<double> ub{0, 0, 0, 1, 2};
   u.insert(u.end(), ub.begin(), ub.end());
@@ -136,7 +142,7 @@ TEST_CASE("piecewise trajectory: IAE, steady-state error, settling, total variat
   CHECK(*a.overshoot_pct == Approx(7.5).margin(1e-10));
   CHECK(a.steady_state_error == Approx(0.1).margin(1e-12));  // the last period (10 % of 10)
   CHECK_FALSE(a.settling_time_s);                            // ends at 0.1 cm, outside 0.02 * 4 = 0.08
-  CHECK(a.input_total_variation == Approx(3 + 4 + 1));      // 10,10,10,7,3,4,...
+  CHECK(a.input_total_variation == Approx(3 + 4 + 1));       // 10,10,10,7,3,4,...
   CHECK(a.saturation_time_s == 6.0);                         // three periods at 10 V
 
   // B: |e| = 2.5, 1.5, .8, .3, .1, .05, .03, .03, .01, 0 x 9, .02, .02 (sum 5.36).
@@ -196,12 +202,14 @@ TEST_CASE("metrics refuse malformed trajectories", "[metrics]") {
   Trajectory no_time = from(2.0, 0.0, {1}, {1}, {0.5});
   no_time.sample_time_s = 0.0;
   CHECK_THROWS_AS(trajectory_metrics(no_time, kBounds), std::invalid_argument);
-  CHECK_THROWS_AS(trajectory_metrics(from(2.0, 0.0, {1}, {1}, {0.5}), InputBounds{1.0, 1.0}), std::invalid_argument);
+  CHECK_THROWS_AS(trajectory_metrics(from(2.0, 0.0, {1}, {1}, {0.5}), InputBounds{1.0, 1.0}),
+                  std::invalid_argument);
 }
 
 TEST_CASE("evaluation-set averages pool relative figures over the episodes that have them", "[metrics]") {
-  const auto settled = trajectory_metrics(first_order(10.0, 1.0, 100), kBounds);               // settles at 40 s
-  const auto unsettled = trajectory_metrics(from(1.0, 0.0, {2, 2}, {10, 10}, {1.0, 2.5}), kBounds);  // ends 25 % over
+  const auto settled = trajectory_metrics(first_order(10.0, 1.0, 100), kBounds);  // settles at 40 s
+  const auto unsettled =
+      trajectory_metrics(from(1.0, 0.0, {2, 2}, {10, 10}, {1.0, 2.5}), kBounds);  // ends 25 % over
   const auto a = aidrl::average_over_episodes({settled, unsettled});
   CHECK(a.episodes == 2);
   CHECK(a.segments == 2);

@@ -17,16 +17,11 @@ enum class Fault { none, error, bad_alloc, std_exception, unknown };
 /** Throws what fault names (an Error carries AIDRL_E_IO). */
 inline void raise(Fault fault) {
   switch (fault) {
-    case Fault::none:
-      return;
-    case Fault::error:
-      throw aidrl::sdk::Error(AIDRL_E_IO, "sensor read failed; check the cable");
-    case Fault::bad_alloc:
-      throw std::bad_alloc();
-    case Fault::std_exception:
-      throw std::runtime_error("model diverged");
-    case Fault::unknown:
-      throw 42;
+    case Fault::none: return;
+    case Fault::error: throw aidrl::sdk::Error(AIDRL_E_IO, "sensor read failed; check the cable");
+    case Fault::bad_alloc: throw std::bad_alloc();
+    case Fault::std_exception: throw std::runtime_error("model diverged");
+    case Fault::unknown: throw 42;
   }
 }
 

@@ -22,8 +22,8 @@ TEST_CASE("format_number writes the shortest text of common values", "[sdk][form
 }
 
 TEST_CASE("format_number reads back to the same double", "[sdk][format]") {
-  const double values[] = {0.1,     1e-300, -2.5,    1.0 / 3.0, 2.0 / 3.0, 981.0,  0.0019,
-                           DBL_MAX, DBL_MIN, 5e-324, -0.0,      1e21,      1e-7,   9007199254740993.0};
+  const double values[] = {0.1,     1e-300,  -2.5,   1.0 / 3.0, 2.0 / 3.0, 981.0, 0.0019,
+                           DBL_MAX, DBL_MIN, 5e-324, -0.0,      1e21,      1e-7,  9007199254740993.0};
   for (const double v : values) {
     const std::string text = format_number(v);
     INFO(text);

@@ -35,8 +35,8 @@ const char *const kOutputs[] = {"x2"};
 const char *const kOutputUnits[] = {"cm"};
 const char *const kInputs[] = {"u"};
 const char *const kInputUnits[] = {"V"};
-const aidrl::sdk::PlantNames<2, 1, 1> kNames{kStates,  kStateUnits, kOutputs,
-                                             kOutputUnits, kInputs,  kInputUnits};
+const aidrl::sdk::PlantNames<2, 1, 1> kNames{kStates,      kStateUnits, kOutputs,
+                                             kOutputUnits, kInputs,     kInputUnits};
 
 /** Two states, one output, one input: x1 <- u, x2 <- old x1. */
 class ProbePlant {
@@ -87,9 +87,7 @@ class ProbePlant {
 /** Only the required members: the optional entries stay NULL. */
 class MinimalPlant {
  public:
-  explicit MinimalPlant(const aidrl_host *) {
-    shape.link(AIDRL_PLANT_FLAG_SIMULATOR, 1.0, kNames);
-  }
+  explicit MinimalPlant(const aidrl_host *) { shape.link(AIDRL_PLANT_FLAG_SIMULATOR, 1.0, kNames); }
   const aidrl_plant_info &info() const { return shape.info; }
   void reset(uint64_t, const double *, double *, double *) {}
   void step(const double *, double *, double *, double *) {}

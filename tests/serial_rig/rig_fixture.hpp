@@ -39,8 +39,7 @@ inline std::vector<std::string> lockstep_args(std::vector<std::string> extra = {
 
 /** An emulator and a host whose parameters point the driver at it. */
 struct RigFixture {
-  explicit RigFixture(const std::vector<std::string> &emulator_args = lockstep_args())
-      : emu(emulator_args) {
+  explicit RigFixture(const std::vector<std::string> &emulator_args = lockstep_args()) : emu(emulator_args) {
     host.set("device", emu.device());
     host.set("lockstep", 1.0);
     host.set("reply_timeout", 0.05);

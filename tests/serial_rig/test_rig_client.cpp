@@ -24,7 +24,8 @@ using namespace aidrl::serial_rig;
 namespace {
 
 std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -76,7 +77,8 @@ class HandRig {
 
 }  // namespace
 
-TEST_CASE("serial_rig client: the reply behind noise answers the resent request", "[serial_rig][client][noise]") {
+TEST_CASE("serial_rig client: the reply behind noise answers the resent request",
+          "[serial_rig][client][noise]") {
   HandRig rig;
   rig_test::DriverHost host;
   PortSettings port_settings;

@@ -11,8 +11,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cmath>
 #include <climits>
+#include <cmath>
 #include <thread>
 
 using aidrl::serial_rig::RigPlant;
@@ -37,8 +37,8 @@ TEST_CASE("serial_rig driver: identifies the rig at connect and stops its pump",
   CHECK(plant->identity().channels == 2);
   CHECK(f.host.log().contains("connected to AIDRL-TANK-RIG firmware 1.0.0 (2 channels)"));
   const auto s = f.emu.state();
-  CHECK(s.at("commands") == 3);        // ID, WDT, STOP
-  CHECK(s.at("wdt_ms") == 5000);       // watchdog_timeout's default
+  CHECK(s.at("commands") == 3);   // ID, WDT, STOP
+  CHECK(s.at("wdt_ms") == 5000);  // watchdog_timeout's default
   CHECK(s.at("pump") == 0.0);
   plant.reset();
   check_pump_off(f.emu);
@@ -121,7 +121,8 @@ TEST_CASE("serial_rig driver: safe_stop stops the pump and may be repeated", "[s
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig driver: a device that is not the rig is refused at connect", "[serial_rig][driver][identity]") {
+TEST_CASE("serial_rig driver: a device that is not the rig is refused at connect",
+          "[serial_rig][driver][identity]") {
   SECTION("another product") {
     RigFixture f(rig_test::lockstep_args({"--identity", "OTHER-DEVICE"}));
     const auto e = error_of([&] { f.connect(); });
@@ -146,7 +147,8 @@ TEST_CASE("serial_rig driver: a missing device fails with an I/O error naming it
   rig_test::DriverHost host;
   host.set("device", "/dev/aidrl-missing-rig");
   const auto e = error_of([&] {
-    RigPlant plant(aidrl::serial_rig::read_config(host.services()), aidrl::serial_rig::HostHooks(host.services()));
+    RigPlant plant(aidrl::serial_rig::read_config(host.services()),
+                   aidrl::serial_rig::HostHooks(host.services()));
   });
   CHECK(e.code() == AIDRL_E_IO);
   CHECK_THAT(e.what(), Catch::Contains("'/dev/aidrl-missing-rig'") && Catch::Contains("No such file") &&
@@ -163,7 +165,8 @@ TEST_CASE("serial_rig driver: a silent device times out at connect", "[serial_ri
   rig_test::DriverHost host;
   host.set("device", name).set("reply_timeout", 0.03).set("max_retries", 1.0);
   const auto e = error_of([&] {
-    RigPlant plant(aidrl::serial_rig::read_config(host.services()), aidrl::serial_rig::HostHooks(host.services()));
+    RigPlant plant(aidrl::serial_rig::read_config(host.services()),
+                   aidrl::serial_rig::HostHooks(host.services()));
   });
   ::close(slave);
   ::close(master);
@@ -186,7 +189,8 @@ TEST_CASE("serial_rig driver: the plain dialect", "[serial_rig][driver][dialect]
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig driver: templates from the manifest (two reads per sample)", "[serial_rig][driver][dialect]") {
+TEST_CASE("serial_rig driver: templates from the manifest (two reads per sample)",
+          "[serial_rig][driver][dialect]") {
   RigFixture f(rig_test::lockstep_args({"--dialect", "plain"}));
   f.host.set("dialect", "plain")
       .set("cmd_get", "GET;GET")
@@ -221,7 +225,8 @@ TEST_CASE("serial_rig driver: reset drains the tanks when asked", "[serial_rig][
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig driver: draining is bounded in time and by the stop flag", "[serial_rig][driver][drain]") {
+TEST_CASE("serial_rig driver: draining is bounded in time and by the stop flag",
+          "[serial_rig][driver][drain]") {
   RigFixture f({"--lockstep", "--x1", "6", "--x2", "5"});
   f.host.set("drain_on_reset", 1.0).set("drain_timeout", 4.0);  // two samples of 2 s
   auto plant = f.connect();
@@ -270,7 +275,7 @@ TEST_CASE("serial_rig driver: real-time pacing and overruns", "[serial_rig][driv
   CHECK(elapsed >= 2 * 0.06 - 0.005);
   CHECK(elapsed < 2 * 0.06 + 0.15);
   CHECK(plant->counters().overruns == 0);
-  CHECK(f.emu.state().at("t") >= 0.1);  // the emulator's own clock agrees
+  CHECK(f.emu.state().at("t") >= 0.1);                          // the emulator's own clock agrees
   std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the controller is late
   plant->step(3.0);
   CHECK(plant->counters().overruns == 1);
@@ -279,7 +284,8 @@ TEST_CASE("serial_rig driver: real-time pacing and overruns", "[serial_rig][driv
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig driver: a lock-step setting against a real-time rig is reported", "[serial_rig][driver]") {
+TEST_CASE("serial_rig driver: a lock-step setting against a real-time rig is reported",
+          "[serial_rig][driver]") {
   RigFixture f({"--x1", "1", "--x2", "1"});  // real time, the driver in lock-step
   auto plant = f.connect();
   plant->reset();
@@ -288,7 +294,8 @@ TEST_CASE("serial_rig driver: a lock-step setting against a real-time rig is rep
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig driver: inconsistent parameters are refused before connecting", "[serial_rig][driver][config]") {
+TEST_CASE("serial_rig driver: inconsistent parameters are refused before connecting",
+          "[serial_rig][driver][config]") {
   rig_test::DriverHost host;
   auto code_and_text = [&](const char *needle) {
     const auto e = error_of([&] { aidrl::serial_rig::read_config(host.services()); });
@@ -307,7 +314,8 @@ TEST_CASE("serial_rig driver: inconsistent parameters are refused before connect
   code_and_text("'device' is empty");
 }
 
-TEST_CASE("serial_rig driver: physical level ranges are checked before connecting", "[serial_rig][driver][config]") {
+TEST_CASE("serial_rig driver: physical level ranges are checked before connecting",
+          "[serial_rig][driver][config]") {
   rig_test::DriverHost host;
   auto code_and_text = [&](const char *needle) {
     const auto e = error_of([&] { aidrl::serial_rig::read_config(host.services()); });

@@ -35,8 +35,9 @@ TEST_CASE("serial_rig faults: a rig that stops answering gives a timeout, pump o
   f.emu.fault("drop 2");  // both attempts at SET; the emergency STOP gets through
   const auto e = error_of([&] { plant->step(4.0); });
   CHECK(e.code() == AIDRL_E_TIMEOUT);
-  CHECK_THAT(e.what(), Catch::Contains("no valid reply from '" + f.emu.device() + "' to SET after 2 attempt(s)") &&
-                           Catch::Contains("2 timed out") && Catch::Contains("pump was set to the safe input"));
+  CHECK_THAT(e.what(),
+             Catch::Contains("no valid reply from '" + f.emu.device() + "' to SET after 2 attempt(s)") &&
+                 Catch::Contains("2 timed out") && Catch::Contains("pump was set to the safe input"));
   const auto s = f.emu.state();
   CHECK(s.at("pump") == 0.0);
   CHECK(s.at("cmd") == 0.0);  // by the driver's STOP, not by a watchdog
@@ -48,7 +49,8 @@ TEST_CASE("serial_rig faults: a rig that stops answering gives a timeout, pump o
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig faults: a corrupted reply is discarded and the request resent", "[serial_rig][faults]") {
+TEST_CASE("serial_rig faults: a corrupted reply is discarded and the request resent",
+          "[serial_rig][faults]") {
   RigFixture f;
   auto plant = f.connect();
   plant->reset();
@@ -179,7 +181,8 @@ TEST_CASE("serial_rig faults: the device goes away for good", "[serial_rig][faul
   f.emu.fault("hangup 0 -1");
   const auto e = error_of([&] { plant->step(6.0); });
   CHECK(e.code() == AIDRL_E_IO);
-  CHECK_THAT(e.what(), Catch::Contains("lost '" + dir.file("rig") + "'") && Catch::Contains("could not reopen") &&
+  CHECK_THAT(e.what(), Catch::Contains("lost '" + dir.file("rig") + "'") &&
+                           Catch::Contains("could not reopen") &&
                            Catch::Contains("pump could not be set to the safe input") &&
                            Catch::Contains("watchdog stops the pump 40 ms after the last command"));
   // The driver could not stop the pump; the rig's watchdog did.
@@ -256,7 +259,8 @@ TEST_CASE("serial_rig faults: the lower sensor is checked too", "[serial_rig][fa
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig faults: the tolerance admits noise at the rim, not beyond", "[serial_rig][faults][range]") {
+TEST_CASE("serial_rig faults: the tolerance admits noise at the rim, not beyond",
+          "[serial_rig][faults][range]") {
   RigFixture f;
   auto plant = f.connect();
   plant->reset();
@@ -293,7 +297,8 @@ TEST_CASE("serial_rig faults: reset refuses an implausible initial state", "[ser
   f.emu.fault("forge GET 1 2.3039 1e9 0000");
   const auto e = error_of([&] { plant->reset(); });
   CHECK(e.code() == AIDRL_E_IO);
-  CHECK_THAT(e.what(), Catch::Contains("that is x2 = 2499999998.75 cm") && Catch::Contains("pump was set to the safe input"));
+  CHECK_THAT(e.what(), Catch::Contains("that is x2 = 2499999998.75 cm") &&
+                           Catch::Contains("pump was set to the safe input"));
   check_pump_off(f.emu);
   check_matches(plant->reset(), f.emu);
 }
@@ -306,9 +311,10 @@ TEST_CASE("serial_rig faults: an applied voltage outside [u_min, u_max] fails th
   f.emu.fault("forge SET 1 1e300");
   const auto e = error_of([&] { plant->step(4.0); });
   CHECK(e.code() == AIDRL_E_IO);
-  CHECK_THAT(e.what(), Catch::Contains("implausible reply from '" + f.emu.device() + "' to SET 4.0000 V") &&
-                           Catch::Contains("the rig reports applying 1e+300 V, outside [u_min, u_max] = [0, 10] V") &&
-                           Catch::Contains("pump was set to the safe input"));
+  CHECK_THAT(e.what(),
+             Catch::Contains("implausible reply from '" + f.emu.device() + "' to SET 4.0000 V") &&
+                 Catch::Contains("the rig reports applying 1e+300 V, outside [u_min, u_max] = [0, 10] V") &&
+                 Catch::Contains("pump was set to the safe input"));
   const auto s = f.emu.state();
   CHECK(s.at("pump") == 0.0);
   CHECK(s.at("cmd") == 0.0);
@@ -340,7 +346,8 @@ TEST_CASE("serial_rig faults: noise in front of several replies in a row does no
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig faults: noise in front of every reply for a whole episode", "[serial_rig][faults][noise]") {
+TEST_CASE("serial_rig faults: noise in front of every reply for a whole episode",
+          "[serial_rig][faults][noise]") {
   RigFixture f;
   auto plant = f.connect();
   f.emu.fault("garbage 1000000");
@@ -405,7 +412,8 @@ TEST_CASE("serial_rig faults: a reply a few ms behind noise is waited for rather
   check_pump_off(f.emu);
 }
 
-TEST_CASE("serial_rig emulator: forged replies are checked when asked for", "[serial_rig][faults][emulator]") {
+TEST_CASE("serial_rig emulator: forged replies are checked when asked for",
+          "[serial_rig][faults][emulator]") {
   RigFixture f;
   CHECK_THAT(f.emu.command("fault forge GET"), Catch::StartsWith("error usage: forge CMD N [BODY...]"));
   CHECK_THAT(f.emu.command("fault forge GET x 1.0"), Catch::StartsWith("error usage: forge CMD N"));

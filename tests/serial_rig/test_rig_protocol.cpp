@@ -226,17 +226,21 @@ TEST_CASE("serial_rig dialect: bad templates are refused naming the key", "[seri
     t[static_cast<std::size_t>(op)] = std::move(text);
     return make_dialect("aidrl", t);
   };
-  CHECK_THROWS_WITH(with(Op::set_pump, {"SET {volts}", ""}), Catch::Contains("cmd_set") && Catch::Contains("{volts}"));
+  CHECK_THROWS_WITH(with(Op::set_pump, {"SET {volts}", ""}),
+                    Catch::Contains("cmd_set") && Catch::Contains("{volts}"));
   CHECK_THROWS_WITH(with(Op::set_pump, {"SET", ""}), Catch::Contains("cmd_set") && Catch::Contains("{u}"));
-  CHECK_THROWS_WITH(with(Op::read_sensors, {"", "{v1} {status}"}), Catch::Contains("reply_get") && Catch::Contains("{v2}"));
-  CHECK_THROWS_WITH(with(Op::read_sensors, {"a;b", "{v1} {v2}"}), Catch::Contains("cmd_get") && Catch::Contains("reply_get"));
+  CHECK_THROWS_WITH(with(Op::read_sensors, {"", "{v1} {status}"}),
+                    Catch::Contains("reply_get") && Catch::Contains("{v2}"));
+  CHECK_THROWS_WITH(with(Op::read_sensors, {"a;b", "{v1} {v2}"}),
+                    Catch::Contains("cmd_get") && Catch::Contains("reply_get"));
   CHECK_THROWS_WITH(with(Op::read_sensors, {"", "{v1} {v1} {v2}"}), Catch::Contains("more than once"));
   CHECK_THROWS_WITH(with(Op::identify, {"", "{id}{fw}"}), Catch::Contains("at most one placeholder"));
   CHECK_THROWS_WITH(with(Op::set_pump, {"SET {u", ""}), Catch::Contains("without"));
   CHECK_THROWS_WITH(with(Op::read_sensors, {"-", ""}), Catch::Contains("cmd_get"));
   CHECK_THROWS_WITH(make_dialect("modbus"), Catch::Contains("dialect") && Catch::Contains("aidrl, plain"));
   // No "serial_rig:" of its own: the host prefixes where a message came from.
-  CHECK_THROWS_WITH(make_dialect("modbus"), "parameter 'dialect' = \"modbus\" is not a known dialect (aidrl, plain)");
+  CHECK_THROWS_WITH(make_dialect("modbus"),
+                    "parameter 'dialect' = \"modbus\" is not a known dialect (aidrl, plain)");
   CHECK_THROWS_WITH(with(Op::set_pump, {"SET", ""}),
                     "parameter 'cmd_set' = \"SET\": must send the voltage as {u} or {u_mv}");
 }
@@ -268,7 +272,8 @@ TEST_CASE("serial_rig protocol: over-long lines are dropped whole", "[serial_rig
   CHECK_FALSE(a.next(line));
 }
 
-TEST_CASE("serial_rig physical range: finite values within the tolerance only", "[serial_rig][protocol][range]") {
+TEST_CASE("serial_rig physical range: finite values within the tolerance only",
+          "[serial_rig][protocol][range]") {
   const PhysicalRange r{0.0, 10.0, 1.0};
   CHECK(r.lowest() == -1.0);
   CHECK(r.highest() == 11.0);

@@ -20,7 +20,8 @@ using namespace aidrl::serial_rig;
 namespace {
 
 std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -35,7 +36,10 @@ struct Pty {
     REQUIRE(openpty(&master, &slave, name, &raw, nullptr) == 0);
     path = name;
   }
-  ~Pty() { close_master(); close_slave(); }
+  ~Pty() {
+    close_master();
+    close_slave();
+  }
   void close_master() {
     if (master >= 0) ::close(master);
     master = -1;
@@ -44,7 +48,9 @@ struct Pty {
     if (slave >= 0) ::close(slave);
     slave = -1;
   }
-  void send(const std::string &s) const { REQUIRE(::write(master, s.data(), s.size()) == static_cast<ssize_t>(s.size())); }
+  void send(const std::string &s) const {
+    REQUIRE(::write(master, s.data(), s.size()) == static_cast<ssize_t>(s.size()));
+  }
   std::string receive() const {
     char buf[256];
     const ssize_t n = ::read(master, buf, sizeof buf);

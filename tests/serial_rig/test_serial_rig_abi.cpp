@@ -20,7 +20,9 @@ using rig_test::EmulatorProcess;
 
 namespace {
 
-const aidrl_plant_api &api_of(const aidrl_plugin_descriptor &d) { return *static_cast<const aidrl_plant_api *>(d.api); }
+const aidrl_plant_api &api_of(const aidrl_plugin_descriptor &d) {
+  return *static_cast<const aidrl_plant_api *>(d.api);
+}
 
 /** The plugin in a host, its parameters at the schema's defaults but for
  *  short timeouts, and the instance create() made. */
@@ -60,9 +62,10 @@ TEST_CASE("serial_rig abi: descriptor and parameter schema", "[serial_rig][abi]"
   CHECK(api.struct_size == sizeof(aidrl_plant_api));
   CHECK(api.safe_stop != nullptr);  // a real device must offer it
   CHECK(api.set_param == nullptr);  // nothing to vary on hardware
-  for (const char *key : {"device", "baud", "parity", "stop_bits", "dialect", "lockstep", "sample_time", "x1_gain",
-                          "x1_offset", "x2_gain", "x2_offset", "u_min", "u_max", "safe_input", "drain_on_reset",
-                          "watchdog_timeout", "reply_timeout", "max_retries", "reopen_timeout"})
+  for (const char *key :
+       {"device", "baud", "parity", "stop_bits", "dialect", "lockstep", "sample_time", "x1_gain", "x1_offset",
+        "x2_gain", "x2_offset", "u_min", "u_max", "safe_input", "drain_on_reset", "watchdog_timeout",
+        "reply_timeout", "max_retries", "reopen_timeout"})
     CHECK(aidrl_test::find_param(*d, key) != nullptr);
   const aidrl_param_info *device = aidrl_test::find_param(*d, "device");
   REQUIRE(device != nullptr);
@@ -125,7 +128,8 @@ TEST_CASE("serial_rig abi: a missing device is an I/O error naming the path", "[
   f.host.set("device", "/dev/aidrl-missing-rig");
   CHECK(f.create() == AIDRL_E_IO);
   CHECK(f.plant == nullptr);
-  CHECK_THAT(std::string(f.err), Catch::Contains("'/dev/aidrl-missing-rig'") && Catch::Contains("No such file"));
+  CHECK_THAT(std::string(f.err),
+             Catch::Contains("'/dev/aidrl-missing-rig'") && Catch::Contains("No such file"));
 }
 
 TEST_CASE("serial_rig abi: a wrong identity is refused", "[serial_rig][abi]") {
@@ -195,7 +199,8 @@ TEST_CASE("serial_rig abi: step before the first reset is refused and sends noth
   CHECK(emu.state().at("pump") == 5.0);
 }
 
-TEST_CASE("serial_rig abi: bad arguments are refused by the wrapper with the pump left alone", "[serial_rig][abi]") {
+TEST_CASE("serial_rig abi: bad arguments are refused by the wrapper with the pump left alone",
+          "[serial_rig][abi]") {
   EmulatorProcess emu({"--lockstep"});
   AbiFixture f;
   f.host.set("device", emu.device());

@@ -74,9 +74,9 @@ class ClosingPlant {
 
 constexpr aidrl_plant_api kApi = aidrl::sdk::plant_api<ClosingPlant>();
 
-constexpr aidrl_plugin_descriptor kDescriptor = aidrl::sdk::make_descriptor(
-    AIDRL_KIND_PLANT, CLOSING_PLANT_NAME, "0.1.0",
-    "Test fixture: logs every step, safe_stop and destroy the host calls", &kApi);
+constexpr aidrl_plugin_descriptor kDescriptor =
+    aidrl::sdk::make_descriptor(AIDRL_KIND_PLANT, CLOSING_PLANT_NAME, "0.1.0",
+                                "Test fixture: logs every step, safe_stop and destroy the host calls", &kApi);
 
 }  // namespace
 

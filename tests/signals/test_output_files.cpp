@@ -69,16 +69,19 @@ TEST_CASE("evaluate writes a new default file and replaces a --csv file it was g
   CHECK(read_text(dir.file("mine.csv")) == read_text(dir.file("evaluation.csv")));
 }
 
-TEST_CASE("simulate refuses to replace simulation.csv at its default path unless --force", "[signals][output]") {
+TEST_CASE("simulate refuses to replace simulation.csv at its default path unless --force",
+          "[signals][output]") {
   TempDir dir;
   std::ofstream(dir.file("simulation.csv")) << kOld;
   const Run refused = run_in(dir, {"simulate", kManifest, "--steps-each", "5"});
   CHECK(refused.code == 1);
-  CHECK_THAT(refused.err, Catch::Contains("'simulation.csv' already exists") &&
-                              Catch::Contains("pass --force to replace it, or --out PATH to write elsewhere"));
+  CHECK_THAT(refused.err,
+             Catch::Contains("'simulation.csv' already exists") &&
+                 Catch::Contains("pass --force to replace it, or --out PATH to write elsewhere"));
   CHECK(read_text(dir.file("simulation.csv")) == kOld);
   const Run forced = run_in(dir, {"simulate", kManifest, "--steps-each", "5", "--force"});
   CHECK(forced.code == 0);
-  CHECK_THAT(forced.out, Catch::Contains("trajectory written to simulation.csv (replaced the file that was there)"));
+  CHECK_THAT(forced.out,
+             Catch::Contains("trajectory written to simulation.csv (replaced the file that was there)"));
   CHECK(read_text(dir.file("simulation.csv")).rfind("time_s,step,", 0) == 0);
 }

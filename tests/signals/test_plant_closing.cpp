@@ -116,7 +116,8 @@ TEST_CASE("closing a session calls the plant's safe_stop exactly once, then dest
   CHECK(log.notes() == std::vector<std::string>{"step 1", "safe_stop", "destroy"});
 }
 
-TEST_CASE("a real-time plant's evaluation ends at the next sample after a stop request", "[signals][closing]") {
+TEST_CASE("a real-time plant's evaluation ends at the next sample after a stop request",
+          "[signals][closing]") {
   Setup setup("closing_realtime");
   NoteLogger log;
   StopFlag stop{false};

@@ -35,7 +35,9 @@ namespace {
 
 constexpr double kSampleTime = 0.05;  // s, the rig's sample period in these tests
 
-void write_file(const std::string &path, const std::string &text) { std::ofstream(path, std::ios::binary) << text; }
+void write_file(const std::string &path, const std::string &text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
 
 void sleep_s(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
 
@@ -80,8 +82,9 @@ std::string eval_set(const TempDir &dir, int episodes) {
 // P prior on the rig, 20-sample (1 s) episodes.
 std::string p_manifest(const TempDir &dir, const Rig &rig, int eval_episodes) {
   const std::string path = dir.file("p.toml");
-  write_file(path, rig_plant(rig.device()) + "[prior]\nplugin = \"p_controller\"\nkp = 2.0\nu0 = 5.0\n"
-                                             "[task]\nepisode_steps = 20\n[evaluation]\nepisodes = \"" +
+  write_file(path, rig_plant(rig.device()) +
+                       "[prior]\nplugin = \"p_controller\"\nkp = 2.0\nu0 = 5.0\n"
+                       "[task]\nepisode_steps = 20\n[evaluation]\nepisodes = \"" +
                        eval_set(dir, eval_episodes) + "\"\n");
   return path;
 }
@@ -95,7 +98,8 @@ std::string train_manifest(const TempDir &dir, const Rig &rig) {
                        "[learner]\nplugin = \"ppo\"\nminibatch_size = 50\n"
                        "[task]\nepisode_steps = 20\naction_scale = 2.0\n"
                        "[training]\ntotal_steps = 100000\nepisodes_per_update = 5\neval_every = 0\n"
-                       "[evaluation]\nepisodes = \"" + eval_set(dir, 1) + "\"\n");
+                       "[evaluation]\nepisodes = \"" +
+                       eval_set(dir, 1) + "\"\n");
   return path;
 }
 
@@ -128,8 +132,10 @@ Command train_command(const TempDir &dir, Rig &rig) {
 
 Command experiment_command(const TempDir &dir, Rig &rig) {
   const std::string method = train_manifest(dir, rig);
-  write_file(dir.file("exp.toml"), "[experiment]\nname = \"signals\"\nseeds = [1]\ntotal_steps = 100000\n"
-                                   "eval_every = 0\n[[method]]\nname = \"R\"\nmanifest = \"" + method + "\"\n");
+  write_file(dir.file("exp.toml"),
+             "[experiment]\nname = \"signals\"\nseeds = [1]\ntotal_steps = 100000\n"
+             "eval_every = 0\n[[method]]\nname = \"R\"\nmanifest = \"" +
+                 method + "\"\n");
   return {{"experiment", dir.file("exp.toml"), "--out", dir.file("exp"), "--jobs", "1"}};
 }
 
@@ -174,7 +180,8 @@ void wait_until_running(ChildProcess &cli, Rig &rig, bool drives_pump, const std
     if (drives_pump ? st.at("pump") > 0.0 : st.at("commands") >= 3) return;
     if (const auto done = cli.wait_for(0))
       FAIL("the command ended (" << done->text() << ") before it drove the rig:\n" << read_text(stderr_path));
-    if (now_s() > end) FAIL("the command did not start driving the rig within 30 s:\n" << read_text(stderr_path));
+    if (now_s() > end)
+      FAIL("the command did not start driving the rig within 30 s:\n" << read_text(stderr_path));
     sleep_s(0.01);
   }
 }
@@ -194,7 +201,8 @@ void check_signal_stops(const CommandFactory &make, int sig, double delay_s) {
   cli.send(sig);
   const auto status = cli.wait_for(kSampleTime + 1.0);
   const double took = now_s() - sent;
-  INFO("aidrl " << c.args[0] << ", signal " << sig << " after " << delay_s << " s; stderr:\n" << read_text(err));
+  INFO("aidrl " << c.args[0] << ", signal " << sig << " after " << delay_s << " s; stderr:\n"
+                << read_text(err));
   REQUIRE(status.has_value());  // ended within one sample time plus 1 s
   CHECK(status->exited);
   CHECK(status->code == 128 + sig);

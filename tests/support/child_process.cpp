@@ -85,8 +85,7 @@ struct Pipe {
 void connect_stream(FileActions &actions, int fd, const Stream &stream, int pipe_end) {
   const bool input = fd == STDIN_FILENO;
   switch (stream.kind) {
-    case Stream::Kind::inherit:
-      break;
+    case Stream::Kind::inherit: break;
     case Stream::Kind::null:
       posix_spawn_file_actions_addopen(actions.get(), fd, "/dev/null", input ? O_RDONLY : O_WRONLY, 0);
       break;
@@ -94,9 +93,7 @@ void connect_stream(FileActions &actions, int fd, const Stream &stream, int pipe
       posix_spawn_file_actions_addopen(actions.get(), fd, stream.path.c_str(),
                                        input ? O_RDONLY : O_WRONLY | O_CREAT | O_TRUNC, 0644);
       break;
-    case Stream::Kind::pipe:
-      posix_spawn_file_actions_adddup2(actions.get(), pipe_end, fd);
-      break;
+    case Stream::Kind::pipe: posix_spawn_file_actions_adddup2(actions.get(), pipe_end, fd); break;
   }
 }
 

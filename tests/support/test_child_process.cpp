@@ -55,7 +55,7 @@ class SignalDisposition {
 
 TEST_CASE("child process: arguments, environment, stdout pipe and exit code", "[support]") {
   SpawnOptions o = shell("echo \"$1\"; echo \"$AIDRL_TEST_VALUE\"; echo \"${HOME-unset}\"; exit 3");
-  o.args.push_back("child");       // $0
+  o.args.push_back("child");      // $0
   o.args.push_back("two words");  // $1: one argument, no shell splitting
   o.env["AIDRL_TEST_VALUE"] = "from the test";
   o.env_unset.push_back("HOME");
@@ -169,8 +169,9 @@ TEST_CASE("child process: faults are errors that name the program", "[support]")
     o.in = Stream::pipe();
     ChildProcess child(o);
     REQUIRE(child.read_line(10.0) == std::optional<std::string>("closed"));
-    CHECK_THROWS_WITH(child.write("anyone there?\n"),
-                      Catch::Contains("cannot write to the stdin of /bin/sh") && Catch::Contains("Broken pipe"));
+    CHECK_THROWS_WITH(
+        child.write("anyone there?\n"),
+        Catch::Contains("cannot write to the stdin of /bin/sh") && Catch::Contains("Broken pipe"));
     CHECK(child.running());
   }
 }

@@ -92,19 +92,22 @@ void EmulatorLoop::say(const std::string &text) {
   std::fflush(stdout);
 }
 
-void EmulatorLoop::note(const std::string &text) { std::fprintf(stderr, "aidrl-rig-emulator: %s\n", text.c_str()); }
+void EmulatorLoop::note(const std::string &text) {
+  std::fprintf(stderr, "aidrl-rig-emulator: %s\n", text.c_str());
+}
 
 std::string EmulatorLoop::state_line(std::int64_t now) {
   firmware_.poll(now);
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "t=%.3f x1=%.9f x2=%.9f pump=%.4f cmd=%.4f wdt_ms=%lld wdt_trips=%llu commands=%llu samples=%llu "
-                "line=%s",
-                physics_.time_s(), physics_.levels().x1, physics_.levels().x2, firmware_.pump_v(),
-                firmware_.commanded_v(), static_cast<long long>(firmware_.watchdog_ms()),
-                static_cast<unsigned long long>(firmware_.watchdog_trips()),
-                static_cast<unsigned long long>(firmware_.commands()),
-                static_cast<unsigned long long>(physics_.samples()), line_.is_up() ? "up" : "down");
+  std::snprintf(
+      buf, sizeof buf,
+      "t=%.3f x1=%.9f x2=%.9f pump=%.4f cmd=%.4f wdt_ms=%lld wdt_trips=%llu commands=%llu samples=%llu "
+      "line=%s",
+      physics_.time_s(), physics_.levels().x1, physics_.levels().x2, firmware_.pump_v(),
+      firmware_.commanded_v(), static_cast<long long>(firmware_.watchdog_ms()),
+      static_cast<unsigned long long>(firmware_.watchdog_trips()),
+      static_cast<unsigned long long>(firmware_.commands()),
+      static_cast<unsigned long long>(physics_.samples()), line_.is_up() ? "up" : "down");
   return buf;
 }
 

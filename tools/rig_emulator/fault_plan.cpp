@@ -60,7 +60,8 @@ std::string FaultPlan::apply(std::string_view spec) {
     return "";
   }
   if (what == "forge") {
-    if (t.size() < 3 || !arg(2, a, 0)) return "usage: forge CMD N [BODY...] (e.g. forge GET 1 1e300 -1e300 0020)";
+    if (t.size() < 3 || !arg(2, a, 0))
+      return "usage: forge CMD N [BODY...] (e.g. forge GET 1 1e300 -1e300 0020)";
     forge_command = t[1];
     forge = static_cast<int>(a);
     forge_body.clear();
@@ -68,12 +69,14 @@ std::string FaultPlan::apply(std::string_view spec) {
     return "";
   }
   if (what == "hangup") {
-    if (t.size() != 3 || !arg(1, a, 0) || !arg(2, b, -1)) return "usage: hangup N MS (MS = -1: the line never returns)";
+    if (t.size() != 3 || !arg(1, a, 0) || !arg(2, b, -1))
+      return "usage: hangup N MS (MS = -1: the line never returns)";
     hangup_after = static_cast<int>(a);
     hangup_ms = b;
     return "";
   }
-  return "unknown fault '" + what + "' (drop, delay, corrupt, split, wrongseq, stale, garbage, badcrc, forge, hangup, exit, clear)";
+  return "unknown fault '" + what +
+         "' (drop, delay, corrupt, split, wrongseq, stale, garbage, badcrc, forge, hangup, exit, clear)";
 }
 
 }  // namespace aidrl::serial_rig::emulator

@@ -31,21 +31,21 @@ namespace aidrl::serial_rig::emulator {
 
 /** Pending faults, as counters that injections use up. */
 struct FaultPlan {
-  int drop = 0;         ///< replies still to drop
-  int delay = 0;        ///< replies still to delay
-  std::int64_t delay_ms = 0;  ///< by how much
-  int corrupt = 0;      ///< replies still to corrupt
-  int split = 0;        ///< replies still to fragment
-  int wrong_seq = 0;    ///< replies still to give a wrong seq
-  int stale = 0;        ///< replies still to precede by the previous one
-  int garbage = 0;      ///< replies still to precede by noise
-  int bad_crc = 0;      ///< requests still to treat as damaged
-  int forge = 0;        ///< replies to forge_command still to forge
-  std::string forge_command;  ///< command word whose replies are forged ("GET")
-  std::string forge_body;     ///< what the forged replies carry after OK <seq>
-  int hangup_after = -1;      ///< requests before a hang-up, -1 none
-  std::int64_t hangup_ms = 0; ///< outage length, < 0 for ever
-  int exit_after = -1;        ///< requests before power-off, -1 none
+  int drop = 0;                ///< replies still to drop
+  int delay = 0;               ///< replies still to delay
+  std::int64_t delay_ms = 0;   ///< by how much
+  int corrupt = 0;             ///< replies still to corrupt
+  int split = 0;               ///< replies still to fragment
+  int wrong_seq = 0;           ///< replies still to give a wrong seq
+  int stale = 0;               ///< replies still to precede by the previous one
+  int garbage = 0;             ///< replies still to precede by noise
+  int bad_crc = 0;             ///< requests still to treat as damaged
+  int forge = 0;               ///< replies to forge_command still to forge
+  std::string forge_command;   ///< command word whose replies are forged ("GET")
+  std::string forge_body;      ///< what the forged replies carry after OK <seq>
+  int hangup_after = -1;       ///< requests before a hang-up, -1 none
+  std::int64_t hangup_ms = 0;  ///< outage length, < 0 for ever
+  int exit_after = -1;         ///< requests before power-off, -1 none
 
   /** Applies one spec ("drop 3"). Returns "" or what is wrong with it. */
   std::string apply(std::string_view spec);

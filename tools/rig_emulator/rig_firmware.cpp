@@ -32,7 +32,10 @@ std::string hex4(std::uint32_t v) {
 }  // namespace
 
 RigFirmware::RigFirmware(FirmwareSettings settings, RigPhysics &physics, std::int64_t start_ns)
-    : settings_(std::move(settings)), physics_(physics), start_ns_(start_ns), watchdog_ms_(settings_.watchdog_ms) {}
+    : settings_(std::move(settings)),
+      physics_(physics),
+      start_ns_(start_ns),
+      watchdog_ms_(settings_.watchdog_ms) {}
 
 void RigFirmware::advance(std::int64_t now_ns) {
   if (settings_.lockstep) return;
@@ -93,7 +96,9 @@ FirmwareReply RigFirmware::execute(const std::vector<std::string> &tokens, std::
   (void)now_ns;
   const std::string &cmd = tokens[0];
   const std::size_t args = tokens.size() - 1;
-  auto wrong_args = [&](const char *usage) { return error(rig_error::syntax, std::string("usage: ") + usage); };
+  auto wrong_args = [&](const char *usage) {
+    return error(rig_error::syntax, std::string("usage: ") + usage);
+  };
   if (cmd == "ID") {
     if (args != 0) return wrong_args("ID");
     return ok(settings_.identity + " " + settings_.firmware + " " + std::to_string(settings_.channels));
@@ -130,7 +135,8 @@ FirmwareReply RigFirmware::execute(const std::vector<std::string> &tokens, std::
   if (cmd == "WDT") {
     if (args != 1) return wrong_args("WDT <ms>");
     std::int64_t ms = 0;
-    if (!parse_integer(tokens[1], ms)) return error(rig_error::syntax, "'" + tokens[1] + "' is not a whole number of ms");
+    if (!parse_integer(tokens[1], ms))
+      return error(rig_error::syntax, "'" + tokens[1] + "' is not a whole number of ms");
     if (ms < 0 || ms > kMaxWatchdogMs)
       return error(rig_error::range, "watchdog timeout must be 0..600000 ms");
     watchdog_ms_ = ms;

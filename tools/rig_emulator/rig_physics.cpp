@@ -51,7 +51,8 @@ RigPhysics::RigPhysics(const PhysicsSettings &s)
       sensor_noise_(sdk::splitmix64(s.seed)),
       x_(sample_model_.constrain(s.initial)) {
   require(s.tick_s > 0.0 && std::isfinite(s.tick_s), "--tick must be > 0 s");
-  require(std::isfinite(s.initial.x1) && std::isfinite(s.initial.x2) && s.initial.x1 >= 0.0 && s.initial.x2 >= 0.0,
+  require(std::isfinite(s.initial.x1) && std::isfinite(s.initial.x2) && s.initial.x1 >= 0.0 &&
+              s.initial.x2 >= 0.0,
           "--x1 and --x2 must be levels >= 0 cm");
   for (std::size_t i = 0; i < 2; ++i)
     require(std::isfinite(s.sensors.gain_v_per_cm[i]) && std::isfinite(s.sensors.offset_v[i]),

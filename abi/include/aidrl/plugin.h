@@ -296,12 +296,10 @@ typedef struct aidrl_host {
   /** Copies a STRING parameter (NUL-terminated) into buf of capacity cap.
    *  *needed (may be NULL) receives the length without the NUL. Returns
    *  AIDRL_INCOMPLETE when cap is too small; errors as for param_real. */
-  aidrl_status (*param_text)(void *ctx, const char *name, char *buf, uint32_t cap,
-                             uint32_t *needed);
+  aidrl_status (*param_text)(void *ctx, const char *name, char *buf, uint32_t cap, uint32_t *needed);
   /** Copies a list parameter into values of capacity cap; *count receives
    *  the list's length. AIDRL_INCOMPLETE when cap is too small. */
-  aidrl_status (*param_list)(void *ctx, const char *name, double *values, uint32_t cap,
-                             uint32_t *count);
+  aidrl_status (*param_list)(void *ctx, const char *name, double *values, uint32_t cap, uint32_t *count);
   /** Monotonic clock in nanoseconds (for real-time pacing). */
   int64_t (*monotonic_ns)(void *ctx);
   /** Nonzero once the user asked the run to stop (Ctrl-C, a stop request
@@ -403,8 +401,8 @@ typedef struct aidrl_plant_api {
    *  measures it. The state and
    *  output actually started from are written to x (n_state) and y
    *  (n_output). A real-time plant returns AIDRL_E_INVALID_ARG for x0 != NULL. */
-  aidrl_status (*reset)(aidrl_plant *plant, uint64_t seed, const double *x0, uint32_t nx,
-                        double *x, double *y);
+  aidrl_status (*reset)(aidrl_plant *plant, uint64_t seed, const double *x0, uint32_t nx, double *x,
+                        double *y);
   /** [one call at a time per instance, from any thread] [after reset]
    *  Applies u (nu = n_input) for one sample period. Writes the next state x
    *  (n_state), the output y (n_output) and the input actually applied after
@@ -471,8 +469,8 @@ typedef struct aidrl_prior_api {
   uint32_t struct_size;
   /** [any thread] Creates an instance for a plant with the given info (valid
    *  until the prior is destroyed). Errors as for aidrl_plant_api::create. */
-  aidrl_status (*create)(const aidrl_host *host, const aidrl_plant_info *plant, aidrl_prior **out,
-                         char *err, uint32_t err_cap);
+  aidrl_status (*create)(const aidrl_host *host, const aidrl_plant_info *plant, aidrl_prior **out, char *err,
+                         uint32_t err_cap);
   /** [one call at a time per instance, from any thread] [after create; NULL is a no-op]
    *  Destroys an instance. */
   void (*destroy)(aidrl_prior *prior);
@@ -486,8 +484,8 @@ typedef struct aidrl_prior_api {
    *  Computes the input u (nu = n_input) from state x (nx = n_state), output
    *  y (ny = n_output) and set point r (nr = n_output). u is not saturated
    *  by the prior unless its own logic needs it (anti-windup). */
-  aidrl_status (*compute)(aidrl_prior *prior, const double *x, uint32_t nx, const double *y,
-                          uint32_t ny, const double *r, uint32_t nr, double *u, uint32_t nu);
+  aidrl_status (*compute)(aidrl_prior *prior, const double *x, uint32_t nx, const double *y, uint32_t ny,
+                          const double *r, uint32_t nr, double *u, uint32_t nu);
   /** [one call at a time per instance, from any thread] [after create]
    *  Optional (NULL): tunes the prior's gains on the lent simulation plant.
    *  Logs its progress through the host; the new gains replace the old. */
@@ -560,8 +558,8 @@ typedef struct aidrl_learner_api {
   uint32_t struct_size;
   /** [any thread] Creates an instance. Errors as for
    *  aidrl_plant_api::create. */
-  aidrl_status (*create)(const aidrl_host *host, const aidrl_learner_config *config,
-                         aidrl_learner **out, char *err, uint32_t err_cap);
+  aidrl_status (*create)(const aidrl_host *host, const aidrl_learner_config *config, aidrl_learner **out,
+                         char *err, uint32_t err_cap);
   /** [one call at a time per instance, from any thread] [after create; NULL is a no-op]
    *  Destroys an instance. */
   void (*destroy)(aidrl_learner *learner);
@@ -576,15 +574,15 @@ typedef struct aidrl_learner_api {
    *  the deterministic (mean) action and nothing is remembered. A transition
    *  left open (an episode aborted by a plant error) is dropped by the next
    *  exploring act() or by update(). */
-  aidrl_status (*act)(aidrl_learner *learner, const double *obs, uint32_t no, int32_t explore,
-                      double *action, uint32_t na);
+  aidrl_status (*act)(aidrl_learner *learner, const double *obs, uint32_t no, int32_t explore, double *action,
+                      uint32_t na);
   /** [one call at a time per instance, from any thread] [after an exploring act]
    *  Completes the transition begun by the last exploring act(): the reward,
    *  the next observation (no = n_obs), whether the episode ended by reaching
    *  a terminal state (terminated: no bootstrap) or by a time limit
    *  (truncated: bootstrap from next_obs). */
-  aidrl_status (*observe)(aidrl_learner *learner, double reward, const double *next_obs,
-                          uint32_t no, int32_t terminated, int32_t truncated);
+  aidrl_status (*observe)(aidrl_learner *learner, double reward, const double *next_obs, uint32_t no,
+                          int32_t terminated, int32_t truncated);
   /** [one call at a time per instance, from any thread] [after create]
    *  Improves the learner from the transitions collected since the last
    *  update and forgets them. Fills *stats (may be NULL). */

@@ -252,7 +252,8 @@ AIDRL_API int32_t aidrl_request_stop(uint64_t handle);
  *  output's unit (cm for the double tank; 0 if none).
  *  @return AIDRL_OK or AIDRL_E_INVALID_HANDLE. */
 AIDRL_API int32_t aidrl_progress(uint64_t handle, uint64_t *steps, uint64_t *total_steps, uint64_t *updates,
-                                 int32_t *has_evaluation, double *last_mean_return, double *last_mean_abs_error);
+                                 int32_t *has_evaluation, double *last_mean_return,
+                                 double *last_mean_abs_error);
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -272,8 +273,8 @@ AIDRL_API int32_t aidrl_progress(uint64_t handle, uint64_t *steps, uint64_t *tot
  *  @param std_abs_error receives its standard deviation.
  *  @return AIDRL_OK or an error (e.g. AIDRL_E_FORMAT for a bad episodes
  *  file). */
-AIDRL_API int32_t aidrl_evaluate(uint64_t handle, double *mean_return, double *std_return, double *mean_abs_error,
-                                 double *std_abs_error);
+AIDRL_API int32_t aidrl_evaluate(uint64_t handle, double *mean_return, double *std_return,
+                                 double *mean_abs_error, double *std_abs_error);
 
 /** Per-episode figures of the most recent evaluation (by aidrl_evaluate()
  *  or by training), in the order of the episodes file.
@@ -286,8 +287,8 @@ AIDRL_API int32_t aidrl_evaluate(uint64_t handle, double *mean_return, double *s
  *  @param n_episodes receives the number of episodes (may be NULL).
  *  @return AIDRL_OK; AIDRL_INCOMPLETE when cap < the number of episodes
  *  (the first cap are written); AIDRL_E_BAD_STATE before any evaluation. */
-AIDRL_API int32_t aidrl_evaluation_episodes(uint64_t handle, double *returns, double *mean_abs_errors, uint32_t cap,
-                                            uint32_t *n_episodes);
+AIDRL_API int32_t aidrl_evaluation_episodes(uint64_t handle, double *returns, double *mean_abs_errors,
+                                            uint32_t cap, uint32_t *n_episodes);
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -318,8 +319,8 @@ AIDRL_API int32_t aidrl_reset(uint64_t handle);
  *  @param nu length of u.
  *  @return AIDRL_OK; AIDRL_E_INVALID_ARG for a NULL array, a wrong length
  *  or a non-finite value (u is then unchanged). */
-AIDRL_API int32_t aidrl_control_step(uint64_t handle, const double *x, uint32_t nx, const double *y, uint32_t ny,
-                                     const double *r, uint32_t nr, double *u, uint32_t nu);
+AIDRL_API int32_t aidrl_control_step(uint64_t handle, const double *x, uint32_t nx, const double *y,
+                                     uint32_t ny, const double *r, uint32_t nr, double *u, uint32_t nu);
 /** @} */
 
 /* ------------------------------------------------------------------------ */

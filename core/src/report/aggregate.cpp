@@ -1,14 +1,15 @@
 // Merging runs into methods: the across-seed learning curve and the samples
 // each method needs to reach a level (the prior's mean |e| per step).
-#include <cmath>
 #include <aidrl/core/report.hpp>
+#include <cmath>
 
 #include <algorithm>
 #include <map>
 
 namespace aidrl {
 
-std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs, const std::vector<std::string> &order) {
+std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs,
+                                        const std::vector<std::string> &order) {
   std::vector<MethodRuns> methods;
   std::map<std::string, std::size_t> index;
   auto slot = [&](const std::string &id, const std::string &label) -> MethodRuns & {
@@ -27,7 +28,8 @@ std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs, cons
       }
   for (const RunFolder &r : runs) slot(r.method, r.label).runs.push_back(r);
   for (MethodRuns &m : methods) {
-    std::stable_sort(m.runs.begin(), m.runs.end(), [](const RunFolder &a, const RunFolder &b) { return a.seed < b.seed; });
+    std::stable_sort(m.runs.begin(), m.runs.end(),
+                     [](const RunFolder &a, const RunFolder &b) { return a.seed < b.seed; });
     m.curve = across_seed_curve(m.runs);
   }
   return methods;

@@ -68,14 +68,16 @@ void prepare_policy(const std::string &label, const PolicySource &src, Session &
     throw Error(label + ": the plant of " + src.manifest +
                 " is a real-time device; a report runs controllers in simulation only");
   if (!src.checkpoint.empty()) {
-    if (s.learner() == nullptr) throw Error(label + ": " + src.manifest + " has no [learner] to load " + src.checkpoint);
+    if (s.learner() == nullptr)
+      throw Error(label + ": " + src.manifest + " has no [learner] to load " + src.checkpoint);
     load_learner_from_checkpoint(s, src.checkpoint);
   }
 }
 
 // What the first policy's plant tells about all of them: the metric options,
 // the input bounds and the names and units of the signals measured.
-void describe_plant(const std::string &label, Session &s, const ControllerRunOptions &o, ControllerRuns &out) {
+void describe_plant(const std::string &label, Session &s, const ControllerRunOptions &o,
+                    ControllerRuns &out) {
   const PlantInfo &info = s.plant().info();
   const Task &task = s.task();
   out.metrics = o.metrics ? *o.metrics : report_metric_options(task.setpoint_max[0] - task.setpoint_min[0]);
@@ -86,8 +88,9 @@ void describe_plant(const std::string &label, Session &s, const ControllerRunOpt
   out.input_unit = info.input_units[0];
   if (info.n_output != 1 || info.n_input != 1)
     out.notes.push_back(label + ": the plant has " + std::to_string(info.n_output) + " outputs and " +
-                        std::to_string(info.n_input) + " inputs; the control metrics are of the first of each (" +
-                        out.output_name + ", " + out.input_name + ")");
+                        std::to_string(info.n_input) +
+                        " inputs; the control metrics are of the first of each (" + out.output_name + ", " +
+                        out.input_name + ")");
 }
 
 // The evaluation set exactly as Session::evaluate runs it (same plant

@@ -28,11 +28,14 @@ namespace aidrl::report_detail {
 namespace {
 
 // Okabe-Ito: distinguishable with the common colour-vision deficiencies.
-const char *const kMethodColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442"};
+const char *const kMethodColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
+                                      "#E69F00", "#56B4E9", "#F0E442"};
 // Baselines in black and greys, each with its own dash pattern.
 const char *const kBaselineColours[] = {"#000000", "#555555", "#888888"};
 
-std::string method_colour(std::size_t i) { return kMethodColours[i % (sizeof kMethodColours / sizeof *kMethodColours)]; }
+std::string method_colour(std::size_t i) {
+  return kMethodColours[i % (sizeof kMethodColours / sizeof *kMethodColours)];
+}
 std::string baseline_colour(std::size_t i) {
   return kBaselineColours[i % (sizeof kBaselineColours / sizeof *kBaselineColours)];
 }
@@ -52,7 +55,9 @@ std::string fixed(double v, int digits) {
   return buf;
 }
 
-std::string curve_file(const MethodReport &m) { return "plot_data/" + data_file_stem("curve", m.runs.method) + ".csv"; }
+std::string curve_file(const MethodReport &m) {
+  return "plot_data/" + data_file_stem("curve", m.runs.method) + ".csv";
+}
 std::string tracking_file(const std::string &kind, const std::string &id) {
   return "plot_data/" + data_file_stem("tracking_" + kind, id) + ".csv";
 }
@@ -61,7 +66,8 @@ std::string curve_data(const MethodReport &m) {
   std::string s = "# steps,seeds,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm (across seeds)\n";
   for (const CurvePoint &p : m.runs.curve)
     s += std::to_string(p.steps) + "," + std::to_string(p.seeds) + "," + number(p.mean_return.mean) + "," +
-         number(p.mean_return.std) + "," + number(p.mean_abs_error_cm.mean) + "," + number(p.mean_abs_error_cm.std) + "\n";
+         number(p.mean_return.std) + "," + number(p.mean_abs_error_cm.mean) + "," +
+         number(p.mean_abs_error_cm.std) + "\n";
   return s;
 }
 
@@ -70,7 +76,8 @@ std::string curve_data(const MethodReport &m) {
 // repeats the last set point and input so a step plot reaches the end.
 std::string tracking_data(const ControllerRuns &c) {
   const Trajectory &t = c.tracking;
-  std::string s = "# time_s,setpoint,output,input: set point and input held from time_s on, output measured at time_s\n";
+  std::string s =
+      "# time_s,setpoint,output,input: set point and input held from time_s on, output measured at time_s\n";
   const std::size_t n = t.size();
   for (std::size_t k = 0; k <= n; ++k) {
     const std::size_t next = k < n ? k : n - 1;
@@ -85,15 +92,20 @@ std::string seeds_text(const MethodReport &m) {
   return std::to_string(n) + (n == 1 ? " seed" : " seeds");
 }
 
-std::string title_prefix(const ReportData &d) { return d.experiment.empty() ? std::string() : d.experiment + ": "; }
+std::string title_prefix(const ReportData &d) {
+  return d.experiment.empty() ? std::string() : d.experiment + ": ";
+}
 
 // One plot in both formats.
 std::string both_formats(const std::string &name, int width, int height, const std::string &body) {
   return "do for [fmt in 'png svg'] {\n"
-         "  if (fmt eq 'png') { set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+         "  if (fmt eq 'png') { set terminal pngcairo size " +
+         std::to_string(width) + "," + std::to_string(height) +
          " noenhanced font fontspec } else { set terminal svg size " + std::to_string(width) + "," +
-         std::to_string(height) + " noenhanced font fontspec background '#ffffff' }\n"
-         "  set output " + quoted(name + ".") + ".fmt\n" + body + "  unset output\n}\n\n";
+         std::to_string(height) +
+         " noenhanced font fontspec background '#ffffff' }\n"
+         "  set output " +
+         quoted(name + ".") + ".fmt\n" + body + "  unset output\n}\n\n";
 }
 
 // The y range of the mean |e| plot, on a log axis: PPO starts an order of
@@ -107,7 +119,8 @@ std::pair<double, double> abs_error_range(const ReportData &d) {
     hi = std::max(hi, high);
   };
   for (const MethodReport &m : d.methods)
-    for (const CurvePoint &p : m.runs.curve) include(p.mean_abs_error_cm.mean, p.mean_abs_error_cm.mean + p.mean_abs_error_cm.std);
+    for (const CurvePoint &p : m.runs.curve)
+      include(p.mean_abs_error_cm.mean, p.mean_abs_error_cm.mean + p.mean_abs_error_cm.std);
   for (const BaselineReport &b : d.baselines) include(b.folder.mean_abs_error_cm, b.folder.mean_abs_error_cm);
   if (!(lo > 0)) return {0.1, 10.0};
   return {lo / 1.5, hi * 2.0};  // room below the lowest mean and above for the key
@@ -118,7 +131,8 @@ std::string learning_curve(const ReportData &d, bool abs_error) {
   const std::string what = abs_error ? "mean |e| per step" : "mean return";
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key " +
                      std::string(abs_error ? "top right" : "bottom right") + " box opaque\n";
-  body += "  set title " + quoted(title_prefix(d) + what + " on the fixed evaluation set, mean and std over seeds") + "\n";
+  body += "  set title " +
+          quoted(title_prefix(d) + what + " on the fixed evaluation set, mean and std over seeds") + "\n";
   body += "  set xlabel 'training samples (environment steps)'\n";
   body += "  set format x '%.0s%c'\n  set xrange [0:*]\n";
   std::string lower;  // the band's lower edge
@@ -127,7 +141,8 @@ std::string learning_curve(const ReportData &d, bool abs_error) {
     const auto [lo, hi] = abs_error_range(d);
     body += "  set ylabel " + quoted("mean |e| per step (" + d.output_unit + ", log scale)") + "\n";
     body += "  set logscale y\n  set yrange [" + number(lo) + ":" + number(hi) + "]\n";
-    body += "  set ytics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500)\n  set mytics 10\n";
+    body +=
+        "  set ytics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500)\n  set mytics 10\n";
     // A band reaching zero or below ends at the bottom of the log axis.
     lower = "(" + mean + "-" + std + " > " + number(lo) + " ? " + mean + "-" + std + " : " + number(lo) + ")";
   } else {
@@ -140,16 +155,19 @@ std::string learning_curve(const ReportData &d, bool abs_error) {
   for (std::size_t i = 0; i < d.methods.size(); ++i) {
     const MethodReport &m = d.methods[i];
     const std::string c = quoted(method_colour(i)), file = quoted(curve_file(m));
-    items.push_back(file + " using 1:" + lower + ":(" + mean + "+" + std + ") with filledcurves fc rgb " + c + " notitle");
-    items.push_back(file + " using 1:" + std::to_string(column) + " with linespoints lw 2 pt 7 ps 0.7 lc rgb " + c +
-                    " title " + quoted(m.runs.label + " (" + seeds_text(m) + ", band: ±1 std)"));
+    items.push_back(file + " using 1:" + lower + ":(" + mean + "+" + std + ") with filledcurves fc rgb " + c +
+                    " notitle");
+    items.push_back(file + " using 1:" + std::to_string(column) +
+                    " with linespoints lw 2 pt 7 ps 0.7 lc rgb " + c + " title " +
+                    quoted(m.runs.label + " (" + seeds_text(m) + ", band: ±1 std)"));
   }
   for (std::size_t i = 0; i < d.baselines.size(); ++i) {
     const BaselineFolder &b = d.baselines[i].folder;
     const double level = abs_error ? b.mean_abs_error_cm : b.mean_return;
     items.push_back(number(level) + " with lines dt " + std::to_string(2 + i) + " lw 2 lc rgb " +
                     quoted(baseline_colour(i)) + " title " +
-                    quoted(b.label + " (" + fixed(level, abs_error ? 3 : 1) + (abs_error ? " " + d.output_unit : "") + ")"));
+                    quoted(b.label + " (" + fixed(level, abs_error ? 3 : 1) +
+                           (abs_error ? " " + d.output_unit : "") + ")"));
   }
   body += "  plot ";
   for (std::size_t i = 0; i < items.size(); ++i) body += (i ? ", \\\n       " : "") + items[i];
@@ -167,13 +185,14 @@ std::vector<Tracked> tracked(const ReportData &d) {
   std::vector<Tracked> out;
   for (std::size_t i = 0; i < d.baselines.size(); ++i)
     if (d.baselines[i].closed_loop)
-      out.push_back({tracking_file("baseline", d.baselines[i].folder.id), d.baselines[i].folder.label, baseline_colour(i), 1,
-                     &*d.baselines[i].closed_loop});
+      out.push_back({tracking_file("baseline", d.baselines[i].folder.id), d.baselines[i].folder.label,
+                     baseline_colour(i), 1, &*d.baselines[i].closed_loop});
   for (std::size_t i = 0; i < d.methods.size(); ++i)
     if (d.methods[i].closed_loop) {
       const ControllerRuns &c = *d.methods[i].closed_loop;
       const std::string seed = c.tracking_seed ? " (seed " + std::to_string(*c.tracking_seed) + ")" : "";
-      out.push_back({tracking_file("method", d.methods[i].runs.method), d.methods[i].runs.label + seed, method_colour(i), 1, &c});
+      out.push_back({tracking_file("method", d.methods[i].runs.method), d.methods[i].runs.label + seed,
+                     method_colour(i), 1, &c});
     }
   return out;
 }
@@ -186,27 +205,36 @@ std::string setpoints_text(const TrackingPlan &p, const std::string &unit) {
 
 std::string tracking_output(const ReportData &d, const std::vector<Tracked> &t) {
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key top right box opaque\n";
-  body += "  set title " + quoted(title_prefix(d) + "tracking set points " + setpoints_text(d.tracking, d.output_unit) +
-                                  ", " + std::to_string(d.tracking.steps_each) + " samples each, from empty tanks") + "\n";
-  body += "  set xlabel 'time (s)'\n  set ylabel " + quoted("output " + d.output_name + " (" + d.output_unit + ")") + "\n";
+  body += "  set title " +
+          quoted(title_prefix(d) + "tracking set points " + setpoints_text(d.tracking, d.output_unit) + ", " +
+                 std::to_string(d.tracking.steps_each) + " samples each, from empty tanks") +
+          "\n";
+  body += "  set xlabel 'time (s)'\n  set ylabel " +
+          quoted("output " + d.output_name + " (" + d.output_unit + ")") + "\n";
   body += "  set xrange [0:*]\n  set yrange [0:*]\n  set offsets graph 0, 0, 0.12, 0\n";
-  body += "  plot " + quoted(t.front().file) + " using 1:2 with steps dt 2 lw 2 lc rgb '#777777' title 'set point'";
+  body += "  plot " + quoted(t.front().file) +
+          " using 1:2 with steps dt 2 lw 2 lc rgb '#777777' title 'set point'";
   for (const Tracked &c : t)
-    body += ", \\\n       " + quoted(c.file) + " using 1:3 with lines lw 2 lc rgb " + quoted(c.colour) + " title " + quoted(c.label);
+    body += ", \\\n       " + quoted(c.file) + " using 1:3 with lines lw 2 lc rgb " + quoted(c.colour) +
+            " title " + quoted(c.label);
   return body + "\n";
 }
 
 std::string tracking_input(const ReportData &d, const std::vector<Tracked> &t) {
   const double lo = d.input_bounds.min, hi = d.input_bounds.max, margin = 0.05 * (hi - lo);
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key top right box opaque\n";
-  body += "  set title " + quoted(title_prefix(d) + "input of the tracking run, applied (after saturation)") + "\n";
-  body += "  set xlabel 'time (s)'\n  set ylabel " + quoted("input " + d.input_name + " (" + d.input_unit + ")") + "\n";
+  body += "  set title " + quoted(title_prefix(d) + "input of the tracking run, applied (after saturation)") +
+          "\n";
+  body += "  set xlabel 'time (s)'\n  set ylabel " +
+          quoted("input " + d.input_name + " (" + d.input_unit + ")") + "\n";
   body += "  set xrange [0:*]\n  set yrange [" + number(lo - margin) + ":" + number(hi + margin * 5) + "]\n";
-  body += "  plot " + number(lo) + " with lines dt 3 lw 1.5 lc rgb '#999999' title " +
-          quoted("saturation limits (" + csv_number(lo) + " and " + csv_number(hi) + " " + d.input_unit + ")") + ", \\\n       " +
-          number(hi) + " with lines dt 3 lw 1.5 lc rgb '#999999' notitle";
+  body +=
+      "  plot " + number(lo) + " with lines dt 3 lw 1.5 lc rgb '#999999' title " +
+      quoted("saturation limits (" + csv_number(lo) + " and " + csv_number(hi) + " " + d.input_unit + ")") +
+      ", \\\n       " + number(hi) + " with lines dt 3 lw 1.5 lc rgb '#999999' notitle";
   for (const Tracked &c : t)
-    body += ", \\\n       " + quoted(c.file) + " using 1:4 with steps lw 1.5 lc rgb " + quoted(c.colour) + " title " + quoted(c.label);
+    body += ", \\\n       " + quoted(c.file) + " using 1:4 with steps lw 1.5 lc rgb " + quoted(c.colour) +
+            " title " + quoted(c.label);
   return body + "\n";
 }
 
@@ -237,13 +265,16 @@ void render(const std::string &gnuplot, const std::string &out_dir, const std::s
   }
   if (messages.size() > 2000) messages = "..." + messages.substr(messages.size() - 2000);
   throw Error("gnuplot failed on " + (fs::path(out_dir) / script).string() +
-              (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")" : " (killed by a signal)") +
+              (WIFEXITED(status) ? " (exit status " + std::to_string(WEXITSTATUS(status)) + ")"
+                                 : " (killed by a signal)") +
               ":\n" + messages);
 }
 
 }  // namespace
 
-std::string data_file_stem(const std::string &kind, const std::string &id) { return kind + "_" + folder_safe(id); }
+std::string data_file_stem(const std::string &kind, const std::string &id) {
+  return kind + "_" + folder_safe(id);
+}
 
 std::vector<std::string> plot_names(const ReportData &d) {
   std::vector<std::string> names{"learning_curve_abs_error", "learning_curve_return"};
@@ -254,7 +285,8 @@ std::vector<std::string> plot_names(const ReportData &d) {
   return names;
 }
 
-std::vector<std::string> write_plots(const ReportData &d, const std::string &out_dir, const std::string &gnuplot) {
+std::vector<std::string> write_plots(const ReportData &d, const std::string &out_dir,
+                                     const std::string &gnuplot) {
   std::vector<std::string> files;
   make_dirs((fs::path(out_dir) / "plot_data").string());
   auto data_file = [&](const std::string &name, const std::string &text) {
@@ -265,8 +297,9 @@ std::vector<std::string> write_plots(const ReportData &d, const std::string &out
   const std::vector<Tracked> runs = tracked(d);
   for (const Tracked &t : runs) data_file(t.file, tracking_data(*t.runs));
 
-  std::string script = "# The plots of an aidrl report. Re-render from this folder with: gnuplot plots.gp\n"
-                       "set encoding utf8\nfontspec = 'Liberation Sans,12'\n\n";
+  std::string script =
+      "# The plots of an aidrl report. Re-render from this folder with: gnuplot plots.gp\n"
+      "set encoding utf8\nfontspec = 'Liberation Sans,12'\n\n";
   script += both_formats("learning_curve_abs_error", 1000, 600, learning_curve(d, true));
   script += both_formats("learning_curve_return", 1000, 600, learning_curve(d, false));
   if (!runs.empty()) {

@@ -22,13 +22,15 @@ std::vector<std::string> write_summary_csvs(const ReportData &data, const std::s
 
 /// The gnuplot script, its data files (plot_data/) and, if gnuplot is not
 /// "", the rendered plots. Throws Error with gnuplot's messages if it fails.
-std::vector<std::string> write_plots(const ReportData &data, const std::string &out_dir, const std::string &gnuplot);
+std::vector<std::string> write_plots(const ReportData &data, const std::string &out_dir,
+                                     const std::string &gnuplot);
 
 /// The names (without extension) of the plots write_plots makes for data.
 std::vector<std::string> plot_names(const ReportData &data);
 
 /// report.md, embedding the PNG plots named in plots (without extension).
-std::string write_markdown(const ReportData &data, const std::string &out_dir, const std::vector<std::string> &plots);
+std::string write_markdown(const ReportData &data, const std::string &out_dir,
+                           const std::vector<std::string> &plots);
 
 /// A file name for a method or baseline id.
 std::string data_file_stem(const std::string &kind, const std::string &id);

@@ -123,9 +123,9 @@ struct Walker {
     }
     RunFolder &kept = found.runs[it->second];
     const bool replace = better_run(r, kept);
-    found.warnings.push_back("method " + r.method + " seed " + std::to_string(r.seed) + " is in two folders, " +
-                             kept.dir + " and " + r.dir + "; kept " + (replace ? r.dir : kept.dir) +
-                             " (more evaluations, or finished)");
+    found.warnings.push_back("method " + r.method + " seed " + std::to_string(r.seed) +
+                             " is in two folders, " + kept.dir + " and " + r.dir + "; kept " +
+                             (replace ? r.dir : kept.dir) + " (more evaluations, or finished)");
     if (replace) kept = std::move(r);
   }
 
@@ -157,8 +157,8 @@ struct Walker {
     if (is_file(dir / "evaluations.csv") && is_file(dir / "manifest.toml")) return add_run(dir);
     if (is_file(dir / "baseline.json")) return add_baseline(dir);
     std::vector<fs::path> children;
-    for (fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
-         it.increment(ec))
+    for (fs::directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+         !ec && it != end; it.increment(ec))
       if (is_dir(it->path())) children.push_back(it->path());
     std::sort(children.begin(), children.end());
     for (const fs::path &c : children) walk(c);
@@ -186,8 +186,9 @@ std::vector<EvaluationRow> read_evaluations_csv(const std::string &path) {
       for (std::size_t c = 0; c < cells.size(); ++c) column[cells[c]] = c;
       for (const char *need : {"steps", "mean_return", "mean_abs_error_cm"})
         if (!column.count(need))
-          throw DataError(path + ":1: no column '" + need +
-                          "' (expected steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm)");
+          throw DataError(
+              path + ":1: no column '" + need +
+              "' (expected steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm)");
       continue;
     }
     const std::string where = path + ":" + std::to_string(line_no);
@@ -196,14 +197,15 @@ std::vector<EvaluationRow> read_evaluations_csv(const std::string &path) {
                       std::to_string(column.size()));
     EvaluationRow r;
     r.steps = static_cast<uint64_t>(parse_number(*cell(cells, "steps"), where));
-    if (const std::string *c = cell(cells, "updates")) r.updates = static_cast<uint64_t>(parse_number(*c, where));
+    if (const std::string *c = cell(cells, "updates"))
+      r.updates = static_cast<uint64_t>(parse_number(*c, where));
     r.mean_return = parse_number(*cell(cells, "mean_return"), where);
     r.mean_abs_error_cm = parse_number(*cell(cells, "mean_abs_error_cm"), where);
     if (const std::string *c = cell(cells, "std_return")) r.std_return = parse_number(*c, where);
     if (const std::string *c = cell(cells, "std_abs_error_cm")) r.std_abs_error_cm = parse_number(*c, where);
     if (!rows.empty() && r.steps <= rows.back().steps)
-      throw DataError(where + ": steps " + std::to_string(r.steps) + " after " + std::to_string(rows.back().steps) +
-                      "; evaluations must be in increasing steps");
+      throw DataError(where + ": steps " + std::to_string(r.steps) + " after " +
+                      std::to_string(rows.back().steps) + "; evaluations must be in increasing steps");
     rows.push_back(r);
   }
   if (column.empty()) throw DataError(path + ": empty file (no header)");
@@ -263,7 +265,8 @@ BaselineFolder read_baseline_folder(const std::string &dir_text) {
 FoundFolders find_run_folders(const std::vector<std::string> &roots) {
   Walker w;
   for (const std::string &root : roots) {
-    if (!is_dir(root)) throw IoError("'" + root + "' is not a folder (give the --out folder of aidrl experiment or train)");
+    if (!is_dir(root))
+      throw IoError("'" + root + "' is not a folder (give the --out folder of aidrl experiment or train)");
     w.walk(root);
   }
   return std::move(w.found);

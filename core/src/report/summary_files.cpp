@@ -103,11 +103,16 @@ const std::vector<SeedFigure> &seed_figures() {
       {"abs_error_cm", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.mean_abs_error); }},
       {"overshoot_pct", [](const EpisodeSetMetrics &m) { return m.overshoot_pct_mean; }},
       {"settling_time_s", [](const EpisodeSetMetrics &m) { return m.settling_time_s_mean; }},
-      {"settled_fraction", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.settled_fraction); }},
-      {"steady_state_error_cm", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.steady_state_error); }},
-      {"input_total_variation_v", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.input_total_variation); }},
-      {"saturation_time_s", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.saturation_time_s); }},
-      {"saturation_fraction", [](const EpisodeSetMetrics &m) { return std::optional<double>(m.saturation_fraction); }},
+      {"settled_fraction",
+       [](const EpisodeSetMetrics &m) { return std::optional<double>(m.settled_fraction); }},
+      {"steady_state_error_cm",
+       [](const EpisodeSetMetrics &m) { return std::optional<double>(m.steady_state_error); }},
+      {"input_total_variation_v",
+       [](const EpisodeSetMetrics &m) { return std::optional<double>(m.input_total_variation); }},
+      {"saturation_time_s",
+       [](const EpisodeSetMetrics &m) { return std::optional<double>(m.saturation_time_s); }},
+      {"saturation_fraction",
+       [](const EpisodeSetMetrics &m) { return std::optional<double>(m.saturation_fraction); }},
   };
   return figures;
 }
@@ -121,7 +126,8 @@ std::optional<Spread> across_seeds(const ControllerRuns &c, const SeedFigure &f)
 }
 
 json evaluation_set_json(const ControllerRuns &c) {
-  json j{{"seeds", c.evaluation_seeds}, {"episodes", c.evaluation.empty() ? 0 : c.evaluation.front().episodes}};
+  json j{{"seeds", c.evaluation_seeds},
+         {"episodes", c.evaluation.empty() ? 0 : c.evaluation.front().episodes}};
   if (!c.evaluation.empty()) {
     j["segments_rated"] = c.evaluation.front().segments_rated;  // the same set for every seed
   }
@@ -177,7 +183,8 @@ json baseline_json(const BaselineReport &b) {
           {"evaluation_set", b.closed_loop ? evaluation_set_json(*b.closed_loop) : json(nullptr)}};
 }
 
-void write(const std::string &out_dir, const std::string &name, const std::string &text, std::vector<std::string> &files) {
+void write(const std::string &out_dir, const std::string &name, const std::string &text,
+           std::vector<std::string> &files) {
   write_file_atomic((fs::path(out_dir) / name).string(), text);
   files.push_back(name);
 }
@@ -193,7 +200,8 @@ std::string methods_csv(const ReportData &d) {
       "tracking_settling_time_s_mean,tracking_settling_time_s_max,tracking_segments_settled,tracking_segments_rated,"
       "tracking_steady_state_error_cm,tracking_input_total_variation_v,tracking_saturation_time_s,"
       "tracking_saturation_fraction,evaluation_seeds";
-  for (const SeedFigure &f : seed_figures()) csv += std::string(",evaluation_mean_") + f.key + ",evaluation_std_" + f.key;
+  for (const SeedFigure &f : seed_figures())
+    csv += std::string(",evaluation_mean_") + f.key + ",evaluation_std_" + f.key;
   csv += "\n";
   auto closed_loop_cells = [&](const std::optional<ControllerRuns> &c) {
     std::string s;
@@ -202,11 +210,11 @@ std::string methods_csv(const ReportData &d) {
       return s;
     }
     const TrajectoryMetrics &t = c->tracking_metrics;
-    s += "," + cell(c->tracking_seed) + "," + cell(t.iae) + "," + cell(t.mean_abs_error) + "," + cell(t.overshoot_pct_mean) +
-         "," + cell(t.overshoot_pct_max) + "," + cell(t.settling_time_s_mean) + "," + cell(t.settling_time_s_max) + "," +
-         cell(t.segments_settled) + "," + cell(t.segments_rated) + "," + cell(t.steady_state_error_mean) + "," +
-         cell(t.input_total_variation) + "," + cell(t.saturation_time_s) + "," + cell(t.saturation_fraction) + "," +
-         cell(c->evaluation.size());
+    s += "," + cell(c->tracking_seed) + "," + cell(t.iae) + "," + cell(t.mean_abs_error) + "," +
+         cell(t.overshoot_pct_mean) + "," + cell(t.overshoot_pct_max) + "," + cell(t.settling_time_s_mean) +
+         "," + cell(t.settling_time_s_max) + "," + cell(t.segments_settled) + "," + cell(t.segments_rated) +
+         "," + cell(t.steady_state_error_mean) + "," + cell(t.input_total_variation) + "," +
+         cell(t.saturation_time_s) + "," + cell(t.saturation_fraction) + "," + cell(c->evaluation.size());
     for (const SeedFigure &f : seed_figures()) {
       const std::optional<Spread> sp = across_seeds(*c, f);
       s += "," + (sp ? cell(sp->mean) : std::string()) + "," + (sp ? cell(sp->std) : std::string());
@@ -218,22 +226,25 @@ std::string methods_csv(const ReportData &d) {
   for (const MethodReport &m : d.methods) {
     std::size_t finished = 0;
     for (const RunFolder &r : m.runs.runs) finished += r.finished() ? 1 : 0;
-    csv += "method," + cell_text(m.runs.method) + "," + cell_text(m.runs.label) + "," + cell(m.runs.runs.size()) + "," +
-           cell(finished) + "," + std::to_string(m.final.steps) + "," + cell(m.final.mean_return.mean) + "," +
-           cell(m.final.mean_return.std) + "," + cell(m.final.mean_abs_error_cm.mean) + "," +
-           cell(m.final.mean_abs_error_cm.std) + "," + cell(level);
+    csv += "method," + cell_text(m.runs.method) + "," + cell_text(m.runs.label) + "," +
+           cell(m.runs.runs.size()) + "," + cell(finished) + "," + std::to_string(m.final.steps) + "," +
+           cell(m.final.mean_return.mean) + "," + cell(m.final.mean_return.std) + "," +
+           cell(m.final.mean_abs_error_cm.mean) + "," + cell(m.final.mean_abs_error_cm.std) + "," +
+           cell(level);
     for (const std::optional<SamplesToLevel> *s : {&m.to_prior_level, &m.to_beat_prior}) {
       if (*s)
-        csv += "," + cell((*s)->of_mean) + "," + cell((*s)->mean_over_seeds) + "," + cell((*s)->seeds_reached);
+        csv +=
+            "," + cell((*s)->of_mean) + "," + cell((*s)->mean_over_seeds) + "," + cell((*s)->seeds_reached);
       else
         csv += ",,,";
     }
     csv += closed_loop_cells(m.closed_loop) + "\n";
   }
   for (const BaselineReport &b : d.baselines) {
-    csv += "baseline," + cell_text(b.folder.id) + "," + cell_text(b.folder.label) + ",,,," + cell(b.folder.mean_return) +
-           "," + cell(b.folder.std_return) + "," + cell(b.folder.mean_abs_error_cm) + "," +
-           cell(b.folder.std_abs_error_cm) + "," + cell(level) + ",,,,,,";
+    csv += "baseline," + cell_text(b.folder.id) + "," + cell_text(b.folder.label) + ",,,," +
+           cell(b.folder.mean_return) + "," + cell(b.folder.std_return) + "," +
+           cell(b.folder.mean_abs_error_cm) + "," + cell(b.folder.std_abs_error_cm) + "," + cell(level) +
+           ",,,,,,";
     csv += closed_loop_cells(b.closed_loop) + "\n";
   }
   return csv;
@@ -247,10 +258,11 @@ std::string segments_csv(const ReportData &d) {
     if (!c) return;
     std::size_t i = 0;
     for (const SegmentMetrics &s : c->tracking_metrics.segments)
-      csv += cell_text(id) + "," + cell_text(c->label) + "," + std::to_string(++i) + "," + cell(s.start_time_s) + "," +
-             cell(s.setpoint) + "," + cell(s.step_size) + "," + cell(s.iae) + "," + cell(s.mean_abs_error) + "," +
-             cell(s.overshoot) + "," + cell(s.overshoot_pct) + "," + cell(s.settling_time_s) + "," +
-             cell(s.steady_state_error) + "," + cell(s.input_total_variation) + "," + cell(s.saturation_time_s) + "\n";
+      csv += cell_text(id) + "," + cell_text(c->label) + "," + std::to_string(++i) + "," +
+             cell(s.start_time_s) + "," + cell(s.setpoint) + "," + cell(s.step_size) + "," + cell(s.iae) +
+             "," + cell(s.mean_abs_error) + "," + cell(s.overshoot) + "," + cell(s.overshoot_pct) + "," +
+             cell(s.settling_time_s) + "," + cell(s.steady_state_error) + "," +
+             cell(s.input_total_variation) + "," + cell(s.saturation_time_s) + "\n";
   };
   for (const BaselineReport &b : d.baselines) rows(b.folder.id, b.closed_loop);
   for (const MethodReport &m : d.methods) rows(m.runs.method, m.closed_loop);
@@ -268,7 +280,8 @@ json summary_json(const ReportData &d) {
   json prior = nullptr;
   if (d.reference) {
     const BaselineFolder &b = d.baselines[*d.reference].folder;
-    prior = {{"baseline", b.label}, {"mean_return", b.mean_return}, {"mean_abs_error_cm", b.mean_abs_error_cm}};
+    prior = {
+        {"baseline", b.label}, {"mean_return", b.mean_return}, {"mean_abs_error_cm", b.mean_abs_error_cm}};
   }
   return {{"experiment", d.experiment},
           {"sources", d.sources},
@@ -276,8 +289,10 @@ json summary_json(const ReportData &d) {
           {"prior_level", prior},
           {"methods", methods},
           {"baselines", baselines},
-          {"tracking_run", {{"setpoints_cm", d.tracking.setpoints}, {"steps_each", d.tracking.steps_each},
-                            {"initial_state", "all zero (empty tanks)"}}},
+          {"tracking_run",
+           {{"setpoints_cm", d.tracking.setpoints},
+            {"steps_each", d.tracking.steps_each},
+            {"initial_state", "all zero (empty tanks)"}}},
           {"metric_conventions",
            {{"settling_band_pct_of_step", 100.0 * d.metrics.settling_band},
             {"steady_state_fraction_of_segment", d.metrics.steady_state_fraction},
@@ -294,8 +309,8 @@ std::vector<std::string> write_summary_csvs(const ReportData &d, const std::stri
   std::string curves = "method,label,steps,seeds,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n";
   for (const MethodReport &m : d.methods)
     for (const CurvePoint &p : m.runs.curve)
-      curves += cell_text(m.runs.method) + "," + cell_text(m.runs.label) + "," + std::to_string(p.steps) + "," +
-                cell(p.seeds) + "," + cell(p.mean_return.mean) + "," + cell(p.mean_return.std) + "," +
+      curves += cell_text(m.runs.method) + "," + cell_text(m.runs.label) + "," + std::to_string(p.steps) +
+                "," + cell(p.seeds) + "," + cell(p.mean_return.mean) + "," + cell(p.mean_return.std) + "," +
                 cell(p.mean_abs_error_cm.mean) + "," + cell(p.mean_abs_error_cm.std) + "\n";
   write(out_dir, "summary.csv", curves, files);
   write(out_dir, "summary_methods.csv", methods_csv(d), files);

@@ -6,16 +6,16 @@
 namespace aidrl::nn {
 
 template <class S>
-Adam<S>::Adam(const AdamConfig& config, Index n, std::vector<AdamGroup> groups)
+Adam<S>::Adam(const AdamConfig &config, Index n, std::vector<AdamGroup> groups)
     : config_(config), m_(Vector<S>::Zero(n)), v_(Vector<S>::Zero(n)), groups_(std::move(groups)) {
-  for (const AdamGroup& g : groups_)
+  for (const AdamGroup &g : groups_)
     if (g.begin < 0 || g.begin > g.end || g.end > n)
       throw std::invalid_argument("Adam: group outside the parameter array");
 }
 
 template <class S>
-void Adam<S>::step(std::size_t g, S* params, const S* grads) {
-  AdamGroup& group = groups_.at(g);
+void Adam<S>::step(std::size_t g, S *params, const S *grads) {
+  AdamGroup &group = groups_.at(g);
   const Index n = group.end - group.begin;
   const int64_t t = ++group.step;
   // Scalars in double, as PyTorch computes them in Python floats.
@@ -30,8 +30,7 @@ void Adam<S>::step(std::size_t g, S* params, const S* grads) {
   const S eps = static_cast<S>(config_.eps);
 
   using Array = Eigen::Array<S, Eigen::Dynamic, 1>;
-  Eigen::Map<Array> p(params + group.begin, n), m(m_.data() + group.begin, n),
-      v(v_.data() + group.begin, n);
+  Eigen::Map<Array> p(params + group.begin, n), m(m_.data() + group.begin, n), v(v_.data() + group.begin, n);
   const Eigen::Map<const Array> gr(grads + group.begin, n);
   m = b1 * m + c1 * gr;
   v = b2 * v + c2 * gr.square();

@@ -10,8 +10,7 @@
 namespace aidrl::nn {
 namespace {
 
-#if !defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_VECTORIZE) && \
-    EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32
+#if !defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_VECTORIZE) && EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32
 constexpr bool kHaveKernel = true;
 #else
 constexpr bool kHaveKernel = false;
@@ -30,8 +29,7 @@ constexpr int kTileCols = 6;
 /** The store of one result packet: bias, accumulation, epilogue. h points
  *  at the same element of H as out does of C. */
 template <class S, class Packet>
-EIGEN_ALWAYS_INLINE void store(S* out, Packet v, const S* bias, const S* h,
-                               const GemmOptions<S>& o) {
+EIGEN_ALWAYS_INLINE void store(S *out, Packet v, const S *bias, const S *h, const GemmOptions<S> &o) {
   if (bias != nullptr) v = ei::padd(v, ei::ploadu<Packet>(bias));
   if (o.accumulate) v = ei::padd(v, ei::ploadu<Packet>(out));
   switch (o.epilogue) {
@@ -64,9 +62,9 @@ EIGEN_ALWAYS_INLINE void store(S* out, Packet v, const S* bias, const S* h,
  * accumulators stay in registers.
  */
 template <class S, int MP, int NC>
-EIGEN_ALWAYS_INLINE void tile(const S* __restrict a, Index lda, const S* __restrict b, Index bk,
-                              Index bj, Index k, S* __restrict c, Index ldc, const S* bias,
-                              const S* h, const GemmOptions<S>& o) {
+EIGEN_ALWAYS_INLINE void tile(const S *__restrict a, Index lda, const S *__restrict b, Index bk, Index bj,
+                              Index k, S *__restrict c, Index ldc, const S *bias, const S *h,
+                              const GemmOptions<S> &o) {
   using Packet = typename ei::packet_traits<S>::type;
   constexpr int P = ei::packet_traits<S>::size;
   Packet acc[MP][NC];
@@ -96,15 +94,15 @@ EIGEN_ALWAYS_INLINE void tile(const S* __restrict a, Index lda, const S* __restr
 /** A strip of MP*P rows of C across all n columns: full tiles, then one
  *  narrower tile for the remaining n % kTileCols columns. */
 template <class S, int MP>
-void strip(const S* a, Index lda, const S* b, Index bk, Index bj, Index k, Index n, S* c, Index ldc,
-           const S* bias, const S* h, const GemmOptions<S>& o) {
+void strip(const S *a, Index lda, const S *b, Index bk, Index bj, Index k, Index n, S *c, Index ldc,
+           const S *bias, const S *h, const GemmOptions<S> &o) {
   Index j = 0;
   const auto hj = [&](Index col) { return h ? h + col * o.h_stride : nullptr; };
   for (; j + kTileCols <= n; j += kTileCols)
     tile<S, MP, kTileCols>(a, lda, b + j * bj, bk, bj, k, c + j * ldc, ldc, bias, hj(j), o);
-  const S* b0 = b + j * bj;
-  S* c0 = c + j * ldc;
-  const S* h0 = hj(j);
+  const S *b0 = b + j * bj;
+  S *c0 = c + j * ldc;
+  const S *h0 = hj(j);
   switch (n - j) {
     case 1: tile<S, MP, 1>(a, lda, b0, bk, bj, k, c0, ldc, bias, h0, o); break;
     case 2: tile<S, MP, 2>(a, lda, b0, bk, bj, k, c0, ldc, bias, h0, o); break;
@@ -116,14 +114,14 @@ void strip(const S* a, Index lda, const S* b, Index bk, Index bj, Index k, Index
 }
 
 template <class S>
-void kernel_gemm(MatrixRef<S>& c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
-                 const GemmOptions<S>& o) {
+void kernel_gemm(MatrixRef<S> &c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b, Op op_b,
+                 const GemmOptions<S> &o) {
   constexpr int P = ei::packet_traits<S>::size;
   const Index m = c.rows(), n = c.cols(), k = a.cols();
   // Element (kk, j) of op(B): B(kk, j) or B(j, kk).
   const Index bk = op_b == Op::kNormal ? 1 : b.outerStride();
   const Index bj = op_b == Op::kNormal ? b.outerStride() : 1;
-  const auto at = [&](const S* base, Index row) { return base ? base + row : nullptr; };
+  const auto at = [&](const S *base, Index row) { return base ? base + row : nullptr; };
   // Strip by strip: A's strip (at most 64 x k) stays in L1 while the strip
   // sweeps across B, which is read once per strip from L2.
   Index i = 0;
@@ -131,17 +129,17 @@ void kernel_gemm(MatrixRef<S>& c, const ConstMatrixRef<S>& a, const ConstMatrixR
     strip<S, kTilePackets>(a.data() + i, a.outerStride(), b.data(), bk, bj, k, n, c.data() + i,
                            c.outerStride(), at(o.row_bias, i), at(o.h, i), o);
   for (; i + 2 * P <= m; i += 2 * P)
-    strip<S, 2>(a.data() + i, a.outerStride(), b.data(), bk, bj, k, n, c.data() + i,
-                c.outerStride(), at(o.row_bias, i), at(o.h, i), o);
+    strip<S, 2>(a.data() + i, a.outerStride(), b.data(), bk, bj, k, n, c.data() + i, c.outerStride(),
+                at(o.row_bias, i), at(o.h, i), o);
   for (; i < m; i += P)
-    strip<S, 1>(a.data() + i, a.outerStride(), b.data(), bk, bj, k, n, c.data() + i,
-                c.outerStride(), at(o.row_bias, i), at(o.h, i), o);
+    strip<S, 1>(a.data() + i, a.outerStride(), b.data(), bk, bj, k, n, c.data() + i, c.outerStride(),
+                at(o.row_bias, i), at(o.h, i), o);
 }
 
 /** The epilogue as a separate pass over C (Eigen's path, and tanh for
  *  double, which Eigen 3.4 does not vectorise). */
 template <class S>
-void epilogue_pass(MatrixRef<S>& c, const GemmOptions<S>& o) {
+void epilogue_pass(MatrixRef<S> &c, const GemmOptions<S> &o) {
   const auto h = [&] {
     return Eigen::Map<const Matrix<S>, 0, Eigen::OuterStride<>>(o.h, c.rows(), c.cols(),
                                                                 Eigen::OuterStride<>(o.h_stride));
@@ -156,8 +154,8 @@ void epilogue_pass(MatrixRef<S>& c, const GemmOptions<S>& o) {
 }
 
 template <class S>
-void eigen_gemm(MatrixRef<S>& c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
-                const GemmOptions<S>& o) {
+void eigen_gemm(MatrixRef<S> &c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b, Op op_b,
+                const GemmOptions<S> &o) {
   if (op_b == Op::kNormal) {
     if (o.accumulate)
       c.noalias() += a * b;
@@ -181,14 +179,13 @@ bool gemm_uses_kernel(Index m) {
 }
 
 template <class S>
-void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
-          const GemmOptions<S>& options) {
+void gemm(MatrixRef<S> c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b, Op op_b,
+          const GemmOptions<S> &options) {
   eigen_assert(a.rows() == c.rows());
   eigen_assert(op_b == Op::kNormal ? (b.rows() == a.cols() && b.cols() == c.cols())
                                    : (b.cols() == a.cols() && b.rows() == c.cols()));
-  eigen_assert(
-      (options.epilogue != Epilogue::kTanhGrad && options.epilogue != Epilogue::kReluGrad) ||
-      options.h != nullptr);
+  eigen_assert((options.epilogue != Epilogue::kTanhGrad && options.epilogue != Epilogue::kReluGrad) ||
+               options.h != nullptr);
   if (c.size() == 0) return;
   if constexpr (kHaveKernel) {
     // A single column (act()'s batch of one) goes to Eigen's GEMV: the
@@ -196,8 +193,7 @@ void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b
     // 1.06 us measured).
     if (gemm_uses_kernel<S>(c.rows()) && a.cols() > 0 && c.cols() > 1) {
       kernel_gemm(c, a, b, op_b, options);
-      if (!std::is_same_v<S, float> && options.epilogue == Epilogue::kTanh)
-        c.array() = c.array().tanh();
+      if (!std::is_same_v<S, float> && options.epilogue == Epilogue::kTanh) c.array() = c.array().tanh();
       return;
     }
   }
@@ -205,7 +201,7 @@ void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b
 }
 
 template <class S>
-void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src) {
+void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S> &src) {
   eigen_assert(dst.rows() == src.cols() && dst.cols() == src.rows());
   // Eigen's generic transposed copy runs at about a quarter of the speed of
   // in-register P x P tile transposes (4.8 vs 1.2 us for 128 x 128 floats).
@@ -228,12 +224,12 @@ void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src) {
   dst.noalias() = src.transpose();
 }
 
-template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float>&,
-                          const ConstMatrixRef<float>&, Op, const GemmOptions<float>&);
-template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double>&,
-                           const ConstMatrixRef<double>&, Op, const GemmOptions<double>&);
-template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float>&);
-template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double>&);
+template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float> &, const ConstMatrixRef<float> &, Op,
+                          const GemmOptions<float> &);
+template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double> &, const ConstMatrixRef<double> &,
+                           Op, const GemmOptions<double> &);
+template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float> &);
+template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double> &);
 template bool gemm_uses_kernel<float>(Index);
 template bool gemm_uses_kernel<double>(Index);
 

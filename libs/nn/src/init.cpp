@@ -5,7 +5,7 @@
 
 namespace aidrl::nn {
 
-Matrix<double> orthogonal(Rng& rng, Index rows, Index cols, double gain) {
+Matrix<double> orthogonal(Rng &rng, Index rows, Index cols, double gain) {
   const bool wide = rows < cols;
   const Index tall_rows = wide ? cols : rows, tall_cols = wide ? rows : cols;
   Matrix<double> a(tall_rows, tall_cols);
@@ -22,10 +22,10 @@ Matrix<double> orthogonal(Rng& rng, Index rows, Index cols, double gain) {
 }
 
 template <class S>
-void init_mlp(const Mlp<S>& net, S* params, Rng& rng, const MlpInit& init) {
-  const auto& layers = net.layers();
+void init_mlp(const Mlp<S> &net, S *params, Rng &rng, const MlpInit &init) {
+  const auto &layers = net.layers();
   for (std::size_t l = 0; l < layers.size(); ++l) {
-    const DenseLayout& layer = layers[l];
+    const DenseLayout &layer = layers[l];
     MatrixMap<S> w(params + layer.w_offset, layer.out, layer.in);
     VectorMap<S> b(params + layer.b_offset, layer.out);
     const bool output = l + 1 == layers.size();
@@ -46,7 +46,7 @@ void init_mlp(const Mlp<S>& net, S* params, Rng& rng, const MlpInit& init) {
   }
 }
 
-template void init_mlp<float>(const Mlp<float>&, float*, Rng&, const MlpInit&);
-template void init_mlp<double>(const Mlp<double>&, double*, Rng&, const MlpInit&);
+template void init_mlp<float>(const Mlp<float> &, float *, Rng &, const MlpInit &);
+template void init_mlp<double>(const Mlp<double> &, double *, Rng &, const MlpInit &);
 
 }  // namespace aidrl::nn

@@ -7,7 +7,7 @@
 namespace aidrl::nn {
 
 template <class S>
-Mlp<S>::Mlp(const MlpSpec& spec, Index param_offset, Index max_batch) : spec_(spec) {
+Mlp<S>::Mlp(const MlpSpec &spec, Index param_offset, Index max_batch) : spec_(spec) {
   if (spec.n_in < 1 || spec.n_out < 1 || max_batch < 1)
     throw std::invalid_argument("Mlp: sizes must be positive");
   Index cursor = align_up<S>(param_offset);
@@ -50,12 +50,12 @@ void Mlp<S>::reserve_batch(Index max_batch) {
 template <class S>
 Index Mlp<S>::n_params() const {
   Index n = 0;
-  for (const DenseLayout& l : layers_) n += l.out * l.in + l.out;
+  for (const DenseLayout &l : layers_) n += l.out * l.in + l.out;
   return n;
 }
 
 template <class S>
-ConstMatrixRef<S> Mlp<S>::forward(const S* params, const ConstMatrixRef<S>& x) {
+ConstMatrixRef<S> Mlp<S>::forward(const S *params, const ConstMatrixRef<S> &x) {
   const Index batch = x.cols();
   eigen_assert(x.rows() == spec_.n_in && batch >= 1 && batch <= max_batch_);
   batch_ = batch;
@@ -78,14 +78,14 @@ ConstMatrixRef<S> Mlp<S>::forward(const S* params, const ConstMatrixRef<S>& x) {
 }
 
 template <class S>
-void Mlp<S>::backward(const S* params, const ConstMatrixRef<S>& d_out, S* grads) {
+void Mlp<S>::backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads) {
   const Index batch = batch_;
   eigen_assert(d_out.rows() == spec_.n_out && d_out.cols() == batch);
-  Matrix<S>* dz = &grad_a_;  // dLoss/dZ of the current layer
-  Matrix<S>* dx = &grad_b_;  // dLoss/dZ of the layer below, being formed
+  Matrix<S> *dz = &grad_a_;  // dLoss/dZ of the current layer
+  Matrix<S> *dx = &grad_b_;  // dLoss/dZ of the layer below, being formed
   dz->topLeftCorner(spec_.n_out, batch) = d_out;
   for (std::size_t l = layers_.size(); l-- > 0;) {
-    const DenseLayout& layer = layers_[l];
+    const DenseLayout &layer = layers_[l];
     const auto dz_l = dz->topLeftCorner(layer.out, batch);
     if (l == 0) {
       dense_backward_params<S>(layer, dz_l, input_.leftCols(batch), grads);
@@ -95,8 +95,8 @@ void Mlp<S>::backward(const S* params, const ConstMatrixRef<S>& d_out, S* grads)
     dense_backward_params<S>(layer, dz_l, below, grads);
     // dZ of the layer below in one product: (W^T dZ) * act'(below).
     auto dh = dx->topLeftCorner(layer.in, batch);
-    dense_backward_input<S>(layer, params, dz_l, dh, wt_, backward_epilogue(spec_.activation),
-                            below.data(), hidden_[l - 1].outerStride());
+    dense_backward_input<S>(layer, params, dz_l, dh, wt_, backward_epilogue(spec_.activation), below.data(),
+                            hidden_[l - 1].outerStride());
     std::swap(dz, dx);
   }
 }

@@ -18,8 +18,18 @@
 /* What a 1.1 plugin assumes when a host does not know future_member. */
 #define FUTURE_MEMBER_ABSENT 0u
 
-static const aidrl_param_info p_ts = {sizeof(aidrl_param_info), AIDRL_PARAM_REAL, "sample_time", 1.0, NULL, 0.001,
-                                      3600.0, "s", "Sample period.", NULL, 0, 0};
+static const aidrl_param_info p_ts = {sizeof(aidrl_param_info),
+                                      AIDRL_PARAM_REAL,
+                                      "sample_time",
+                                      1.0,
+                                      NULL,
+                                      0.001,
+                                      3600.0,
+                                      "s",
+                                      "Sample period.",
+                                      NULL,
+                                      0,
+                                      0};
 static const aidrl_param_info *const schema[] = {&p_ts};
 
 static const double u_min[1] = {0.0}, u_max[1] = {10.0}, u_safe[1] = {0.0};
@@ -51,7 +61,8 @@ static aidrl_status probe_create(const aidrl_host *host, aidrl_plant **out, char
   *out = NULL;
   /* The 1.0 size, not sizeof: sizeof(aidrl_host) is 8 bytes larger here. */
   if (host == NULL || host->struct_size < AIDRL_HOST_SIZE_V1_0) {
-    if (err != NULL && err_cap > 0) snprintf(err, err_cap, "future_probe: the host struct is smaller than ABI 1.0's");
+    if (err != NULL && err_cap > 0)
+      snprintf(err, err_cap, "future_probe: the host struct is smaller than ABI 1.0's");
     return AIDRL_E_INVALID_ARG;
   }
   if (host->param_real(host->ctx, "sample_time", &ts) != AIDRL_OK) {
@@ -84,7 +95,8 @@ static void probe_destroy(aidrl_plant *p) { free(p); }
 static const char *probe_last_error(aidrl_plant *p) { return p->error; }
 static const aidrl_plant_info *probe_info(aidrl_plant *p) { return &p->info; }
 
-static aidrl_status probe_reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x, double *y) {
+static aidrl_status probe_reset(aidrl_plant *p, uint64_t seed, const double *x0, uint32_t nx, double *x,
+                                double *y) {
   p->error[0] = '\0';
   if (x0 != NULL && nx != 1) {
     snprintf(p->error, sizeof p->error, "future_probe: reset: nx = %u, expected 1", (unsigned)nx);
@@ -101,7 +113,8 @@ static aidrl_status probe_future_function(aidrl_plant *p) {
   return AIDRL_E_INTERNAL;
 }
 
-static aidrl_status probe_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y, double *u_applied) {
+static aidrl_status probe_step(aidrl_plant *p, const double *u, uint32_t nu, double *x, double *y,
+                               double *u_applied) {
   double v;
   if (nu != 1) {
     snprintf(p->error, sizeof p->error, "future_probe: step: nu = %u, expected 1", (unsigned)nu);
@@ -114,14 +127,27 @@ static aidrl_status probe_step(aidrl_plant *p, const double *u, uint32_t nu, dou
   return AIDRL_OK;
 }
 
-static const aidrl_plant_api api = {sizeof(aidrl_plant_api), probe_create,   probe_destroy, probe_last_error,
-                                    probe_info,              probe_reset,    probe_step,    NULL,
-                                    NULL,                    probe_future_function};
+static const aidrl_plant_api api = {sizeof(aidrl_plant_api),
+                                    probe_create,
+                                    probe_destroy,
+                                    probe_last_error,
+                                    probe_info,
+                                    probe_reset,
+                                    probe_step,
+                                    NULL,
+                                    NULL,
+                                    probe_future_function};
 
-static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor), AIDRL_ABI_MAJOR, AIDRL_ABI_MINOR,
-                                                   AIDRL_KIND_PLANT, "future_probe", "1.1.0",
+static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor),
+                                                   AIDRL_ABI_MAJOR,
+                                                   AIDRL_ABI_MINOR,
+                                                   AIDRL_KIND_PLANT,
+                                                   "future_probe",
+                                                   "1.1.0",
                                                    "First-order lag built against a future ABI 1.1 header",
-                                                   sizeof schema / sizeof schema[0], schema, &api};
+                                                   sizeof schema / sizeof schema[0],
+                                                   schema,
+                                                   &api};
 
 const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) {
   (void)host_abi_minor;

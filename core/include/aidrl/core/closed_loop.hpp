@@ -18,7 +18,8 @@ class ClosedLoop {
  public:
   /// Connects the parts (prior, learner and safety may be null; the plant
   /// not). All must outlive the loop.
-  ClosedLoop(Plant &plant, Prior *prior, Learner *learner, const Task &task, SafetySupervisor *safety = nullptr);
+  ClosedLoop(Plant &plant, Prior *prior, Learner *learner, const Task &task,
+             SafetySupervisor *safety = nullptr);
 
   /// Starts an episode from x0 (nullptr: the plant's own choice) with set
   /// point r (n_output values); clears the integrated error.
@@ -39,11 +40,11 @@ class ClosedLoop {
   /// Clears the controller's memory for a caller-owned loop.
   void reset_control();
 
-  const std::vector<double> &x() const { return x_; }            ///< state
-  const std::vector<double> &y() const { return y_; }            ///< output
-  const std::vector<double> &r() const { return r_; }            ///< set point
-  const std::vector<double> &z() const { return z_; }            ///< integrated error
-  const std::vector<double> &u() const { return u_; }            ///< input asked for
+  const std::vector<double> &x() const { return x_; }                  ///< state
+  const std::vector<double> &y() const { return y_; }                  ///< output
+  const std::vector<double> &r() const { return r_; }                  ///< set point
+  const std::vector<double> &z() const { return z_; }                  ///< integrated error
+  const std::vector<double> &u() const { return u_; }                  ///< input asked for
   const std::vector<double> &u_applied() const { return u_applied_; }  ///< input applied
   const std::vector<double> &u_prior() const { return u_prior_; }      ///< prior's part
   const std::vector<double> &action() const { return action_; }        ///< learner's action

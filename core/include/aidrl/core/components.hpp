@@ -56,7 +56,8 @@ namespace detail {
 /// a prior or a learner is destroyed. Never throws.
 void close_instance(const aidrl_plant_api &api, const HostServices &services, aidrl_plant *instance) noexcept;
 void close_instance(const aidrl_prior_api &api, const HostServices &services, aidrl_prior *instance) noexcept;
-void close_instance(const aidrl_learner_api &api, const HostServices &services, aidrl_learner *instance) noexcept;
+void close_instance(const aidrl_learner_api &api, const HostServices &services,
+                    aidrl_learner *instance) noexcept;
 
 /// Owns one plugin instance from the moment create() returns, so that a
 /// constructor that throws afterwards (a bad info(), an allocation) neither

@@ -16,9 +16,9 @@ const Schema &evaluation_schema();
 
 /// One evaluation episode.
 struct EvalEpisode {
-  int index = 0;                  ///< the file's episode number
-  std::vector<double> setpoint;   ///< n_output
-  std::vector<double> initial;    ///< n_state
+  int index = 0;                 ///< the file's episode number
+  std::vector<double> setpoint;  ///< n_output
+  std::vector<double> initial;   ///< n_state
 };
 
 /// Reads an evaluation CSV: a header "episode,<n_output set points>,<n_state

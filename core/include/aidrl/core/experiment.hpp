@@ -33,13 +33,13 @@ struct ExperimentBaseline {
 
 /// A parsed experiment file.
 struct ExperimentSpec {
-  std::string path;                 ///< the file
-  std::string name;                 ///< [experiment] name
-  std::vector<uint64_t> seeds;      ///< default 1..10
-  uint64_t total_steps = 50000;     ///< per run
-  uint64_t eval_every = 5000;       ///< evaluation schedule
-  std::vector<ExperimentMethod> methods;      ///< grids expanded
-  std::vector<ExperimentBaseline> baselines;  ///< reference levels
+  std::string path;                                       ///< the file
+  std::string name;                                       ///< [experiment] name
+  std::vector<uint64_t> seeds;                            ///< default 1..10
+  uint64_t total_steps = 50000;                           ///< per run
+  uint64_t eval_every = 5000;                             ///< evaluation schedule
+  std::vector<ExperimentMethod> methods;                  ///< grids expanded
+  std::vector<ExperimentBaseline> baselines;              ///< reference levels
   std::vector<double> tracking_setpoints{2, 6, 9, 4, 1};  ///< tracking plot
   int tracking_steps_each = 200;
 
@@ -69,11 +69,11 @@ struct ExperimentProgress {
 
 /// How to run an experiment.
 struct ExperimentOptions {
-  std::string out_dir;        ///< where run folders go
-  unsigned jobs = 0;          ///< threads (0: the machine's cores)
-  unsigned shard_index = 0;   ///< this shard
-  unsigned shard_count = 1;   ///< of this many
-  Logger *logger = nullptr;   ///< nullptr: default_logger()
+  std::string out_dir;       ///< where run folders go
+  unsigned jobs = 0;         ///< threads (0: the machine's cores)
+  unsigned shard_index = 0;  ///< this shard
+  unsigned shard_count = 1;  ///< of this many
+  Logger *logger = nullptr;  ///< nullptr: default_logger()
   const StopFlag *stop = nullptr;
   /// Called about twice a second from the calling thread.
   std::function<void(const ExperimentProgress &)> on_progress;

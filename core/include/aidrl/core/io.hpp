@@ -33,9 +33,9 @@ inline constexpr std::size_t kMaxDataFileBytes = std::size_t{1} << 30;
 
 /// A whole file, or why it could not be read.
 struct FileContents {
-  bool ok = false;       ///< read completely
-  std::string data;      ///< the bytes, when ok
-  std::string problem;   ///< when not ok: "no such file", "is a FIFO, not a regular file", ...
+  bool ok = false;      ///< read completely
+  std::string data;     ///< the bytes, when ok
+  std::string problem;  ///< when not ok: "no such file", "is a FIFO, not a regular file", ...
 };
 
 /// Reads the regular file at path, of at most max_bytes, without blocking on

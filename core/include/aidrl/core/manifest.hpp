@@ -20,9 +20,9 @@ namespace aidrl {
 
 /// A [low, high] range from a manifest table (e.g. a model ensemble).
 struct ManifestRange {
-  std::string name;   ///< key
+  std::string name;  ///< key
   double lo = 0, hi = 0;
-  int line = 0;       ///< manifest line
+  int line = 0;  ///< manifest line
 };
 
 /// A parsed manifest file.
@@ -71,8 +71,7 @@ class Manifest {
   /// command-line override; the value is validated when resolved. The
   /// manifest's own value of the key, if any, is validated then too: an
   /// override never hides an invalid manifest.
-  void set_override(const std::string &section, const std::string &key,
-                    const std::string &value_text);
+  void set_override(const std::string &section, const std::string &key, const std::string &value_text);
 
   /// A path from the manifest made absolute against base_dir().
   std::string resolve_path(const std::string &relative) const;

@@ -64,13 +64,13 @@ struct MetricOptions {
 
 /// The figures of one segment (one set-point step).
 struct SegmentMetrics {
-  std::size_t first = 0;          ///< index of its first period
-  std::size_t periods = 0;        ///< its length
-  double start_time_s = 0.0;      ///< when its set point took effect (first * Ts)
-  double setpoint = 0.0;          ///< its set point
-  double step_size = 0.0;         ///< set point minus the previous one (first segment: minus the initial output)
-  double iae = 0.0;               ///< Ts * sum |e| (output units * s)
-  double mean_abs_error = 0.0;    ///< mean |e| per period
+  std::size_t first = 0;      ///< index of its first period
+  std::size_t periods = 0;    ///< its length
+  double start_time_s = 0.0;  ///< when its set point took effect (first * Ts)
+  double setpoint = 0.0;      ///< its set point
+  double step_size = 0.0;     ///< set point minus the previous one (first segment: minus the initial output)
+  double iae = 0.0;           ///< Ts * sum |e| (output units * s)
+  double mean_abs_error = 0.0;  ///< mean |e| per period
   /// Whether the relative figures are defined (|step_size| >= min_step and > 0).
   bool rated = false;
   /// Largest excursion beyond the set point in the step's direction (output
@@ -86,25 +86,25 @@ struct SegmentMetrics {
   /// Sum of |u[k] - u[k-1]| over the segment's periods, including the change
   /// into its first period, so the segments' values add up to the run's.
   double input_total_variation = 0.0;
-  double saturation_time_s = 0.0;   ///< time with the input at a bound
+  double saturation_time_s = 0.0;  ///< time with the input at a bound
 };
 
 /// The figures of a whole trajectory.
 struct TrajectoryMetrics {
   std::vector<SegmentMetrics> segments;
-  double duration_s = 0.0;              ///< periods * Ts
-  double iae = 0.0;                     ///< Ts * sum |e| over the run
-  double mean_abs_error = 0.0;          ///< mean |e| per period over the run
-  std::size_t segments_rated = 0;       ///< segments with relative figures
-  std::size_t segments_settled = 0;     ///< rated segments that settled
-  std::optional<double> overshoot_pct_mean;   ///< over rated segments
-  std::optional<double> overshoot_pct_max;    ///< over rated segments
-  std::optional<double> settling_time_s_mean; ///< over settled segments
-  std::optional<double> settling_time_s_max;  ///< over settled segments
-  double steady_state_error_mean = 0.0; ///< over all segments
-  double input_total_variation = 0.0;   ///< sum |du| over the run
-  double saturation_time_s = 0.0;       ///< time with the input at a bound
-  double saturation_fraction = 0.0;     ///< saturation_time_s / duration_s
+  double duration_s = 0.0;                     ///< periods * Ts
+  double iae = 0.0;                            ///< Ts * sum |e| over the run
+  double mean_abs_error = 0.0;                 ///< mean |e| per period over the run
+  std::size_t segments_rated = 0;              ///< segments with relative figures
+  std::size_t segments_settled = 0;            ///< rated segments that settled
+  std::optional<double> overshoot_pct_mean;    ///< over rated segments
+  std::optional<double> overshoot_pct_max;     ///< over rated segments
+  std::optional<double> settling_time_s_mean;  ///< over settled segments
+  std::optional<double> settling_time_s_max;   ///< over settled segments
+  double steady_state_error_mean = 0.0;        ///< over all segments
+  double input_total_variation = 0.0;          ///< sum |du| over the run
+  double saturation_time_s = 0.0;              ///< time with the input at a bound
+  double saturation_fraction = 0.0;            ///< saturation_time_s / duration_s
 };
 
 /// Splits a trajectory where the set point changes: [first, first+periods)
@@ -114,25 +114,26 @@ std::vector<SegmentMetrics> split_segments(const Trajectory &t);
 
 /// Every figure of a trajectory. Throws std::invalid_argument when the
 /// vectors differ in length, Ts <= 0, or the trajectory is empty.
-TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds, const MetricOptions &options = {});
+TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds,
+                                     const MetricOptions &options = {});
 
 /// The figures of a set of episodes (the evaluation set: one segment per
 /// episode), averaged over the episodes. Relative figures average over the
 /// episodes where they are defined, and the counts say how many those were.
 struct EpisodeSetMetrics {
   std::size_t episodes = 0;
-  double iae = 0.0;                      ///< mean over episodes
-  double mean_abs_error = 0.0;           ///< mean over episodes
-  std::size_t segments = 0;              ///< segments over all episodes
-  std::size_t segments_rated = 0;        ///< with relative figures
-  std::size_t segments_settled = 0;      ///< rated and settled
-  std::optional<double> overshoot_pct_mean;   ///< over rated segments
-  std::optional<double> settling_time_s_mean; ///< over settled segments
-  double settled_fraction = 0.0;         ///< settled / rated (0 if none rated)
-  double steady_state_error = 0.0;       ///< mean over episodes
-  double input_total_variation = 0.0;    ///< mean over episodes
-  double saturation_time_s = 0.0;        ///< mean over episodes
-  double saturation_fraction = 0.0;      ///< mean over episodes
+  double iae = 0.0;                            ///< mean over episodes
+  double mean_abs_error = 0.0;                 ///< mean over episodes
+  std::size_t segments = 0;                    ///< segments over all episodes
+  std::size_t segments_rated = 0;              ///< with relative figures
+  std::size_t segments_settled = 0;            ///< rated and settled
+  std::optional<double> overshoot_pct_mean;    ///< over rated segments
+  std::optional<double> settling_time_s_mean;  ///< over settled segments
+  double settled_fraction = 0.0;               ///< settled / rated (0 if none rated)
+  double steady_state_error = 0.0;             ///< mean over episodes
+  double input_total_variation = 0.0;          ///< mean over episodes
+  double saturation_time_s = 0.0;              ///< mean over episodes
+  double saturation_fraction = 0.0;            ///< mean over episodes
 };
 
 /// Averages per-episode figures; relative figures are pooled over all the

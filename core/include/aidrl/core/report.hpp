@@ -27,9 +27,9 @@ namespace aidrl {
 
 /// One row of a run's evaluations.csv (one evaluation on the fixed set).
 struct EvaluationRow {
-  uint64_t steps = 0;              ///< environment steps trained before it
-  uint64_t updates = 0;            ///< learner updates before it
-  double mean_return = 0.0;        ///< over the evaluation episodes
+  uint64_t steps = 0;        ///< environment steps trained before it
+  uint64_t updates = 0;      ///< learner updates before it
+  double mean_return = 0.0;  ///< over the evaluation episodes
   double std_return = 0.0;
   double mean_abs_error_cm = 0.0;  ///< mean |e| per step, over the episodes
   double std_abs_error_cm = 0.0;
@@ -61,8 +61,8 @@ struct RunFolder {
 /// A baseline folder: a controller without a learner evaluated on the set.
 struct BaselineFolder {
   std::string dir;
-  std::string id;       ///< baseline.json's name (folder-safe)
-  std::string label;    ///< for tables and plots
+  std::string id;     ///< baseline.json's name (folder-safe)
+  std::string label;  ///< for tables and plots
   std::size_t episodes = 0;
   double mean_return = 0.0, std_return = 0.0;
   double mean_abs_error_cm = 0.0, std_abs_error_cm = 0.0;
@@ -78,9 +78,9 @@ BaselineFolder read_baseline_folder(const std::string &dir);
 
 /// Every run and baseline folder under some folders.
 struct FoundFolders {
-  std::vector<RunFolder> runs;             ///< in the order found (names sorted at each level)
-  std::vector<BaselineFolder> baselines;   ///< one per id, in the order found
-  std::vector<std::string> warnings;       ///< duplicates skipped, unreadable folders
+  std::vector<RunFolder> runs;            ///< in the order found (names sorted at each level)
+  std::vector<BaselineFolder> baselines;  ///< one per id, in the order found
+  std::vector<std::string> warnings;      ///< duplicates skipped, unreadable folders
 };
 
 /// Walks each root recursively (names sorted at each level, symbolic links
@@ -96,22 +96,23 @@ FoundFolders find_run_folders(const std::vector<std::string> &roots);
 /// The across-seed figures at one evaluation step.
 struct CurvePoint {
   uint64_t steps = 0;
-  std::size_t seeds = 0;           ///< runs that have an evaluation at this step
-  Spread mean_return;              ///< across seeds of each run's mean return
-  Spread mean_abs_error_cm;        ///< across seeds of each run's mean |e| per step
+  std::size_t seeds = 0;     ///< runs that have an evaluation at this step
+  Spread mean_return;        ///< across seeds of each run's mean return
+  Spread mean_abs_error_cm;  ///< across seeds of each run's mean |e| per step
 };
 
 /// The runs of one method, merged.
 struct MethodRuns {
-  std::string method;            ///< id
+  std::string method;  ///< id
   std::string label;
-  std::vector<RunFolder> runs;   ///< sorted by seed
-  std::vector<CurvePoint> curve; ///< sorted by steps
+  std::vector<RunFolder> runs;    ///< sorted by seed
+  std::vector<CurvePoint> curve;  ///< sorted by steps
 };
 
 /// Groups runs by method; methods follow `order` (ids, e.g. the experiment
 /// file's), then the rest in the order first seen.
-std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs, const std::vector<std::string> &order = {});
+std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs,
+                                        const std::vector<std::string> &order = {});
 
 /// The learning curve across seeds: one point per step at which any run
 /// was evaluated.
@@ -119,14 +120,14 @@ std::vector<CurvePoint> across_seed_curve(const std::vector<RunFolder> &runs);
 
 /// Samples a method needs to reach a level of mean |e| per step.
 struct SamplesToLevel {
-  double level_cm = 0.0;   ///< the level (the prior's mean |e| per step)
-  bool strict = false;     ///< below (true) or at or below (false)
+  double level_cm = 0.0;  ///< the level (the prior's mean |e| per step)
+  bool strict = false;    ///< below (true) or at or below (false)
   /// First step at which the across-seed mean reaches the level.
   std::optional<uint64_t> of_mean;
   /// Per seed, the first step at which that seed's own evaluation does.
   std::vector<std::pair<uint64_t, std::optional<uint64_t>>> per_seed;
-  std::size_t seeds_reached = 0;            ///< seeds with a value
-  std::optional<double> mean_over_seeds;    ///< over the seeds that reached it
+  std::size_t seeds_reached = 0;          ///< seeds with a value
+  std::optional<double> mean_over_seeds;  ///< over the seeds that reached it
 };
 
 /// The samples to reach level_cm: strict=false asks for "at or below" (a
@@ -150,11 +151,11 @@ struct ControllerRuns {
   /// report ran the same policy on the same episodes).
   std::vector<double> evaluation_mean_abs_error_cm;
   // What the figures were measured with (from the plant and the task).
-  MetricOptions metrics;                  ///< conventions used
-  InputBounds input_bounds;               ///< the plant's input limits
-  std::string output_name, input_name;    ///< the first output and input (metrics are SISO)
+  MetricOptions metrics;                ///< conventions used
+  InputBounds input_bounds;             ///< the plant's input limits
+  std::string output_name, input_name;  ///< the first output and input (metrics are SISO)
   std::string output_unit, input_unit;
-  std::vector<std::string> notes;         ///< for the report's warnings
+  std::vector<std::string> notes;  ///< for the report's warnings
 };
 
 /// The tracking run of the paper's Fig. 3b: set points held in turn from
@@ -169,7 +170,7 @@ struct ControllerRunOptions {
   TrackingPlan tracking;
   /// Empty: report_metric_options() for the task's set-point range.
   std::optional<MetricOptions> metrics;
-  Logger *logger = nullptr;         ///< nullptr: default_logger()
+  Logger *logger = nullptr;  ///< nullptr: default_logger()
   const StopFlag *stop = nullptr;
   std::vector<std::string> plugin_dirs;
 };
@@ -199,11 +200,12 @@ MetricOptions report_metric_options(double setpoint_range);
 struct ReportOptions {
   std::vector<std::string> sources;  ///< folders searched for run folders
   std::string out_dir;               ///< "" : sources[0]/report
-  std::optional<uint64_t> seed;      ///< the seed whose policy the tracking plot shows (default: each method's first)
-  std::string baseline;              ///< the prior level: a baseline's label or id ("" : the first)
-  bool plots = true;                 ///< render plots with gnuplot
-  bool closed_loop = true;           ///< run the policies (tracking plot, metrics)
-  std::string gnuplot = "gnuplot";   ///< the program (name on PATH or path)
+  std::optional<uint64_t>
+      seed;                 ///< the seed whose policy the tracking plot shows (default: each method's first)
+  std::string baseline;     ///< the prior level: a baseline's label or id ("" : the first)
+  bool plots = true;        ///< render plots with gnuplot
+  bool closed_loop = true;  ///< run the policies (tracking plot, metrics)
+  std::string gnuplot = "gnuplot";  ///< the program (name on PATH or path)
   Logger *logger = nullptr;
   const StopFlag *stop = nullptr;
   std::vector<std::string> plugin_dirs;
@@ -212,7 +214,7 @@ struct ReportOptions {
 /// One method in the report.
 struct MethodReport {
   MethodRuns runs;
-  CurvePoint final;                       ///< the last evaluation step of the curve
+  CurvePoint final;                              ///< the last evaluation step of the curve
   std::optional<SamplesToLevel> to_prior_level;  ///< at or below (no baseline: empty)
   std::optional<SamplesToLevel> to_beat_prior;   ///< strictly below
   std::optional<ControllerRuns> closed_loop;     ///< empty when no run finished or closed_loop is off
@@ -226,17 +228,17 @@ struct BaselineReport {
 
 /// Everything the report shows.
 struct ReportData {
-  std::string experiment;                 ///< name (from run.json), or ""
+  std::string experiment;  ///< name (from run.json), or ""
   std::vector<std::string> sources;
   std::vector<MethodReport> methods;
   std::vector<BaselineReport> baselines;
-  std::optional<std::size_t> reference;   ///< index into baselines: the prior level
+  std::optional<std::size_t> reference;  ///< index into baselines: the prior level
   TrackingPlan tracking;
   MetricOptions metrics;
   // From the plant, when closed-loop runs were made.
   std::string output_name = "y", input_name = "u";
   std::string output_unit = "cm", input_unit = "V";
-  InputBounds input_bounds;              ///< saturation limits
+  InputBounds input_bounds;  ///< saturation limits
   std::vector<std::string> warnings;
 };
 

@@ -47,29 +47,30 @@ enum class RewardKind { AbsError, SquaredError };
 
 /// One plant parameter redrawn per training episode (a model ensemble).
 struct EnsembleRange {
-  std::string name;      ///< plant parameter (flagged AIDRL_PARAM_FLAG_VARIES)
+  std::string name;       ///< plant parameter (flagged AIDRL_PARAM_FLAG_VARIES)
   double lo = 0, hi = 0;  ///< drawn uniformly in [lo, hi)
-  double nominal = 0;    ///< the manifest's value, restored for evaluation
+  double nominal = 0;     ///< the manifest's value, restored for evaluation
 };
 
 /// A resolved task for a given plant.
 struct Task {
-  int episode_steps = 200;                   ///< T
-  std::vector<double> setpoint_min, setpoint_max;  ///< per output
-  std::vector<double> initial_min, initial_max;    ///< per state
+  int episode_steps = 200;                           ///< T
+  std::vector<double> setpoint_min, setpoint_max;    ///< per output
+  std::vector<double> initial_min, initial_max;      ///< per state
   std::vector<double> obs_state_min, obs_state_max;  ///< normalisation ranges
-  double action_scale = 5.0;                 ///< input units per unit of action
-  double action_offset = 5.0;                ///< input without a prior
+  double action_scale = 5.0;                         ///< input units per unit of action
+  double action_offset = 5.0;                        ///< input without a prior
   RewardKind reward = RewardKind::AbsError;
-  bool integral_error = false;   ///< observation includes the integrated error
-  double integral_scale = 100.0;  ///< z is observed as z / integral_scale
-  double integral_clip = 3.0;    ///< ... clipped to +-integral_clip
+  bool integral_error = false;          ///< observation includes the integrated error
+  double integral_scale = 100.0;        ///< z is observed as z / integral_scale
+  double integral_clip = 3.0;           ///< ... clipped to +-integral_clip
   std::vector<EnsembleRange> ensemble;  ///< plant parameters redrawn per episode
 
   /// Resolves [task] values against the plant's declared ranges. A set-point
   /// or initial-state limit outside admissible_limits() is a ManifestError
   /// that names manifest_path, the line and the key.
-  static Task from_params(const ParamSet &params, const PlantInfo &plant, const std::string &manifest_path = "");
+  static Task from_params(const ParamSet &params, const PlantInfo &plant,
+                          const std::string &manifest_path = "");
 
   /// Number of observation entries: states, set points, then (optionally)
   /// the integrated errors.
@@ -78,7 +79,8 @@ struct Task {
   }
   /// Writes the observation [x mapped to [-1,1], r mapped to [-1,1], and
   /// with integral_error clip(z / integral_scale)].
-  void observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny, double *obs) const;
+  void observe(const double *x, const double *r, const double *z, uint32_t nx, uint32_t ny,
+               double *obs) const;
   /// The reward for output y against set point r.
   double reward_of(const double *y, const double *r, uint32_t ny) const;
 };

@@ -41,9 +41,9 @@ class TrainObserver {
 
 /// How a training run ended.
 struct TrainOutcome {
-  bool completed = false;  ///< reached total_steps
-  bool stopped = false;    ///< stopped on request (checkpoint written)
-  TrainProgress progress;  ///< where it ended
+  bool completed = false;        ///< reached total_steps
+  bool stopped = false;          ///< stopped on request (checkpoint written)
+  TrainProgress progress;        ///< where it ended
   std::string final_checkpoint;  ///< path of the last checkpoint written
 };
 
@@ -95,7 +95,8 @@ class Trainer {
   bool finish_update(TrainObserver *observer, TrainOutcome &outcome);  // false: its evaluation was stopped
   void train_updates(TrainObserver *observer, uint64_t max_updates, TrainOutcome &outcome);
   void evaluate_at_end();  // the figures of a run that made no evaluation in this call
-  void write_end_checkpoints(TrainObserver *observer, TrainOutcome &outcome);  // final.ckpt or interrupted.ckpt
+  void write_end_checkpoints(TrainObserver *observer,
+                             TrainOutcome &outcome);  // final.ckpt or interrupted.ckpt
   void log_update(const LearnerStats &stats);
   void write_checkpoint(const std::string &path, TrainObserver *observer, TrainOutcome &outcome) const;
   bool evaluation_owed() const;

@@ -21,7 +21,7 @@ struct TuneReport {
   double cost_after = 0;
   std::optional<EvalResult> eval_before;  ///< on the fixed evaluation set (simulator plants)
   std::optional<EvalResult> eval_after;
-  std::string plant_name;                 ///< the plant tuned on
+  std::string plant_name;  ///< the plant tuned on
 };
 
 /// Tunes the session's prior. Throws PluginCallError (e.g. the prior has no

@@ -24,16 +24,14 @@ enum class Activation {
 };
 
 /** "tanh" or "relu"; throws std::invalid_argument otherwise. */
-inline Activation parse_activation(const std::string& name) {
+inline Activation parse_activation(const std::string &name) {
   if (name == "tanh") return Activation::kTanh;
   if (name == "relu") return Activation::kRelu;
   throw std::invalid_argument("unknown activation '" + name + "' (expected tanh or relu)");
 }
 
 /** The manifest name of an activation. */
-inline const char* activation_name(Activation act) {
-  return act == Activation::kTanh ? "tanh" : "relu";
-}
+inline const char *activation_name(Activation act) { return act == Activation::kTanh ? "tanh" : "relu"; }
 
 /** The GEMM epilogue that applies act in a layer's forward product. */
 inline Epilogue forward_epilogue(Activation act) {
@@ -58,7 +56,7 @@ void activate_in_place(MatrixRef<S> z, Activation act) {
 /** dZ = dH * act'(Z), computed from the output H; d holds dH on entry and
  *  dZ on return. */
 template <class S>
-void backprop_activation_in_place(MatrixRef<S> d, const ConstMatrixRef<S>& h, Activation act) {
+void backprop_activation_in_place(MatrixRef<S> d, const ConstMatrixRef<S> &h, Activation act) {
   if (act == Activation::kTanh)
     d.array() *= S(1) - h.array().square();
   else

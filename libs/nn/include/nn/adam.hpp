@@ -42,25 +42,25 @@ template <class S>
 class Adam {
  public:
   /** Zero moments for n parameters split into the given groups. */
-  Adam(const AdamConfig& config, Index n, std::vector<AdamGroup> groups);
+  Adam(const AdamConfig &config, Index n, std::vector<AdamGroup> groups);
 
   /** One step of group g: params and grads are the whole flat arrays. */
-  void step(std::size_t g, S* params, const S* grads);
+  void step(std::size_t g, S *params, const S *grads);
 
   /** The hyperparameters. */
-  const AdamConfig& config() const { return config_; }
+  const AdamConfig &config() const { return config_; }
   /** First moments (whole array). */
-  Vector<S>& m() { return m_; }
+  Vector<S> &m() { return m_; }
   /** Second moments (whole array). */
-  Vector<S>& v() { return v_; }
+  Vector<S> &v() { return v_; }
   /** The groups and their step counts. */
-  std::vector<AdamGroup>& groups() { return groups_; }
+  std::vector<AdamGroup> &groups() { return groups_; }
   /** First moments (read-only). */
-  const Vector<S>& m() const { return m_; }
+  const Vector<S> &m() const { return m_; }
   /** Second moments (read-only). */
-  const Vector<S>& v() const { return v_; }
+  const Vector<S> &v() const { return v_; }
   /** The groups (read-only). */
-  const std::vector<AdamGroup>& groups() const { return groups_; }
+  const std::vector<AdamGroup> &groups() const { return groups_; }
 
  private:
   AdamConfig config_;

@@ -23,7 +23,7 @@ struct DenseLayout {
 
 /** The layer's weight matrix inside a flat array. */
 template <class S>
-ConstMatrixMap<S> dense_weights(const DenseLayout& l, const S* params) {
+ConstMatrixMap<S> dense_weights(const DenseLayout &l, const S *params) {
   return ConstMatrixMap<S>(params + l.w_offset, l.out, l.in);
 }
 
@@ -31,8 +31,8 @@ ConstMatrixMap<S> dense_weights(const DenseLayout& l, const S* params) {
  *  The bias add and the activation happen in the GEMM's store, not as more
  *  passes over Z. */
 template <class S>
-void dense_forward(const DenseLayout& l, const S* params, const ConstMatrixRef<S>& x,
-                   MatrixRef<S> z, Epilogue epilogue = Epilogue::kNone) {
+void dense_forward(const DenseLayout &l, const S *params, const ConstMatrixRef<S> &x, MatrixRef<S> z,
+                   Epilogue epilogue = Epilogue::kNone) {
   GemmOptions<S> o;
   o.row_bias = params + l.b_offset;
   o.epilogue = epilogue;
@@ -43,8 +43,8 @@ void dense_forward(const DenseLayout& l, const S* params, const ConstMatrixRef<S
  *  X (in x B): dW = dZ X^T and db = dZ 1 are written (overwritten) into
  *  grads at the layer's offsets. */
 template <class S>
-void dense_backward_params(const DenseLayout& l, const ConstMatrixRef<S>& dz,
-                           const ConstMatrixRef<S>& x, S* grads) {
+void dense_backward_params(const DenseLayout &l, const ConstMatrixRef<S> &dz, const ConstMatrixRef<S> &x,
+                           S *grads) {
   gemm<S>(MatrixMap<S>(grads + l.w_offset, l.out, l.in), dz, x, Op::kTransposed);
   // A separate pass (1.2 us for 128 x 256 floats): fusing it into the dW
   // product would need a row of ones appended to X.
@@ -56,9 +56,8 @@ void dense_backward_params(const DenseLayout& l, const ConstMatrixRef<S>& dz,
  *  With a *Grad epilogue and the layer input's own activation output h
  *  (in x B), it returns that layer's dZ instead, in the same pass. */
 template <class S>
-void dense_backward_input(const DenseLayout& l, const S* params, const ConstMatrixRef<S>& dz,
-                          MatrixRef<S> dx, MatrixRef<S> wt_scratch,
-                          Epilogue epilogue = Epilogue::kNone, const S* h = nullptr,
+void dense_backward_input(const DenseLayout &l, const S *params, const ConstMatrixRef<S> &dz, MatrixRef<S> dx,
+                          MatrixRef<S> wt_scratch, Epilogue epilogue = Epilogue::kNone, const S *h = nullptr,
                           Index h_stride = 0) {
   auto wt = wt_scratch.topLeftCorner(l.in, l.out);
   transpose_into<S>(wt, dense_weights(l, params));

@@ -47,9 +47,9 @@ enum class Epilogue {
 template <class S>
 struct GemmOptions {
   bool accumulate = false;              ///< add the product to C instead of replacing C
-  const S* row_bias = nullptr;          ///< if set, row_bias[i] is added to row i of C
+  const S *row_bias = nullptr;          ///< if set, row_bias[i] is added to row i of C
   Epilogue epilogue = Epilogue::kNone;  ///< applied last, after bias and accumulation
-  const S* h = nullptr;                 ///< H for the *Grad epilogues: same shape as C
+  const S *h = nullptr;                 ///< H for the *Grad epilogues: same shape as C
   Index h_stride = 0;                   ///< column stride of H
 };
 
@@ -59,12 +59,12 @@ struct GemmOptions {
  * (H may alias nothing written either). Never allocates.
  */
 template <class S>
-void gemm(MatrixRef<S> c, const ConstMatrixRef<S>& a, const ConstMatrixRef<S>& b, Op op_b,
-          const GemmOptions<S>& options = {});
+void gemm(MatrixRef<S> c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b, Op op_b,
+          const GemmOptions<S> &options = {});
 
 /** dst = src^T without allocating (dst must be src.cols() x src.rows()). */
 template <class S>
-void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src);
+void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S> &src);
 
 /** True when gemm() uses the register-blocked kernel for an A with m rows
  *  and a C of more than one column (a single column goes to Eigen's GEMV,
@@ -73,12 +73,12 @@ void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S>& src);
 template <class S>
 bool gemm_uses_kernel(Index m);
 
-extern template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float>&,
-                                 const ConstMatrixRef<float>&, Op, const GemmOptions<float>&);
-extern template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double>&,
-                                  const ConstMatrixRef<double>&, Op, const GemmOptions<double>&);
-extern template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float>&);
-extern template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double>&);
+extern template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float> &,
+                                 const ConstMatrixRef<float> &, Op, const GemmOptions<float> &);
+extern template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double> &,
+                                  const ConstMatrixRef<double> &, Op, const GemmOptions<double> &);
+extern template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float> &);
+extern template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double> &);
 extern template bool gemm_uses_kernel<float>(Index);
 extern template bool gemm_uses_kernel<double>(Index);
 

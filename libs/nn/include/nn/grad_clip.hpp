@@ -22,9 +22,9 @@ using Segment = std::pair<Index, Index>;
  *  (vectorised; PyTorch also takes per-tensor norms in the tensor's type),
  *  their sum in double. */
 template <class S>
-double global_norm(const S* grads, std::initializer_list<Segment> segments) {
+double global_norm(const S *grads, std::initializer_list<Segment> segments) {
   double sq = 0.0;
-  for (const Segment& s : segments)
+  for (const Segment &s : segments)
     sq += static_cast<double>(ConstVectorMap<S>(grads + s.first, s.second - s.first).squaredNorm());
   return std::sqrt(sq);
 }
@@ -33,12 +33,12 @@ double global_norm(const S* grads, std::initializer_list<Segment> segments) {
  *  norm before clipping. The 1e-6 is PyTorch's, so a clipped norm is
  *  max_norm * norm / (norm + 1e-6), not exactly max_norm. */
 template <class S>
-double clip_global_norm(S* grads, std::initializer_list<Segment> segments, double max_norm) {
+double clip_global_norm(S *grads, std::initializer_list<Segment> segments, double max_norm) {
   const double norm = global_norm(grads, segments);
   const double coef = max_norm / (norm + 1e-6);
   if (coef < 1.0) {
     const S c = static_cast<S>(coef);
-    for (const Segment& s : segments) VectorMap<S>(grads + s.first, s.second - s.first) *= c;
+    for (const Segment &s : segments) VectorMap<S>(grads + s.first, s.second - s.first) *= c;
   }
   return norm;
 }

@@ -19,7 +19,7 @@ namespace aidrl::nn {
  * normal matrix (of the taller orientation), with the signs of R's diagonal
  * folded in so that Q is Haar-distributed.
  */
-Matrix<double> orthogonal(Rng& rng, Index rows, Index cols, double gain);
+Matrix<double> orthogonal(Rng &rng, Index rows, Index cols, double gain);
 
 /** How to initialise the layers of an MLP. */
 struct MlpInit {
@@ -37,10 +37,10 @@ struct MlpInit {
  * other layers do not depend on it).
  */
 template <class S>
-void init_mlp(const Mlp<S>& net, S* params, Rng& rng, const MlpInit& init);
+void init_mlp(const Mlp<S> &net, S *params, Rng &rng, const MlpInit &init);
 
-extern template void init_mlp<float>(const Mlp<float>&, float*, Rng&, const MlpInit&);
-extern template void init_mlp<double>(const Mlp<double>&, double*, Rng&, const MlpInit&);
+extern template void init_mlp<float>(const Mlp<float> &, float *, Rng &, const MlpInit &);
+extern template void init_mlp<double>(const Mlp<double> &, double *, Rng &, const MlpInit &);
 
 }  // namespace aidrl::nn
 

@@ -34,12 +34,12 @@ class Mlp {
  public:
   /** Lays the layers out from param_offset (rounded up to the tensor
    *  alignment) and sizes the workspaces for batches of up to max_batch. */
-  Mlp(const MlpSpec& spec, Index param_offset, Index max_batch);
+  Mlp(const MlpSpec &spec, Index param_offset, Index max_batch);
 
   /** The architecture. */
-  const MlpSpec& spec() const { return spec_; }
+  const MlpSpec &spec() const { return spec_; }
   /** The layers in order; the last one is the linear output layer. */
-  const std::vector<DenseLayout>& layers() const { return layers_; }
+  const std::vector<DenseLayout> &layers() const { return layers_; }
   /** First element of this network in the flat array. */
   Index param_offset() const { return offset_; }
   /** One past its last element (aligned, so the next tensor can start
@@ -57,12 +57,12 @@ class Mlp {
    *  Keeps the input and every hidden activation for backward(). The
    *  returned output (n_out x B) lives in the workspace until the next
    *  call. */
-  ConstMatrixRef<S> forward(const S* params, const ConstMatrixRef<S>& x);
+  ConstMatrixRef<S> forward(const S *params, const ConstMatrixRef<S> &x);
 
   /** Backward pass of the last forward(): given dLoss/dOutput (n_out x B),
    *  writes dLoss/dParameters into grads at this network's offsets
    *  (overwriting). */
-  void backward(const S* params, const ConstMatrixRef<S>& d_out, S* grads);
+  void backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads);
 
  private:
   MlpSpec spec_;

@@ -434,10 +434,10 @@ constexpr aidrl_plugin_descriptor make_descriptor(int32_t kind, const char *name
 /** Defines the plugin's one exported symbol, aidrl_plugin_entry_v1(),
  *  returning &descriptor (a static aidrl_plugin_descriptor). Use once, at
  *  namespace scope. */
-#define AIDRL_SDK_ENTRY(descriptor)                                                            \
+#define AIDRL_SDK_ENTRY(descriptor)                                                          \
   extern "C" const aidrl_plugin_descriptor *aidrl_plugin_entry_v1(uint32_t host_abi_minor) { \
     (void)host_abi_minor; /* ABI 1.0 has nothing to leave out for an older host */           \
-    return &(descriptor);                                                                      \
+    return &(descriptor);                                                                    \
   }
 
 #endif  // AIDRL_SDK_PLUGIN_TABLE_HPP

@@ -1,3 +1,3 @@
 // A shared library reaching into the host: not allowed.
-#include <aidrl/core/params.hpp>
 #include "model.hpp"
+#include <aidrl/core/params.hpp>
