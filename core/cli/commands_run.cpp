@@ -297,9 +297,7 @@ void run_train(TrainOptions o) {
                  static_cast<unsigned long long>(p.steps), o.manifest.c_str(), o.out.c_str());
 }
 
-}  // namespace
-
-void add_run_commands(CLI::App &app) {
+void add_evaluate_command(CLI::App &app) {
   auto eo = std::make_shared<EvaluateOptions>();
   CLI::App *evaluate_cmd =
       app.add_subcommand("evaluate", "Run the fixed evaluation set with the deterministic policy");
@@ -318,7 +316,9 @@ void add_run_commands(CLI::App &app) {
     eo->csv_given = csv_opt->count() > 0;
     run_evaluate(*eo);
   });
+}
 
+void add_simulate_command(CLI::App &app) {
   auto so = std::make_shared<SimulateOptions>();
   CLI::App *simulate_cmd =
       app.add_subcommand("simulate", "A tracking run over a list of set points, written as CSV");
@@ -347,7 +347,9 @@ void add_run_commands(CLI::App &app) {
     so->out_given = out_opt->count() > 0;
     run_simulate(*so);
   });
+}
 
+void add_train_command(CLI::App &app) {
   auto to = std::make_shared<TrainOptions>();
   CLI::App *train_cmd =
       app.add_subcommand("train", "Train the learner (Algorithm 1) and evaluate it on a schedule");
@@ -363,6 +365,14 @@ void add_run_commands(CLI::App &app) {
       "With --resume: continue even if the checkpoint was written under other settings (warns)");
   train_cmd->add_flag("--no-progress", to->no_progress, "No progress display");
   train_cmd->callback([to] { run_train(*to); });
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App &app) {
+  add_evaluate_command(app);
+  add_simulate_command(app);
+  add_train_command(app);
 }
 
 }  // namespace aidrl::cli

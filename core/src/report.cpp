@@ -157,6 +157,38 @@ void run_baseline_policy(BaselineReport &b, const ReportOptions &o, const Contro
                        " cm, baseline.json " + csv_number(b.folder.mean_abs_error_cm) + " cm");
 }
 
+/// One MethodReport per method, in order, with the samples each needed to
+/// reach and to beat the reference baseline's level.
+void summarise_methods(std::vector<MethodRuns> grouped, ReportData &data) {
+  for (MethodRuns &runs : grouped) {
+    MethodReport m;
+    m.runs = std::move(runs);
+    if (!m.runs.curve.empty()) m.final = m.runs.curve.back();
+    if (data.reference) {
+      const double level = data.baselines[*data.reference].folder.mean_abs_error_cm;
+      m.to_prior_level = samples_to_level(m.runs, level, false);
+      m.to_beat_prior = samples_to_level(m.runs, level, true);
+    }
+    note_unfinished(m, data.warnings);
+    data.methods.push_back(std::move(m));
+  }
+}
+
+/// The plant's names, units and limits, from the first closed-loop run.
+void adopt_plant_signals(ReportData &data) {
+  auto adopt = [&](const std::optional<ControllerRuns> &c) {
+    if (!c || data.input_bounds.max > data.input_bounds.min) return;
+    data.metrics = c->metrics;
+    data.input_bounds = c->input_bounds;
+    data.output_name = c->output_name;
+    data.input_name = c->input_name;
+    data.output_unit = c->output_unit;
+    data.input_unit = c->input_unit;
+  };
+  for (const BaselineReport &b : data.baselines) adopt(b.closed_loop);
+  for (const MethodReport &m : data.methods) adopt(m.closed_loop);
+}
+
 }  // namespace
 
 ReportData collect_report(const ReportOptions &o) {
@@ -184,18 +216,7 @@ ReportData collect_report(const ReportOptions &o) {
   for (BaselineFolder &b : found.baselines) data.baselines.push_back({std::move(b), std::nullopt});
   data.reference = reference_baseline(data.baselines, o.baseline);
 
-  for (MethodRuns &runs : group_by_method(found.runs, order)) {
-    MethodReport m;
-    m.runs = std::move(runs);
-    if (!m.runs.curve.empty()) m.final = m.runs.curve.back();
-    if (data.reference) {
-      const double level = data.baselines[*data.reference].folder.mean_abs_error_cm;
-      m.to_prior_level = samples_to_level(m.runs, level, false);
-      m.to_beat_prior = samples_to_level(m.runs, level, true);
-    }
-    note_unfinished(m, data.warnings);
-    data.methods.push_back(std::move(m));
-  }
+  summarise_methods(group_by_method(found.runs, order), data);
 
   if (o.closed_loop) {
     ControllerRunOptions ro;
@@ -207,18 +228,7 @@ ReportData collect_report(const ReportOptions &o) {
     for (MethodReport &m : data.methods) run_method_policies(m, o, ro, data.warnings);
     check_stop(o);
   }
-  // The plant's names, units and limits, from the first closed-loop run.
-  auto adopt = [&](const std::optional<ControllerRuns> &c) {
-    if (!c || data.input_bounds.max > data.input_bounds.min) return;
-    data.metrics = c->metrics;
-    data.input_bounds = c->input_bounds;
-    data.output_name = c->output_name;
-    data.input_name = c->input_name;
-    data.output_unit = c->output_unit;
-    data.input_unit = c->input_unit;
-  };
-  for (const BaselineReport &b : data.baselines) adopt(b.closed_loop);
-  for (const MethodReport &m : data.methods) adopt(m.closed_loop);
+  adopt_plant_signals(data);
   return data;
 }
 

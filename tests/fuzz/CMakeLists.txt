@@ -23,7 +23,7 @@ if(AIDRL_FUZZ)
   set(libfuzzer_archive "${clang_runtime_dir}/libclang_rt.fuzzer-${CMAKE_SYSTEM_PROCESSOR}.a")
   if(NOT EXISTS "${libfuzzer_archive}")
     message(FATAL_ERROR "AIDRL_FUZZ: libFuzzer is not installed (no ${libfuzzer_archive}); "
-                        "apt-get install libclang-rt-14-dev (scripts/packages-fuzz.txt)")
+                        "apt-get install libclang-rt-14-dev (scripts/packages-ci.txt)")
   endif()
 endif()
 
