@@ -16,27 +16,11 @@
 
 namespace fs = std::filesystem;
 using aidrl_test::TempDir;
+using aidrl_test::write_experiment;
 
 extern char **environ;
 
 namespace {
-
-// The fixture learner (fast, no timing in its statistics) on the double tank.
-std::string write_experiment(const TempDir &dir, uint64_t steps) {
-  const std::string eval = aidrl_test::write_small_eval_set(dir.path());
-  aidrl_test::write_text(dir.file("method.toml"),
-                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
-                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
-                             eval + "\"\n");
-  aidrl_test::write_text(
-      dir.file("experiment.toml"),
-      "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(steps) +
-          "\neval_every = " + std::to_string(steps / 4) +
-          "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
-          "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n"
-          "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
-  return dir.file("experiment.toml");
-}
 
 int run(const std::string &args) {
   return aidrl_test::run_command(aidrl_test::cli_path() + " " + args + " > /dev/null", false).exit_status;

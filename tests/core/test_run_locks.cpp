@@ -31,31 +31,12 @@
 namespace fs = std::filesystem;
 using namespace aidrl;
 using aidrl_test::TempDir;
+using aidrl_test::write_experiment;
 using Catch::Matchers::Contains;
 
 extern char **environ;
 
 namespace {
-
-// A method manifest with the fixture learner (fast, deterministic) and a
-// five-episode evaluation set; an experiment of methods A and B, seeds 1-3,
-// evaluated at 0, 1/4, 1/2, 3/4 and all of total_steps.
-std::string write_experiment(const TempDir &dir, uint64_t total_steps, const std::string &method_a_set = "") {
-  const std::string eval = aidrl_test::write_small_eval_set(dir.path());
-  aidrl_test::write_text(dir.file("method.toml"),
-                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
-                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
-                             eval + "\"\n");
-  aidrl_test::write_text(
-      dir.file("experiment.toml"),
-      "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(total_steps) +
-          "\neval_every = " + std::to_string(total_steps / 4) +
-          "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
-          "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n" +
-          method_a_set +
-          "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
-  return dir.file("experiment.toml");
-}
 
 std::vector<fs::path> unit_dirs(const std::string &out) {
   std::vector<fs::path> dirs;

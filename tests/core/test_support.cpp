@@ -149,4 +149,21 @@ CommandResult run_command(const std::string &command_line, bool merge_stderr) {
   return result;
 }
 
+std::string write_experiment(const TempDir &dir, uint64_t total_steps, const std::string &method_a_set) {
+  const std::string eval = aidrl_test::write_small_eval_set(dir.path());
+  aidrl_test::write_text(dir.file("method.toml"),
+                         "[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n"
+                         "[learner]\nplugin = \"test_learner\"\n[evaluation]\nepisodes = \"" +
+                             eval + "\"\n");
+  aidrl_test::write_text(
+      dir.file("experiment.toml"),
+      "[experiment]\nname = \"x\"\nseeds = [1, 2, 3]\ntotal_steps = " + std::to_string(total_steps) +
+          "\neval_every = " + std::to_string(total_steps / 4) +
+          "\n[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
+          "[[method]]\nname = \"A\"\nmanifest = \"method.toml\"\n" +
+          method_a_set +
+          "[[method]]\nname = \"B\"\nmanifest = \"method.toml\"\nset = { \"learner.noise_std\" = 0.3 }\n");
+  return dir.file("experiment.toml");
+}
+
 }  // namespace aidrl_test

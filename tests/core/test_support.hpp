@@ -79,6 +79,13 @@ aidrl::Manifest parse_manifest(const std::string &text, const std::string &dir);
 /// tests evaluate quickly; written to dir/eval5.csv, returns that path.
 std::string write_small_eval_set(const std::string &dir);
 
+/// An experiment of methods A and B (the fixture learner on the double tank
+/// with the P prior, fast and deterministic), seeds 1-3, a "P prior"
+/// baseline, a five-episode evaluation set, evaluated at 0, 1/4, 1/2, 3/4
+/// and all of total_steps; method_a_set is appended to method A's table
+/// (e.g. a `set = {...}` line). Returns the experiment file's path.
+std::string write_experiment(const TempDir &dir, uint64_t total_steps, const std::string &method_a_set = "");
+
 /// [plant] double_tank, [prior] p_controller, [learner] test_learner,
 /// [training] with these sizes, [evaluation] eval5.csv next to the manifest.
 std::string training_manifest(uint64_t seed, uint64_t total_steps, uint64_t eval_every,

@@ -1,40 +1,26 @@
 #include "instances.hpp"
 
 #include <aidrl/core/errors.hpp>
+#include <aidrl/sdk/plant_info.hpp>
 
 namespace aidrl::check {
 
 namespace {
 
+/// The plant info a prior is created for: two states, one output, one
+/// input, a simulator, sample time 1 s (priors are checked without a plant).
 struct ReferencePlant {
-  double input_min[1] = {0.0}, input_max[1] = {12.0}, input_safe[1] = {0.0};
-  double state_min[2] = {0.0, 0.0}, state_max[2] = {30.0, 30.0};
-  double output_min[1] = {0.0}, output_max[1] = {30.0};
-  const char *state_names[2] = {"x1", "x2"}, *state_units[2] = {"cm", "cm"};
-  const char *output_names[1] = {"y1"}, *output_units[1] = {"cm"};
-  const char *input_names[1] = {"u1"}, *input_units[1] = {"V"};
-  aidrl_plant_info info{};
+  static constexpr const char *kStateNames[2] = {"x1", "x2"}, *kStateUnits[2] = {"cm", "cm"};
+  static constexpr const char *kOutputNames[1] = {"y1"}, *kOutputUnits[1] = {"cm"};
+  static constexpr const char *kInputNames[1] = {"u1"}, *kInputUnits[1] = {"V"};
+  sdk::PlantInfoStore<2, 1, 1> store;
 
   ReferencePlant() {
-    info.struct_size = sizeof info;
-    info.flags = AIDRL_PLANT_FLAG_SIMULATOR;
-    info.n_state = 2;
-    info.n_output = 1;
-    info.n_input = 1;
-    info.sample_time_s = 1.0;
-    info.input_min = input_min;
-    info.input_max = input_max;
-    info.input_safe = input_safe;
-    info.state_min = state_min;
-    info.state_max = state_max;
-    info.output_min = output_min;
-    info.output_max = output_max;
-    info.state_names = state_names;
-    info.state_units = state_units;
-    info.output_names = output_names;
-    info.output_units = output_units;
-    info.input_names = input_names;
-    info.input_units = input_units;
+    store.input_max[0] = 12.0;
+    store.state_max[0] = store.state_max[1] = 30.0;
+    store.output_max[0] = 30.0;
+    store.link(AIDRL_PLANT_FLAG_SIMULATOR, 1.0,
+               {kStateNames, kStateUnits, kOutputNames, kOutputUnits, kInputNames, kInputUnits});
   }
 };
 
@@ -49,7 +35,7 @@ Instance created(Instance instance) {
 
 const aidrl_plant_info &reference_plant_info() {
   static const ReferencePlant plant;
-  return plant.info;
+  return plant.store.info;
 }
 
 aidrl_learner_config reference_learner_config(uint64_t seed) {
