@@ -165,6 +165,8 @@ class DoubleTank {
     shape_.state_max[0] = shape_.state_max[1] = p.level_max_nominal;
     shape_.output_max[0] = p.level_max_nominal;
     shape_.link(AIDRL_PLANT_FLAG_SIMULATOR, p.sample_time, aidrl::double_tank::kSignalNames);
+    // The paper's tracking run starts from empty tanks.
+    shape_.set_state_start({0.0, 0.0});
   }
 
   static void check_levels(const double *x0) {

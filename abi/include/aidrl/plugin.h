@@ -74,7 +74,7 @@ extern "C" {
 /** Major version of this ABI. A change of major renames the entry symbol. */
 #define AIDRL_ABI_MAJOR 1
 /** Minor version of this ABI. Minors only append fields and functions. */
-#define AIDRL_ABI_MINOR 0
+#define AIDRL_ABI_MINOR 1
 
 /** Export attribute for the one entry symbol of a plugin. */
 #if defined(_WIN32)
@@ -370,9 +370,17 @@ typedef struct aidrl_plant_info {
   const char *const *input_names;
   /** Unit of each input (n_input). */
   const char *const *input_units;
+  /** [ABI 1.1] The nominal start state (n_state): where a tracking run, a
+   *  simulation or a report starts when the manifest names no start state,
+   *  e.g. empty tanks or ambient temperature. Read only from a simulator (a
+   *  real-time device measures its start). NULL, or a 1.0 plugin: the middle
+   *  of each nominal state range [state_min, state_max]. */
+  const double *state_start;
 } aidrl_plant_info;
 /** The smallest struct_size of an ABI 1.0 aidrl_plant_info (up to input_units). */
 #define AIDRL_PLANT_INFO_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_plant_info, input_units)
+/** The smallest struct_size of an ABI 1.1 aidrl_plant_info (up to state_start). */
+#define AIDRL_PLANT_INFO_SIZE_V1_1 AIDRL_STRUCT_END(aidrl_plant_info, state_start)
 
 /** Function table of a plant plugin. */
 typedef struct aidrl_plant_api {
@@ -645,7 +653,7 @@ typedef struct aidrl_plugin_descriptor {
  * names its last member. */
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_param_info, reserved0);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_host, stop_requested);
-AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_info, input_units);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_info, state_start);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_api, set_param);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_tuning_plant, seed);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_prior_api, get_param);
