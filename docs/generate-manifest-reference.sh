@@ -72,19 +72,25 @@ same for one plugin or section.
 | `[learner]` | `plugin = "..."` and that learner's parameters (absent: evaluate the prior alone) |
 | `[task]` | the set-point task: episodes, reward, observation and action mapping; an `ensemble` table of `[low, high]` plant parameter ranges |
 | `[training]` | Algorithm 1: seed, steps, episodes per update, evaluation schedule |
-| `[evaluation]` | the fixed evaluation episodes |
+| `[evaluation]` | the fixed evaluation episodes: a CSV, or a set drawn from `[task]` ([evaluation-set.md](evaluation-set.md)) |
 | `[safety]` | the safety supervisor between controller and plant |
 | `[tuning]` | how a prior with a `tune` function is tuned |
+| `[tracking]` | the tracking run of `aidrl simulate`, reports and experiments: set points (one list per output), samples each, start state |
 | `[plugins]` | `path = ["folder", ...]`: folders to search for plugins, relative to the manifest (see below) |
 
 Every key is checked: an unknown key, a wrong type or a value out of range is
 an error that names the file, the line and the key, and suggests the closest
 known key. Keys left out take the defaults below, which reproduce the paper
 (docs/canonical-task.md). A value a command-line option overrides (`--steps`,
-`--set`) is still checked. Set points and initial states, in `[task]` and in
-every row of the evaluation CSV, must be finite and inside the plant's
-nominal range widened by its width on each side (the double tank's nominal
-levels [0, 10] cm admit [-10, 20] cm). A manifest, an evaluation CSV or a
+`--set`) is still checked. A key of `[task]` that holds one value per
+output, state or input takes one number for every entry or a list with one
+per entry (`setpoint_max = [8, 12]`); its default comes from the plant's
+declared ranges, and a set-point or initial range must lie inside the
+plant's nominal range and not be empty ([observation.md](observation.md)).
+Set points and initial states in every row of the evaluation CSV and in
+`[tracking]` must be finite and inside the plant's nominal range widened by
+its width on each side (the double tank's nominal levels [0, 10] cm admit
+[-10, 20] cm). A manifest, an evaluation CSV or a
 checkpoint must be a regular file (a FIFO or a device such as `/dev/zero` is
 refused at once); a manifest or a CSV must hold no NUL byte and at most
 64 MiB.
@@ -98,7 +104,7 @@ prefix. The manifest's own folder is searched only when `path` names it
 HEAD
 
 printf '## Core sections\n\n'
-for section in task training evaluation safety tuning; do
+for section in task training evaluation safety tuning tracking; do
   if out=$("$cli" describe "$section" --markdown 2>/dev/null); then
     printf '%s\n' "$out" | escape_cells
     printf '\n'

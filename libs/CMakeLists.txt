@@ -3,9 +3,11 @@
 #   double_tank_model  the double-tank ODE (plant plugin, rig emulator, tests)
 #   rig_protocol       the rig's serial framing (rig driver, emulator, tests)
 #   nn                 dense networks, GEMM kernels, Adam (learner plugins)
+#   prior_loops        per-loop gains and pairing of the P and PI priors
 # They are linked into MODULE plugins, so they take AIDRL_LIB_PROPERTIES
 # (top-level CMakeLists.txt).
 
 add_subdirectory(double_tank_model)
 add_subdirectory(rig_protocol)
 add_subdirectory(nn)
+add_subdirectory(prior_loops)

@@ -10,10 +10,10 @@ for v in nominal "k-20%" "k+20%" "c-20%" "c+20%"; do
     name=${m%%:*}; manifest=${m#*:}
     vals=""
     if [ "$name" = PI ]; then
-      vals=$($A evaluate $manifest ${variants[$v]} --csv "" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['mean_abs_error_cm'])")
+      vals=$($A evaluate $manifest ${variants[$v]} --csv "" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['mean_abs_error'])")
     else
       for s in 1 2 3 4 5; do
-        x=$($A evaluate $manifest ${variants[$v]} --set learner.critic_warmup_updates=5 --checkpoint $run/$name/seed_$s/final.ckpt --csv "" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['mean_abs_error_cm'])")
+        x=$($A evaluate $manifest ${variants[$v]} --set learner.critic_warmup_updates=5 --checkpoint $run/$name/seed_$s/final.ckpt --csv "" --json | python3 -c "import json,sys; print(json.load(sys.stdin)['mean_abs_error'])")
         vals="$vals $x"
       done
     fi

@@ -9,6 +9,8 @@ foreach(dir IN ITEMS layout support sdk double_tank pi_controller ppo serial_rig
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(heater)
+add_subdirectory(quadruple_tank)
 
 if(AIDRL_BUILD_CORE)
   # Tests of the core, the CLI and the ABI; fixtures (plugins built only for

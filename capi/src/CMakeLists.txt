@@ -6,6 +6,7 @@ add_library(aidrl_capi SHARED
   api_control.cpp
   api_errors.cpp
   api_session.cpp
+  api_signals.cpp
   api_train.cpp
   guard.cpp
   handle.cpp

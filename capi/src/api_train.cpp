@@ -1,6 +1,8 @@
 // Training in slices, the stop request, progress, evaluation, checkpoints.
 #include "guard.hpp"
 
+#include <vector>
+
 namespace aidrl::capi {
 
 namespace {
@@ -104,6 +106,25 @@ int32_t aidrl_evaluation_episodes(uint64_t handle, double *returns, double *mean
     for (std::size_t i = 0; i < k; ++i) {
       returns[i] = e.returns[i];
       mean_abs_errors[i] = e.mean_abs_errors[i];
+    }
+    return k < n ? AIDRL_INCOMPLETE : AIDRL_OK;
+  });
+}
+
+int32_t aidrl_evaluation_outputs(uint64_t handle, double *mean_abs_error, double *std_abs_error, uint32_t cap,
+                                 uint32_t *n_output) {
+  return with_handle("aidrl_evaluation_outputs", handle, [&](Handle &h) {
+    if (!h.last_eval)
+      throw ApiError(AIDRL_E_BAD_STATE, "no evaluation yet (call aidrl_evaluate or aidrl_train first)");
+    const std::vector<aidrl::Spread> &per_output = h.last_eval->output_abs_error_spread;
+    if (cap > 0 && (mean_abs_error == nullptr || std_abs_error == nullptr))
+      throw ApiError(AIDRL_E_INVALID_ARG, "mean_abs_error and std_abs_error must not be NULL when cap > 0");
+    const std::size_t n = per_output.size();
+    if (n_output != nullptr) *n_output = static_cast<uint32_t>(n);
+    const std::size_t k = n < cap ? n : cap;
+    for (std::size_t i = 0; i < k; ++i) {
+      mean_abs_error[i] = per_output[i].mean;
+      std_abs_error[i] = per_output[i].std;
     }
     return k < n ? AIDRL_INCOMPLETE : AIDRL_OK;
   });

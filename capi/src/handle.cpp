@@ -1,6 +1,8 @@
 #include "handle.hpp"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace aidrl::capi {
 
@@ -43,13 +45,29 @@ void Handle::publish_evaluation(const EvalResult &e) {
   progress.mean_abs_error = e.abs_error_spread.mean;
 }
 
+namespace {
+
+/// What follows a figure summed over the outputs, as the CLI prints it: " "
+/// and their unit when they share one, " (mixed units)" when they differ,
+/// nothing for dimensionless outputs.
+std::string summed_unit_suffix(const std::vector<std::string> &units) {
+  if (units.empty() || units.front().empty()) return std::string();
+  for (const std::string &u : units)
+    if (u != units.front()) return " (mixed units)";
+  return " " + units.front();
+}
+
+}  // namespace
+
 void Handle::on_evaluation(const TrainProgress &p, const EvalResult &e) {
   last_eval = e;
   char line[200];
-  std::snprintf(line, sizeof line, "step %llu (%llu updates): mean return %.4f, mean |e| %.6f per step",
+  std::snprintf(line, sizeof line, "step %llu (%llu updates): mean return %.4f, mean |e| %.6f",
                 static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.updates),
                 e.return_spread.mean, e.abs_error_spread.mean);
-  logger.log(AIDRL_LOG_INFO, "evaluation", line);
+  // The unit is the plant's, of any length: appended, not formatted.
+  logger.log(AIDRL_LOG_INFO, "evaluation",
+             line + summed_unit_suffix(session->plant().info().output_units) + " per step");
   publish(p);
 }
 

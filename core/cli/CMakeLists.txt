@@ -2,6 +2,7 @@
 add_executable(aidrl
   main.cpp
   commands_check.cpp
+  commands_eval_set.cpp
   commands_info.cpp
   commands_experiment.cpp
   commands_report.cpp

@@ -54,5 +54,7 @@ void add_experiment_command(CLI::App &app);
 void add_report_command(CLI::App &app);
 /// Registers `check`.
 void add_check_command(CLI::App &app);
+/// Registers `eval-set`.
+void add_eval_set_command(CLI::App &app);
 
 }  // namespace aidrl::cli

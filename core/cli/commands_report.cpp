@@ -37,29 +37,47 @@ std::string samples_text(const std::optional<SamplesToLevel> &s) {
   return t + ")";
 }
 
+// "; per output: h1 0.1 <unit> (std 0.01), h2 ..." when every run had
+// per-output figures and there are several outputs; "" otherwise.
+std::string per_output_text(const CurvePoint &final, const std::vector<SignalLabel> &outputs) {
+  if (outputs.size() < 2 || final.output_mean_abs_errors.size() != outputs.size()) return std::string();
+  std::string t = "; per output:";
+  char mean[32], spread[48];
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    std::snprintf(mean, sizeof mean, "%.6f", final.output_mean_abs_errors[i].mean);
+    std::snprintf(spread, sizeof spread, " (std %.6f)", final.output_mean_abs_errors[i].std);
+    t += (i == 0 ? " " : ", ") + outputs[i].name + " " + mean + unit_suffix(outputs[i].unit) + spread;
+  }
+  return t;
+}
+
+void print_method(const MethodReport &m, const ReportData &d, const std::string &unit) {
+  std::printf(
+      "  %s: after %llu samples (%zu seeds): mean return %.4f (std %.4f), mean |e| %.6f%s per step (std %.6f) "
+      "across seeds%s\n",
+      m.runs.label.c_str(), static_cast<unsigned long long>(m.final.steps), m.final.seeds,
+      m.final.mean_return.mean, m.final.mean_return.std, m.final.mean_abs_error.mean, unit.c_str(),
+      m.final.mean_abs_error.std, per_output_text(m.final, d.outputs).c_str());
+  if (d.reference)
+    std::printf("    reaches the prior's level: %s; beats it: %s\n", samples_text(m.to_prior_level).c_str(),
+                samples_text(m.to_beat_prior).c_str());
+}
+
 void print_text(const ReportResult &r) {
   const ReportData &d = r.data;
+  // The summed figures' unit, from the plant (run.json or the closed-loop runs).
+  const std::string unit = unit_suffix(d.output_unit);
   std::size_t runs = 0;
   for (const MethodReport &m : d.methods) runs += m.runs.runs.size();
   std::printf("%s%zu runs of %zu method(s)", d.experiment.empty() ? "" : (d.experiment + ": ").c_str(), runs,
               d.methods.size());
   if (d.reference) {
     const BaselineFolder &b = d.baselines[*d.reference].folder;
-    std::printf("; prior level (%s): mean |e| %.6f cm per step, mean return %.4f", b.label.c_str(),
-                b.mean_abs_error_cm, b.mean_return);
+    std::printf("; prior level (%s): mean |e| %.6f%s per step, mean return %.4f", b.label.c_str(),
+                b.mean_abs_error, unit.c_str(), b.mean_return);
   }
   std::printf("\n");
-  for (const MethodReport &m : d.methods) {
-    std::printf(
-        "  %s: after %llu samples (%zu seeds): mean return %.4f (std %.4f), mean |e| %.6f cm per step (std %.6f) "
-        "across seeds\n",
-        m.runs.label.c_str(), static_cast<unsigned long long>(m.final.steps), m.final.seeds,
-        m.final.mean_return.mean, m.final.mean_return.std, m.final.mean_abs_error_cm.mean,
-        m.final.mean_abs_error_cm.std);
-    if (d.reference)
-      std::printf("    reaches the prior's level: %s; beats it: %s\n", samples_text(m.to_prior_level).c_str(),
-                  samples_text(m.to_beat_prior).c_str());
-  }
+  for (const MethodReport &m : d.methods) print_method(m, d, unit);
   std::printf("report: %s/report.md (%zu files)\n", r.out_dir.c_str(), r.files.size());
 }
 

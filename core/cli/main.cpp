@@ -113,7 +113,9 @@ std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &
 int main(int argc, char **argv) {
   CLI::App app{
       "aidrl: reinforcement learning aided by a prior controller, for set-point control.\n"
-      "Train a residual learner on a plant, evaluate it on a fixed set, simulate tracking runs."};
+      "Train a residual learner on any plant plugin, evaluate it on a fixed set, simulate tracking runs.\n"
+      "Figures are printed in the plant's own units; --json keys carry no unit (mean_abs_error, iae, ...)\n"
+      "and name the units beside the figures (output_unit, input_unit)."};
   app.require_subcommand(1);
   app.footer(
       "Exit status: 0 success, 1 the run failed, 2 the command line is wrong, 128 + N stopped by signal N "
@@ -127,6 +129,7 @@ int main(int argc, char **argv) {
   aidrl::cli::add_experiment_command(app);
   aidrl::cli::add_report_command(app);
   aidrl::cli::add_check_command(app);
+  aidrl::cli::add_eval_set_command(app);
   // Every exception ends here, after the stack (and with it the session and
   // its plant, whose destructor calls safe_stop) has unwound.
   try {

@@ -1,12 +1,18 @@
 #include "progress.hpp"
 
+#include "output.hpp"
+
 #include <cstdio>
 #include <unistd.h>
 
 namespace aidrl::cli {
 
-ProgressDisplay::ProgressDisplay(bool quiet)
-    : quiet_(quiet), tty_(isatty(2) != 0), start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+ProgressDisplay::ProgressDisplay(bool quiet, const PlantInfo &plant)
+    : quiet_(quiet),
+      tty_(isatty(2) != 0),
+      error_unit_(unit_suffix(common_unit(plant.output_units))),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 ProgressDisplay::~ProgressDisplay() { finish(); }
 
@@ -36,8 +42,10 @@ void ProgressDisplay::draw(const TrainProgress &p) {
   const int filled = static_cast<int>(frac * width + 0.5);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.append(static_cast<std::size_t>(width - filled), '-');
-  char eval[64] = "";
-  if (p.has_eval) std::snprintf(eval, sizeof eval, "  eval |e| %.3f cm", p.last_eval.abs_error_spread.mean);
+  char eval[96] = "";
+  if (p.has_eval)
+    std::snprintf(eval, sizeof eval, "  eval mean |e| %.3f%s", p.last_eval.abs_error_spread.mean,
+                  error_unit_.c_str());
   std::fprintf(stderr, "\r[%s] %llu/%llu steps  %.0f steps/s%s  %s left   ", bar.c_str(),
                static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps), rate,
                eval, duration_text(left).c_str());
@@ -62,9 +70,11 @@ void ProgressDisplay::on_evaluation(const TrainProgress &p, const EvalResult &e)
   }
   const double rate = p.train_seconds > 0 ? static_cast<double>(p.steps) / p.train_seconds : 0.0;
   std::fprintf(
-      stderr, "aidrl: train: step %llu/%llu  update %llu  %.0f steps/s  eval mean return %.3f  |e| %.4f cm\n",
+      stderr,
+      "aidrl: train: step %llu/%llu  update %llu  %.0f steps/s  eval mean return %.3f  mean |e| %.4f%s\n",
       static_cast<unsigned long long>(p.steps), static_cast<unsigned long long>(p.total_steps),
-      static_cast<unsigned long long>(p.updates), rate, e.return_spread.mean, e.abs_error_spread.mean);
+      static_cast<unsigned long long>(p.updates), rate, e.return_spread.mean, e.abs_error_spread.mean,
+      error_unit_.c_str());
 }
 
 }  // namespace aidrl::cli

@@ -2,6 +2,7 @@
 // plain log lines (one per evaluation) when stderr is not a terminal.
 #pragma once
 
+#include <aidrl/core/components.hpp>
 #include <aidrl/core/trainer.hpp>
 
 #include <chrono>
@@ -13,7 +14,8 @@ namespace aidrl::cli {
 class ProgressDisplay : public TrainObserver {
  public:
   /// quiet: print nothing (for --json runs the text goes to stderr anyway).
-  explicit ProgressDisplay(bool quiet);
+  /// plant: whose output unit the evaluation figures are printed in.
+  ProgressDisplay(bool quiet, const PlantInfo &plant);
   ~ProgressDisplay() override;
   void on_update(const TrainProgress &p, const LearnerStats &s) override;
   void on_evaluation(const TrainProgress &p, const EvalResult &e) override;
@@ -23,6 +25,7 @@ class ProgressDisplay : public TrainObserver {
  private:
   void draw(const TrainProgress &p);
   bool quiet_, tty_;
+  std::string error_unit_;  ///< unit_suffix() of the outputs' unit, printed after mean |e|
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_, last_draw_;
 };

@@ -44,8 +44,11 @@ std::string learner_meaning(Session &session) {
     line("[task] integral_scale", exact(t.integral_scale));
     line("[task] integral_clip", exact(t.integral_clip));
   }
-  line("[task] action_scale", exact(t.action_scale));
-  line("[task] action_offset", exact(t.action_offset));
+  // One input keeps the scalar form, so checkpoints written before the
+  // per-input values load unchanged.
+  auto per_input = [](const std::vector<double> &v) { return v.size() == 1 ? exact(v[0]) : exact_list(v); };
+  line("[task] action_scale", per_input(t.action_scale));
+  line("[task] action_offset", per_input(t.action_offset));
   if (const ParamSet *learner = session.learner_params())
     for (const auto &[name, value] : learner->values()) line("[learner] " + name, format_value(value));
   return m;

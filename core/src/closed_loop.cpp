@@ -52,7 +52,7 @@ void ClosedLoop::compute_input(bool explore) {
   if (prior_ != nullptr)
     prior_->compute(x_.data(), y_.data(), r_.data(), u_prior_.data());
   else
-    u_prior_.assign(nu_, task_.action_offset);
+    u_prior_ = task_.action_offset;
   u_ = u_prior_;
   if (learner_ != nullptr) {
     learner_->act(obs_.data(), explore, action_.data());
@@ -62,7 +62,7 @@ void ClosedLoop::compute_input(bool explore) {
       safety_->note_fallback();  // u stays the prior's input; with no prior, the safe input
       if (prior_ == nullptr) u_ = plant_.info().input_safe;
     } else {
-      for (uint32_t i = 0; i < nu_; ++i) u_[i] = u_prior_[i] + task_.action_scale * action_[i];
+      for (uint32_t i = 0; i < nu_; ++i) u_[i] = u_prior_[i] + task_.action_scale[i] * action_[i];
     }
   }
   if (safety_ != nullptr) safety_->filter(x_.data(), u_.data());

@@ -111,6 +111,21 @@ std::vector<std::string> copy_names(const char *const *p, uint32_t n, const char
   return out;
 }
 
+// The nominal start state: declared by an ABI 1.1 plant (state_start), else
+// the middle of each nominal state range, a state the plant admits that is
+// not a guess at "empty" or "zero" (0 °C is no start for a heater).
+bool declares_start_state(const aidrl_plant_info &raw) {
+  return AIDRL_STRUCT_HAS(&raw, aidrl_plant_info, state_start) && raw.state_start != nullptr;
+}
+
+std::vector<double> start_state_of(const aidrl_plant_info &raw) {
+  if (declares_start_state(raw)) return copy_array(raw.state_start, raw.n_state);
+  std::vector<double> middle(raw.n_state, 0.0);
+  if (raw.state_min != nullptr && raw.state_max != nullptr)
+    for (uint32_t i = 0; i < raw.n_state; ++i) middle[i] = 0.5 * (raw.state_min[i] + raw.state_max[i]);
+  return middle;
+}
+
 // An error status is negative; unknown negative codes are errors too.
 inline bool failed(aidrl_status s) { return s < 0; }
 
@@ -190,6 +205,8 @@ Plant::Plant(std::shared_ptr<PluginLibrary> lib, ParamSet params, Logger *logger
   info_.state_max = copy_array(raw->state_max, raw->n_state);
   info_.output_min = copy_array(raw->output_min, raw->n_output);
   info_.output_max = copy_array(raw->output_max, raw->n_output);
+  info_.state_start = start_state_of(*raw);
+  info_.state_start_declared = declares_start_state(*raw);
   info_.state_names = copy_names(raw->state_names, raw->n_state, "x");
   info_.state_units = copy_names(raw->state_units, raw->n_state, "");
   info_.output_names = copy_names(raw->output_names, raw->n_output, "y");

@@ -60,7 +60,9 @@ std::string train_unit(const ExperimentSpec &spec, const ExperimentUnit &u, cons
   m.set_override("training", "total_steps", std::to_string(spec.total_steps));
   m.set_override("training", "eval_every", std::to_string(spec.eval_every));
   Session session(std::move(m), session_options(o));
-  detail::write_run_info(spec, u, "running");
+  // The run folder's manifest.toml records the tracking run its report shows.
+  session.set_tracking(experiment_tracking_plan(spec, session.tracking(), session.plant().info()));
+  detail::write_run_info(spec, u, "running", &session.plant().info());
   const std::string previous = find_latest_checkpoint(u.dir);
   Trainer trainer(session, u.dir);
   trainer.set_checkpoint_every_update(true);
@@ -93,13 +95,14 @@ void run_unit(const ExperimentSpec &spec, const ExperimentUnit &u, const Experim
   detail::write_run_info(spec, u, status);
 }
 
-void run_baseline(const ExperimentBaseline &b, const std::string &out_dir, const ExperimentOptions &o) {
-  const fs::path dir = fs::path(out_dir) / "baselines" / b.id;
+void run_baseline(const ExperimentSpec &spec, const ExperimentBaseline &b, const ExperimentOptions &o) {
+  const fs::path dir = fs::path(o.out_dir) / "baselines" / b.id;
   const RunLock lock(dir.string(), kRunLockFile, {});
   Session session(Manifest::load(b.manifest), session_options(o));
+  session.set_tracking(experiment_tracking_plan(spec, session.tracking(), session.plant().info()));
   const EvalResult r = session.evaluate();
   write_file_atomic((dir / "manifest.toml").string(), session.resolved_manifest());
-  detail::write_baseline_result(dir.string(), b, r);
+  detail::write_baseline_result(dir.string(), b, r, &session.plant().info());
 }
 
 // Shard 0 evaluates the baselines; a failed one is a failure of the
@@ -109,7 +112,7 @@ void run_baselines(const ExperimentSpec &spec, const ExperimentOptions &o,
   if (o.shard_index != 0) return;
   for (const ExperimentBaseline &b : spec.baselines) {
     try {
-      run_baseline(b, o.out_dir, o);
+      run_baseline(spec, b, o);
     } catch (const std::exception &e) {
       failures.push_back("baseline " + b.label + ": " + e.what());
     }

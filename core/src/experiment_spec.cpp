@@ -4,6 +4,7 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/experiment.hpp>
 #include <aidrl/core/params.hpp>
+#include <aidrl/core/task.hpp>
 
 #include "experiment_grid.hpp"
 
@@ -115,7 +116,8 @@ std::vector<uint64_t> read_seeds(const std::string &path, const toml::node &n) {
 std::vector<double> read_tracking_setpoints(const std::string &path, const toml::node &n) {
   const toml::array *a = n.as_array();
   if (a == nullptr || a->empty())
-    throw ManifestError(at(path, n) + ": [experiment] tracking_setpoints must be a list");
+    throw ManifestError(at(path, n) +
+                        ": [experiment] tracking_setpoints must be a non-empty list of numbers");
   std::vector<double> setpoints;
   for (const toml::node &s : *a) {
     auto v = s.value<double>();
@@ -138,10 +140,14 @@ void read_experiment_table(const std::string &path, const toml::table &e, Experi
   read_count(path, e, "total_steps", spec.total_steps);
   read_count(path, e, "eval_every", spec.eval_every);
   if (const toml::node *n = e.get("seeds")) spec.seeds = read_seeds(path, *n);
-  if (const toml::node *n = e.get("tracking_setpoints"))
+  if (const toml::node *n = e.get("tracking_setpoints")) {
     spec.tracking_setpoints = read_tracking_setpoints(path, *n);
-  if (const toml::node *n = e.get("tracking_steps_each"))
+    spec.tracking_setpoints_line = static_cast<int>(n->source().begin.line);
+  }
+  if (const toml::node *n = e.get("tracking_steps_each")) {
     spec.tracking_steps_each = read_tracking_steps_each(path, *n);
+    spec.tracking_steps_each_line = static_cast<int>(n->source().begin.line);
+  }
 }
 
 // ---- [[method]] ------------------------------------------------------------
@@ -220,6 +226,31 @@ void read_baselines(const std::string &path, const toml::table &root, Experiment
 }
 
 }  // namespace
+
+TrackingPlan experiment_tracking_plan(const ExperimentSpec &spec, const TrackingPlan &manifest_plan,
+                                      const PlantInfo &plant) {
+  TrackingPlan plan = manifest_plan;
+  if (!spec.tracking_setpoints.empty()) {
+    const std::string at = spec.path + ":" + std::to_string(spec.tracking_setpoints_line) +
+                           ": [experiment] tracking_setpoints: ";
+    if (plant.n_output != 1)
+      throw ManifestError(
+          at +
+          "this older form holds one set point per step, for a plant with one output; the "
+          "plant has " +
+          std::to_string(plant.n_output) +
+          " outputs: give the set points in [tracking] setpoints of the methods' manifests, one "
+          "list per output (docs/experiments.md)");
+    plan.setpoints.clear();
+    for (double r : spec.tracking_setpoints) {
+      const std::string problem = setpoint_problem(plant, 0, r);
+      if (!problem.empty()) throw ManifestError(at + problem);
+      plan.setpoints.push_back({r});
+    }
+  }
+  if (spec.tracking_steps_each > 0) plan.steps_each = spec.tracking_steps_each;
+  return plan;
+}
 
 ExperimentSpec ExperimentSpec::load(const std::string &path) {
   ExperimentSpec spec;

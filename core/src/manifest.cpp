@@ -16,8 +16,8 @@ namespace aidrl {
 
 const std::vector<std::string> &manifest_sections() {
   static const std::vector<std::string> names = {
-      "plant",      "prior",  "learner", "task",   "training",
-      "evaluation", "safety", "tuning",  "plugins"};  // [plugins] path: read by plugin_library.cpp
+      "plant",  "prior",  "learner",  "task",   "training", "evaluation",
+      "safety", "tuning", "tracking", "plugins"};  // [plugins] path: read by plugin_library.cpp
   return names;
 }
 
@@ -152,7 +152,11 @@ struct Converter {
     if (std::isnan(v)) fail(node, key, "value is NaN; give a finite number");
     if (v < p.min_value || v > p.max_value) {
       std::ostringstream msg;
-      msg << "value " << format_value(ParamValue{p.type, v, {}, {}, 0}) << " is out of range [" << p.min_value
+      // A list's element is printed as the number it is, not as a list.
+      const int32_t type = p.type == AIDRL_PARAM_INT_LIST    ? AIDRL_PARAM_INT
+                           : p.type == AIDRL_PARAM_REAL_LIST ? AIDRL_PARAM_REAL
+                                                             : p.type;
+      msg << "value " << format_value(ParamValue{type, v, {}, {}, 0}) << " is out of range [" << p.min_value
           << ", " << p.max_value << "]" << (p.unit && *p.unit ? std::string(" ") + p.unit : "");
       fail(node, key, msg.str());
     }
@@ -200,10 +204,17 @@ struct Converter {
       }
       case AIDRL_PARAM_REAL_LIST:
       case AIDRL_PARAM_INT_LIST: {
+        const bool integral = p.type == AIDRL_PARAM_INT_LIST;
+        // A bare number is a list of one: the plugin broadcasts it (e.g. one
+        // gain for every loop), so `kp = 2` keeps meaning what it always did.
+        if (node.is_number()) {
+          v.list.push_back(number(node, key, p, integral));
+          break;
+        }
         const toml::array *arr = node.as_array();
-        if (arr == nullptr) fail(node, key, "wrong type: expected a list, e.g. [1, 2], got " + type_of(node));
-        for (const toml::node &item : *arr)
-          v.list.push_back(number(item, key, p, p.type == AIDRL_PARAM_INT_LIST));
+        if (arr == nullptr)
+          fail(node, key, "wrong type: expected a number or a list, e.g. [1, 2], got " + type_of(node));
+        for (const toml::node &item : *arr) v.list.push_back(number(item, key, p, integral));
         break;
       }
       default: fail(node, key, "schema has an unknown type");
@@ -354,6 +365,43 @@ std::vector<std::string> Manifest::strings(const std::string &section, const std
     out.push_back(item.as_string()->get());
   }
   return out;
+}
+
+// ---- number_rows: numbers in rows ([tracking] setpoints: one row per output)
+
+static double number_in_row(const std::string &path, const std::string &section, const std::string &key,
+                            const toml::node &item) {
+  if (item.is_integer()) return static_cast<double>(item.as_integer()->get());
+  if (item.is_floating_point()) return item.as_floating_point()->get();
+  throw ManifestError(where(path, item) + ": [" + section + "] " + key + ": expected a number, got " +
+                      Converter::type_of(item) + "; give a list of numbers, or one list per output");
+}
+
+static ManifestRow row_of(const std::string &path, const std::string &section, const std::string &key,
+                          const toml::array &arr) {
+  ManifestRow row;
+  row.line = static_cast<int>(arr.source().begin.line);
+  for (const toml::node &item : arr) row.values.push_back(number_in_row(path, section, key, item));
+  return row;
+}
+
+std::vector<ManifestRow> Manifest::number_rows(const std::string &section, const std::string &key) const {
+  const toml::table *t = section_table(*root_, section);
+  const toml::node *node = t ? t->get(key) : nullptr;
+  if (node == nullptr) return {};
+  const int line = static_cast<int>(node->source().begin.line);
+  if (node->is_number()) return {ManifestRow{{number_in_row(path_, section, key, *node)}, line}};
+  const toml::array *arr = node->as_array();
+  if (arr == nullptr) number_in_row(path_, section, key, *node);  // throws: not a number or a list
+  if (arr->empty() || !arr->front().is_array()) return {row_of(path_, section, key, *arr)};
+  std::vector<ManifestRow> rows;
+  for (const toml::node &item : *arr) {
+    if (!item.is_array())
+      throw ManifestError(where(path_, item) + ": [" + section + "] " + key +
+                          ": a list of lists must hold only lists, got " + Converter::type_of(item));
+    rows.push_back(row_of(path_, section, key, *item.as_array()));
+  }
+  return rows;
 }
 
 std::string Manifest::location(const std::string &section, const std::string &key) const {

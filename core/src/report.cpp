@@ -80,6 +80,12 @@ std::optional<std::size_t> reference_baseline(const std::vector<BaselineReport> 
   throw Error("--baseline '" + wanted + "': no such baseline; the folders hold " + known);
 }
 
+// " <unit>" after a figure, "" when the unit is unknown.
+std::string unit_suffix(const std::string &unit) {
+  if (unit.empty()) return "";
+  return unit == "mixed" ? " (mixed units)" : " " + unit;
+}
+
 // Whether two figures that should be the same computation are (up to the
 // last bits, which a different build may change).
 bool same_figure(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }
@@ -130,14 +136,14 @@ void run_method_policies(MethodReport &m, const ReportOptions &o, const Controll
   }
   for (const std::string &n : m.closed_loop->notes) warnings.push_back(n);
   for (std::size_t i = 0; i < used.size(); ++i) {
-    const double again = m.closed_loop->evaluation_mean_abs_error_cm[i];
-    const double logged =
-        used[i]->evaluations.empty() ? again : used[i]->evaluations.back().mean_abs_error_cm;
+    const double again = m.closed_loop->evaluation_mean_abs_error[i];
+    const double logged = used[i]->evaluations.empty() ? again : used[i]->evaluations.back().mean_abs_error;
+    const std::string unit = unit_suffix(common_unit(m.closed_loop->outputs));
     if (!same_figure(again, logged))
       warnings.push_back(m.runs.label + " seed " + std::to_string(used[i]->seed) +
-                         ": the report's evaluation gives mean |e| " + csv_number(again) +
-                         " cm, the run's last evaluation " + csv_number(logged) +
-                         " cm; the plugins or the build changed since training");
+                         ": the report's evaluation gives mean |e| " + csv_number(again) + unit +
+                         ", the run's last evaluation " + csv_number(logged) + unit +
+                         "; the plugins or the build changed since training");
   }
 }
 
@@ -151,10 +157,11 @@ void run_baseline_policy(BaselineReport &b, const ReportOptions &o, const Contro
     return;
   }
   for (const std::string &n : b.closed_loop->notes) warnings.push_back(n);
-  const double again = b.closed_loop->evaluation_mean_abs_error_cm[0];
-  if (!same_figure(again, b.folder.mean_abs_error_cm))
+  const double again = b.closed_loop->evaluation_mean_abs_error[0];
+  const std::string unit = unit_suffix(common_unit(b.closed_loop->outputs));
+  if (!same_figure(again, b.folder.mean_abs_error))
     warnings.push_back(b.folder.label + ": the report's evaluation gives mean |e| " + csv_number(again) +
-                       " cm, baseline.json " + csv_number(b.folder.mean_abs_error_cm) + " cm");
+                       unit + ", baseline.json " + csv_number(b.folder.mean_abs_error) + unit);
 }
 
 /// One MethodReport per method, in order, with the samples each needed to
@@ -165,7 +172,7 @@ void summarise_methods(std::vector<MethodRuns> grouped, ReportData &data) {
     m.runs = std::move(runs);
     if (!m.runs.curve.empty()) m.final = m.runs.curve.back();
     if (data.reference) {
-      const double level = data.baselines[*data.reference].folder.mean_abs_error_cm;
+      const double level = data.baselines[*data.reference].folder.mean_abs_error;
       m.to_prior_level = samples_to_level(m.runs, level, false);
       m.to_beat_prior = samples_to_level(m.runs, level, true);
     }
@@ -174,19 +181,48 @@ void summarise_methods(std::vector<MethodRuns> grouped, ReportData &data) {
   }
 }
 
-/// The plant's names, units and limits, from the first closed-loop run.
+/// The plant's names, units and limits: from the first closed-loop run,
+/// else (names and units only) from the first run folder's run.json.
 void adopt_plant_signals(ReportData &data) {
   auto adopt = [&](const std::optional<ControllerRuns> &c) {
-    if (!c || data.input_bounds.max > data.input_bounds.min) return;
+    if (!c || !data.metrics.empty()) return;
     data.metrics = c->metrics;
     data.input_bounds = c->input_bounds;
-    data.output_name = c->output_name;
-    data.input_name = c->input_name;
-    data.output_unit = c->output_unit;
-    data.input_unit = c->input_unit;
+    data.outputs = c->outputs;
+    data.inputs = c->inputs;
+    data.tracking = c->tracking_plan;
   };
   for (const BaselineReport &b : data.baselines) adopt(b.closed_loop);
   for (const MethodReport &m : data.methods) adopt(m.closed_loop);
+  auto same_plan = [&](const std::optional<ControllerRuns> &c) {
+    if (!c || (c->tracking_plan.setpoints == data.tracking.setpoints &&
+               c->tracking_plan.steps_each == data.tracking.steps_each))
+      return;
+    data.warnings.push_back(
+        c->label +
+        ": its manifest's [tracking] plan differs from the first controller's; the tracking "
+        "plot and tables show each controller's own run");
+  };
+  for (const BaselineReport &b : data.baselines) same_plan(b.closed_loop);
+  for (const MethodReport &m : data.methods) same_plan(m.closed_loop);
+  for (const MethodReport &m : data.methods)
+    for (const RunFolder &r : m.runs.runs)
+      if (data.outputs.empty() && !r.outputs.empty()) {
+        data.outputs = r.outputs;
+        data.inputs = r.inputs;
+      }
+  data.output_unit = common_unit(data.outputs);
+  data.input_unit = common_unit(data.inputs);
+}
+
+// The tracking set points an experiment file gives (the old single-output
+// [experiment] keys), replacing those of the manifests' plans.
+std::optional<TrackingOverride> tracking_override(const std::optional<ExperimentSpec> &spec) {
+  if (!spec || spec->tracking_setpoints.empty()) return std::nullopt;
+  TrackingOverride o;
+  for (double r : spec->tracking_setpoints) o.setpoints.push_back({r});
+  o.steps_each = spec->tracking_steps_each;
+  return o;
 }
 
 }  // namespace
@@ -207,11 +243,8 @@ ReportData collect_report(const ReportOptions &o) {
   const std::optional<ExperimentSpec> spec = experiment_of(found.runs, data.warnings);
   data.experiment = experiment_name(found.runs, data.warnings);
   std::vector<std::string> order;
-  if (spec) {
+  if (spec)
     for (const ExperimentMethod &m : spec->methods) order.push_back(m.id);
-    data.tracking.setpoints = spec->tracking_setpoints;
-    data.tracking.steps_each = spec->tracking_steps_each;
-  }
   order_baselines(found.baselines, spec);
   for (BaselineFolder &b : found.baselines) data.baselines.push_back({std::move(b), std::nullopt});
   data.reference = reference_baseline(data.baselines, o.baseline);
@@ -220,7 +253,7 @@ ReportData collect_report(const ReportOptions &o) {
 
   if (o.closed_loop) {
     ControllerRunOptions ro;
-    ro.tracking = data.tracking;
+    ro.tracking = tracking_override(spec);
     ro.logger = o.logger;
     ro.stop = o.stop;
     ro.plugin_dirs = o.plugin_dirs;

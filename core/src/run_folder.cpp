@@ -15,6 +15,41 @@ namespace {
 
 std::string run_info_path(const ExperimentUnit &u) { return (fs::path(u.dir) / "run.json").string(); }
 
+// The common unit of some signals, "mixed" when they differ.
+std::string common_unit_of(const std::vector<std::string> &units) {
+  for (const std::string &u : units)
+    if (u != units.front()) return "mixed";
+  return units.empty() ? "" : units.front();
+}
+
+nlohmann::json signals_json(const std::vector<std::string> &names, const std::vector<std::string> &units) {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out.push_back({{"name", names[i]}, {"unit", i < units.size() ? units[i] : ""}});
+  return out;
+}
+
+// The plant's signals as run.json and baseline.json record them.
+void add_plant_signals(const PlantInfo &plant, nlohmann::json &j) {
+  j["output_unit"] = common_unit_of(plant.output_units);
+  j["input_unit"] = common_unit_of(plant.input_units);
+  j["outputs"] = signals_json(plant.output_names, plant.output_units);
+  j["inputs"] = signals_json(plant.input_names, plant.input_units);
+}
+
+// Without the plant at hand (a status update), the signals already recorded.
+void keep_plant_signals(const std::string &path, nlohmann::json &j) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return;
+  try {
+    const nlohmann::json old = nlohmann::json::parse(read_file(path));
+    for (const char *key : {"output_unit", "input_unit", "outputs", "inputs"})
+      if (old.contains(key)) j[key] = old[key];
+  } catch (const std::exception &) {
+    // An unreadable run.json is replaced; check_same_settings reports it where it matters.
+  }
+}
+
 nlohmann::json run_info(const ExperimentSpec &spec, const ExperimentUnit &u, const std::string &status) {
   nlohmann::json overrides = nlohmann::json::object();
   for (const auto &[k, v] : u.method->overrides) overrides[k] = v;
@@ -27,12 +62,19 @@ nlohmann::json run_info(const ExperimentSpec &spec, const ExperimentUnit &u, con
 
 }  // namespace
 
-void write_run_info(const ExperimentSpec &spec, const ExperimentUnit &unit, const std::string &status) {
-  write_file_atomic(run_info_path(unit), run_info(spec, unit, status).dump(2) + "\n");
+void write_run_info(const ExperimentSpec &spec, const ExperimentUnit &unit, const std::string &status,
+                    const PlantInfo *plant) {
+  nlohmann::json info = run_info(spec, unit, status);
+  if (plant != nullptr)
+    add_plant_signals(*plant, info);
+  else
+    keep_plant_signals(run_info_path(unit), info);
+  write_file_atomic(run_info_path(unit), info.dump(2) + "\n");
 }
 
 void write_failed_run_info(const ExperimentSpec &spec, const ExperimentUnit &unit, const std::string &error) {
   nlohmann::json info = run_info(spec, unit, "failed");
+  keep_plant_signals(run_info_path(unit), info);
   info["error"] = error;
   write_file_atomic(run_info_path(unit), info.dump(2) + "\n");
 }
@@ -64,16 +106,25 @@ bool unit_finished(const ExperimentUnit &unit) {
   return fs::is_regular_file(fs::path(unit.dir) / "final.ckpt", ec);
 }
 
-void write_baseline_result(const std::string &dir, const ExperimentBaseline &b, const EvalResult &r) {
+void write_baseline_result(const std::string &dir, const ExperimentBaseline &b, const EvalResult &r,
+                           const PlantInfo *plant) {
   nlohmann::json j{{"name", b.id},
                    {"label", b.label},
                    {"manifest", b.manifest},
                    {"episodes", r.returns.size()},
                    {"mean_return", r.return_spread.mean},
                    {"std_return", r.return_spread.std},
-                   {"mean_abs_error_cm", r.abs_error_spread.mean},
-                   {"std_abs_error_cm", r.abs_error_spread.std},
+                   {"mean_abs_error", r.abs_error_spread.mean},
+                   {"std_abs_error", r.abs_error_spread.std},
                    {"returns", r.returns}};
+  if (plant != nullptr) {
+    add_plant_signals(*plant, j);
+    if (plant->n_output > 1)
+      for (std::size_t i = 0; i < r.output_abs_error_spread.size() && i < j["outputs"].size(); ++i) {
+        j["outputs"][i]["mean_abs_error"] = r.output_abs_error_spread[i].mean;
+        j["outputs"][i]["std_abs_error"] = r.output_abs_error_spread[i].std;
+      }
+  }
   write_file_atomic((fs::path(dir) / "baseline.json").string(), j.dump(2) + "\n");
 }
 

@@ -22,7 +22,7 @@ const Schema &safety_schema() {
           .real("max_rate", 0.0, 0.0, HUGE_VAL, "input unit per sample",
                 "Largest change of the input from one sample to the next (0: no rate limit).")
           .integer("cutoff_state", 0, 0, 1e6, "",
-                   "Index of the state watched by the high-level cut-off (0: x1, the upper tank).")
+                   "Index of the state watched by the high-level cut-off (0: the plant's first state).")
           .real(
               "cutoff_level", 0, -HUGE_VAL, HUGE_VAL, "state unit",
               "When the watched state reaches this level the input is forced to the plant's safe input (pump "

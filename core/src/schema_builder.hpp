@@ -20,11 +20,16 @@ class SchemaBuilder {
     return add(AIDRL_PARAM_REAL, name, def, nullptr, lo, hi, unit, doc, nullptr, flags);
   }
   SchemaBuilder &integer(const char *name, double def, double lo, double hi, const char *unit,
-                         const char *doc) {
-    return add(AIDRL_PARAM_INT, name, def, nullptr, lo, hi, unit, doc, nullptr, 0);
+                         const char *doc, uint32_t flags = 0) {
+    return add(AIDRL_PARAM_INT, name, def, nullptr, lo, hi, unit, doc, nullptr, flags);
   }
   SchemaBuilder &boolean(const char *name, bool def, const char *doc) {
     return add(AIDRL_PARAM_BOOL, name, def ? 1.0 : 0.0, nullptr, 0, 1, "", doc, nullptr, 0);
+  }
+  // A list of reals; the manifest also takes one number for it (a list of one).
+  SchemaBuilder &real_list(const char *name, const char *def_text, double lo, double hi, const char *unit,
+                           const char *doc, uint32_t flags = 0) {
+    return add(AIDRL_PARAM_REAL_LIST, name, 0.0, def_text, lo, hi, unit, doc, nullptr, flags);
   }
   SchemaBuilder &text(const char *name, const char *def, const char *choices, const char *doc) {
     return add(AIDRL_PARAM_STRING, name, 0.0, def, -HUGE_VAL, HUGE_VAL, "", doc, choices, 0);

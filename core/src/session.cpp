@@ -68,10 +68,12 @@ std::string ensemble_toml(const std::vector<ManifestRange> &ensemble) {
   return text.empty() ? text : "ensemble = { " + text + " }\n";
 }
 
-// The resolved manifest lives in a run folder: its paths must be absolute.
+// The resolved manifest lives in a run folder: its paths must be absolute
+// (an empty `episodes`, a drawn set, stays empty).
 ParamSet with_absolute_paths(const Manifest &manifest, const ParamSet &evaluation) {
   ParamSet resolved = evaluation;
   ParamValue episodes = evaluation.at("episodes");
+  if (episodes.text.empty()) return resolved;
   episodes.text = manifest.resolve_path(episodes.text);
   resolved.set("episodes", episodes);
   return resolved;
@@ -139,6 +141,9 @@ Session::Sections Session::validate_sections(const SessionOptions &options) {
   s.safety = manifest_.resolve("safety", safety_schema(), {});
   tuning_ = manifest_.resolve("tuning", tuning_schema(), {});
   s.ensemble = manifest_.ranges("task", "ensemble");
+  // [tracking]'s keys and types now; its values need the plant (create_instances).
+  manifest_.resolve("tracking", tracking_schema(), {"setpoints"});
+  manifest_.number_rows("tracking", "setpoints");
   resolved_.push_back({"task", "", &task_schema(), s.task, ensemble_toml(s.ensemble)});
   resolved_.push_back({"training", "", &training_schema(), training_, {}});
   resolved_.push_back(
@@ -153,6 +158,7 @@ void Session::create_instances(const Sections &s) {
   task_ = Task::from_params(s.task, plant_->info(), manifest_.path());
   for (EnsembleRange &range : checked_ensemble(s.ensemble, *plant_, s.plant, manifest_.path()))
     task_.ensemble.push_back(std::move(range));
+  set_tracking(tracking_plan(manifest_, plant_->info(), task_));
   safety_ = std::make_unique<SafetySupervisor>(s.safety, plant_->info(), logger_);
   if (s.tuning_plant) {
     tuning_plant_ = std::make_unique<Plant>(s.tuning_plant->lib, s.tuning_plant->values, logger_, stop_);
@@ -176,6 +182,18 @@ void Session::create_instances(const Sections &s) {
   loop_ = std::make_unique<ClosedLoop>(*plant_, prior_.get(), learner_.get(), task_, safety_.get());
 }
 
+void Session::set_tracking(TrackingPlan plan) {
+  tracking_ = std::move(plan);
+  ResolvedSection section{"tracking", "", &tracking_schema(), ParamSet{},
+                          tracking_toml(tracking_, plant_->info())};
+  for (ResolvedSection &s : resolved_)
+    if (s.name == "tracking") {
+      s = std::move(section);
+      return;
+    }
+  resolved_.push_back(std::move(section));
+}
+
 void Session::restore_nominal_plant() {
   for (const EnsembleRange &e : task_.ensemble) plant_->set_param(e.name, e.nominal);
 }
@@ -192,13 +210,18 @@ const ParamSet *Session::learner_params() const {
   return nullptr;
 }
 
-std::string Session::resolved_manifest_with_prior(const std::map<std::string, double> &values) const {
+std::string Session::resolved_manifest_with_prior(
+    const std::map<std::string, std::vector<double>> &values) const {
   std::vector<ResolvedSection> sections = resolved_;
   for (ResolvedSection &s : sections) {
     if (s.name != "prior") continue;
     for (const auto &[name, v] : values) {
       ParamValue pv = s.values.at(name);
-      pv.number = v;
+      const bool list = pv.type == AIDRL_PARAM_REAL_LIST || pv.type == AIDRL_PARAM_INT_LIST;
+      if (list)
+        pv.list = v;  // one value per loop: the tuned manifest spells every loop out
+      else
+        pv.number = v.at(0);
       s.values.set(name, pv);
     }
   }
@@ -218,8 +241,13 @@ Session::~Session() {
 
 const std::vector<EvalEpisode> &Session::eval_episodes() {
   if (!eval_episodes_) {
-    const std::string path = manifest_.resolve_path(evaluation_.text("episodes"));
-    eval_episodes_ = load_eval_episodes(path, plant_->info());
+    const std::string &episodes = evaluation_.text("episodes");
+    if (episodes.empty())  // a set drawn from the task's ranges (docs/evaluation-set.md)
+      eval_episodes_ =
+          draw_eval_episodes(task_, plant_->info(), static_cast<int>(evaluation_.integer("count")),
+                             static_cast<uint64_t>(evaluation_.integer("draw_seed")));
+    else
+      eval_episodes_ = load_eval_episodes(manifest_.resolve_path(episodes), plant_->info());
   }
   return *eval_episodes_;
 }

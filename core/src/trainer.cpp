@@ -35,7 +35,7 @@ Trainer::Trainer(Session &session, std::string out_dir)
   if (checkpoint_every_ == 0) checkpoint_every_ = eval_every_;
   next_eval_ = 0;
   next_checkpoint_ = checkpoint_every_;
-  eval_log_ = detail::kEvaluationLogHeader;
+  eval_log_ = detail::evaluation_log_header(session_.plant().info());
   if (!out_dir_.empty()) {
     run_lock_.emplace(out_dir_);  // one writer per run folder: fails at once if another holds it
     make_dirs(out_dir_);

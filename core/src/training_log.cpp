@@ -20,10 +20,22 @@ void append_update_row(std::string &log, uint64_t updates, uint64_t steps, const
   log += "\n";
 }
 
+std::string evaluation_log_header(const PlantInfo &plant) {
+  std::string header = kEvaluationLogColumns;
+  if (plant.n_output > 1)
+    for (const std::string &name : plant.output_names)
+      header += ",mean_abs_error_" + name + ",std_abs_error_" + name;
+  return header + "\n";
+}
+
 void append_evaluation_row(std::string &log, const TrainProgress &p, const EvalResult &e) {
   log += std::to_string(p.steps) + "," + std::to_string(p.updates) + "," + csv_number(e.return_spread.mean) +
          "," + csv_number(e.return_spread.std) + "," + csv_number(e.abs_error_spread.mean) + "," +
-         csv_number(e.abs_error_spread.std) + "\n";
+         csv_number(e.abs_error_spread.std);
+  if (e.output_abs_error_spread.size() > 1)
+    for (const Spread &s : e.output_abs_error_spread)
+      log += "," + csv_number(s.mean) + "," + csv_number(s.std);
+  log += "\n";
 }
 
 bool last_evaluation_is_at(const std::string &log, uint64_t steps) {
@@ -41,17 +53,30 @@ void write_training_logs(const std::string &out_dir, const std::string &training
 
 namespace {
 
-void expect_log_shape(const std::string &log, const std::string &header_start, const char *what,
-                      const std::string &path) {
-  if (log.compare(0, header_start.size(), header_start) != 0 || (!log.empty() && log.back() != '\n'))
+bool starts_with(const std::string &text, const std::string &start) {
+  return text.compare(0, start.size(), start) == 0;
+}
+
+void expect_log_shape(bool header_ok, const std::string &log, const char *what, const std::string &path) {
+  if (!header_ok || (!log.empty() && log.back() != '\n'))
     throw DataError("checkpoint '" + path + "' is corrupt (" + what + "); use another checkpoint or retrain");
+}
+
+// The evaluation header of this aidrl (then a newline, or the per-output
+// columns) or of an older one, whose error columns carried the unit.
+bool evaluation_header_ok(const std::string &log) {
+  const std::string columns = kEvaluationLogColumns;
+  if (starts_with(log, columns) && log.size() > columns.size())
+    return log[columns.size()] == '\n' || log[columns.size()] == ',';
+  return starts_with(log, "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n");
 }
 
 }  // namespace
 
 void check_log_shapes(const std::string &training_log, const std::string &eval_log, const std::string &path) {
-  if (!training_log.empty()) expect_log_shape(training_log, "update,steps", "training log", path);
-  expect_log_shape(eval_log, kEvaluationLogHeader, "evaluation log", path);
+  if (!training_log.empty())
+    expect_log_shape(starts_with(training_log, "update,steps"), training_log, "training log", path);
+  expect_log_shape(evaluation_header_ok(eval_log), eval_log, "evaluation log", path);
 }
 
 }  // namespace aidrl::detail

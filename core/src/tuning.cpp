@@ -3,7 +3,11 @@
 #include <aidrl/core/stop_request.hpp>
 #include <aidrl/core/tuning.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace aidrl {
 
@@ -54,23 +58,64 @@ aidrl_status lent_step(void *ctx, const double *u, double *x, double *y, double 
   }
 }
 
-std::map<std::string, double> prior_values(Session &s) {
-  std::map<std::string, double> out;
+// get_param(name), or nothing when the prior does not report it (not
+// every REAL parameter is reported, e.g. bounds of the search).
+std::optional<double> reported(Prior &prior, const std::string &name) {
+  try {
+    return prior.get_param(name);
+  } catch (const PluginCallError &) {
+    return std::nullopt;
+  }
+}
+
+// The elements "name[0]", "name[1]", ... the prior reports of a list
+// parameter: up to the longer of the manifest's list and one per input
+// (a single value broadcasts to every loop), stopping at the first refused.
+std::vector<double> reported_list(Session &s, const aidrl_param_info &p) {
+  const ParamSet *given = s.prior_params();
+  const std::size_t given_size = given != nullptr && given->has(p.name) ? given->list(p.name).size() : 0;
+  const std::size_t most = std::max<std::size_t>(given_size, s.plant().info().n_input);
+  std::vector<double> values;
+  for (std::size_t k = 0; k < most; ++k) {
+    const std::optional<double> v = reported(*s.prior(), std::string(p.name) + "[" + std::to_string(k) + "]");
+    if (!v) break;
+    values.push_back(*v);
+  }
+  return values;
+}
+
+PriorValues prior_values(Session &s) {
+  PriorValues out;
   for (const aidrl_param_info *p : s.prior()->library().schema().params) {
-    if (p->type != AIDRL_PARAM_REAL) continue;
-    try {
-      out[p->name] = s.prior()->get_param(p->name);
-    } catch (const PluginCallError &) {
-      // Not every REAL parameter is reported (e.g. bounds of the search).
+    if (p->type == AIDRL_PARAM_REAL) {
+      if (const std::optional<double> v = reported(*s.prior(), p->name)) out[p->name] = {*v};
+    } else if (p->type == AIDRL_PARAM_REAL_LIST) {
+      std::vector<double> values = reported_list(s, *p);
+      if (!values.empty()) out[p->name] = std::move(values);
     }
   }
   return out;
 }
 
-double mean_abs_error(Plant &plant, Session &s, const std::vector<EvalEpisode> &episodes, int steps) {
+// The prior alone on the tuning episodes: mean |e| per step summed over
+// outputs, and per output.
+struct TuningCost {
+  double summed = 0;
+  std::vector<double> per_output;
+};
+
+TuningCost tuning_cost(Plant &plant, Session &s, const std::vector<EvalEpisode> &episodes, int steps) {
   ClosedLoop loop(plant, s.prior(), nullptr, s.task());
   const EvalResult r = evaluate(loop, episodes, steps, 0, s.stop_flag());
-  return r.abs_error_spread.mean;
+  TuningCost cost{r.abs_error_spread.mean, {}};
+  for (const Spread &output : r.output_abs_error_spread) cost.per_output.push_back(output.mean);
+  return cost;
+}
+
+// "n_state = 2, n_output = 1, n_input = 1".
+std::string sizes_text(const PlantInfo &info) {
+  return "n_state = " + std::to_string(info.n_state) + ", n_output = " + std::to_string(info.n_output) +
+         ", n_input = " + std::to_string(info.n_input);
 }
 
 // The plant the prior is tuned on: [prior.tuning_plant], else the plant
@@ -81,14 +126,15 @@ Plant &tuning_plant_of(Session &s) {
   if (plant == nullptr) {
     if (!s.plant().info().simulator)
       throw ManifestError(s.manifest().path() + ": plant '" + s.plant().library().name() +
-                          "' is a real-time device; name a model to tune on in [prior.tuning_plant], e.g. "
-                          "plugin = \"double_tank\"");
+                          "' is a real-time device; name a simulation model of it to tune on in "
+                          "[prior.tuning_plant] (its plugin and parameters)");
     plant = &s.plant();
   }
-  const PlantInfo &info = plant->info();
-  if (info.n_state != s.plant().info().n_state || info.n_output != s.plant().info().n_output ||
-      info.n_input != s.plant().info().n_input)
-    throw ManifestError(s.manifest().path() + ": [prior.tuning_plant] has other sizes than [plant]");
+  const PlantInfo &info = plant->info(), &real = s.plant().info();
+  if (info.n_state != real.n_state || info.n_output != real.n_output || info.n_input != real.n_input)
+    throw ManifestError(s.manifest().path() + ": [prior.tuning_plant] '" + plant->library().name() +
+                        "' has " + sizes_text(info) + ", but [plant] '" + s.plant().library().name() +
+                        "' has " + sizes_text(real) + "; tune on a model of the same plant");
   return *plant;
 }
 
@@ -135,8 +181,10 @@ void run_tuner(Session &s, Plant &plant, TuningEpisodes &t, int steps, uint64_t 
     s.prior()->tune(tp);
   } catch (const PluginCallError &e) {
     throw_if_stop_requested(s.stop_flag(), "while tuning the prior; nothing written");
+    // The plant's own message already names it ("plant 'x': step failed
+    // ..."), so it is added as the cause, not labelled a second time.
     if (!lent.error.empty())
-      throw PluginCallError(e.status(), std::string(e.what()) + " (plant: " + lent.error + ")");
+      throw PluginCallError(e.status(), std::string(e.what()) + " (caused by " + lent.error + ")");
     throw;
   }
   // A tuner that polls the stop flag returns its best point so far: not
@@ -164,11 +212,15 @@ TuneReport tune_prior(Session &s) {
   TuneReport report;
   report.plant_name = plant.library().name();
   report.before = prior_values(s);
-  report.cost_before = mean_abs_error(plant, s, episodes.episodes, steps);
+  const TuningCost before = tuning_cost(plant, s, episodes.episodes, steps);
+  report.cost_before = before.summed;
+  report.output_cost_before = before.per_output;
   if (s.plant().info().simulator) report.eval_before = s.evaluate();
   run_tuner(s, plant, episodes, steps, rng.bits());
   report.after = prior_values(s);
-  report.cost_after = mean_abs_error(plant, s, episodes.episodes, steps);
+  const TuningCost after = tuning_cost(plant, s, episodes.episodes, steps);
+  report.cost_after = after.summed;
+  report.output_cost_after = after.per_output;
   if (s.plant().info().simulator) report.eval_after = s.evaluate();
   return report;
 }

@@ -8,7 +8,9 @@
  *
  * --prior runs the same tracking loop with a second session (e.g. the P
  * prior alone, examples/p_prior.toml) for comparison. The figures are
- * printed as "key = value" lines, so a test can compare them with the CLI.
+ * printed as "key = value" lines, with the keys of `aidrl evaluate --json`
+ * (no unit in a key: the unit is the plant's, read with aidrl_signal_unit),
+ * so a test can compare them with the CLI.
  */
 #include <aidrl/aidrl.h>
 
@@ -97,8 +99,16 @@ static double tracking_run(uint64_t h, double *iae) {
   return sum_abs / n;
 }
 
+/* The plant's name and unit of output 0, to print figures in its unit and
+ * to check that the session's plant is the one this program models. */
+static void output_signal(uint64_t h, char *name, char *unit, uint32_t cap) {
+  check(aidrl_signal_name(h, AIDRL_SIGNAL_OUTPUT, 0, name, cap, NULL), h, "aidrl_signal_name");
+  check(aidrl_signal_unit(h, AIDRL_SIGNAL_OUTPUT, 0, unit, cap, NULL), h, "aidrl_signal_unit");
+}
+
 int main(int argc, char **argv) {
   const char *manifest = NULL, *save = NULL, *prior_manifest = NULL;
+  char output_name[32], unit[32];
   unsigned long long steps = 5000, slice = 1000;
   uint32_t major, minor, patch, api_major, api_minor, nx, ny, nu;
   uint64_t h = 0, trained = 0, total = 0, done = 0;
@@ -139,8 +149,11 @@ int main(int argc, char **argv) {
   check(aidrl_open_file(manifest, &h), 0, "aidrl_open_file");
   check(aidrl_sizes(h, &nx, &ny, &nu), h, "aidrl_sizes");
   check(aidrl_sample_time(h, &ts), h, "aidrl_sample_time");
-  printf("%s: %u states, %u output, %u input, Ts = %g s\n", manifest, nx, ny, nu, ts);
-  if (nx != 2 || ny != 1 || nu != 1 || ts != TANK_TS) {
+  output_signal(h, output_name, unit, sizeof unit);
+  printf("%s: %u states, %u output (%s in %s), %u input, Ts = %g s\n", manifest, nx, ny, output_name, unit,
+         nu, ts);
+  if (nx != 2 || ny != 1 || nu != 1 || ts != TANK_TS || strcmp(output_name, "x2") != 0 ||
+      strcmp(unit, "cm") != 0) {
     fprintf(stderr, "aidrl_example: this program's own plant is the double tank; %s is another plant\n",
             manifest);
     return 1;
@@ -156,7 +169,8 @@ int main(int argc, char **argv) {
     trained += ran;
     aidrl_progress(h, &done, &total, NULL, &has_eval, &last_return, &last_abs);
     printf("trained %llu / %llu steps", (unsigned long long)done, (unsigned long long)total);
-    if (has_eval) printf(" (last evaluation: mean return %.4f, mean |e| %.6f cm)", last_return, last_abs);
+    if (has_eval)
+      printf(" (last evaluation: mean return %.4f, mean |e| %.6f %s)", last_return, last_abs, unit);
     printf("\n");
     drain_log(h);
     if (status == AIDRL_DONE || status == AIDRL_STOPPED) break;
@@ -168,18 +182,19 @@ int main(int argc, char **argv) {
   }
 
   check(aidrl_evaluate(h, &mean_return, &std_return, &mean_abs, &std_abs), h, "aidrl_evaluate");
-  printf("mean_return = %.10f\nstd_return = %.10f\nmean_abs_error_cm = %.10f\nstd_abs_error_cm = %.10f\n",
+  printf("mean_return = %.10f\nstd_return = %.10f\nmean_abs_error = %.10f\nstd_abs_error = %.10f\n",
          mean_return, std_return, mean_abs, std_abs);
+  printf("output_unit: %s (IAE in %s*s)\n", unit, unit);
 
-  printf("tracking_mean_abs_error_cm = %.10f\n", tracking_run(h, &iae));
-  printf("tracking_iae_cm_s = %.6f\n", iae);
+  printf("tracking_mean_abs_error = %.10f\n", tracking_run(h, &iae));
+  printf("tracking_iae = %.6f\n", iae);
   check(aidrl_close(h), 0, "aidrl_close");
 
   if (prior_manifest != NULL) {
     uint64_t p = 0;
     check(aidrl_open_file(prior_manifest, &p), 0, "aidrl_open_file (prior)");
-    printf("prior_tracking_mean_abs_error_cm = %.10f\n", tracking_run(p, &iae));
-    printf("prior_tracking_iae_cm_s = %.6f\n", iae);
+    printf("prior_tracking_mean_abs_error = %.10f\n", tracking_run(p, &iae));
+    printf("prior_tracking_iae = %.6f\n", iae);
     check(aidrl_close(p), 0, "aidrl_close");
   }
   return 0;

@@ -20,9 +20,11 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
   h = aidrl_open(manifest);
   closer = onCleanup(@() aidrl_close(h));  % closed on error or Ctrl-C too
   s = aidrl_mex('sizes', h);
-  if s.n_state ~= 2 || s.n_output ~= 1 || s.n_input ~= 1
+  g = aidrl_signals(h);  % the plant's names and units: figures are printed in them
+  if s.n_state ~= 2 || s.n_output ~= 1 || s.n_input ~= 1 || ~strcmp(g.output_names{1}, 'x2')
     error('aidrl:demo', 'this demo simulates the double tank; %s has another plant', manifest);
   end
+  unit = g.output_units{1};
 
   % Training is a loop of bounded calls: the session stays responsive (in
   % MATLAB, drawnow or a GUI callback could run between the slices).
@@ -32,7 +34,7 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
     p = aidrl_train(h, min(1000, steps - p.steps));
     fprintf('trained %d / %d steps', p.steps, p.total_steps);
     if p.has_evaluation
-      fprintf(' (last evaluation: mean |e| %.4f cm)', p.last_mean_abs_error_cm);
+      fprintf(' (last evaluation: mean |e| %.4f %s)', p.last_mean_abs_error, unit);
     end
     fprintf('\n');
   end
@@ -45,7 +47,8 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
 
   e = aidrl_evaluate(h);
   fprintf('mean_return = %.10f\nstd_return = %.10f\n', e.mean_return, e.std_return);
-  fprintf('mean_abs_error_cm = %.10f\nstd_abs_error_cm = %.10f\n', e.mean_abs_error_cm, e.std_abs_error_cm);
+  fprintf('mean_abs_error = %.10f\nstd_abs_error = %.10f\n', e.mean_abs_error, e.std_abs_error);
+  fprintf('output_unit: %s\n', unit);
 
   % The tracking run, in a loop this script owns.
   setpoints = [2 6 9 4 1];
@@ -63,13 +66,13 @@ function result = aidrl_demo(manifest, steps, checkpoint, png)
     y(k) = x(2);
   end
   tracking = mean(abs(r - y));
-  fprintf('tracking_mean_abs_error_cm = %.10f\n', tracking);
-  fprintf('tracking_iae_cm_s = %.6f\n', sum(abs(r - y)) * ts);
+  fprintf('tracking_mean_abs_error = %.10f\n', tracking);
+  fprintf('tracking_iae = %.6f\n', sum(abs(r - y)) * ts);
 
   if ~isempty(png)
-    plot_run(t, r, y, min(max(u, 0), 10), png);
+    plot_run(t, r, y, min(max(u, 0), 10), g, png);
   end
-  result = struct('steps', p.steps, 'evaluation', e, 'tracking_mean_abs_error_cm', tracking, ...
+  result = struct('steps', p.steps, 'evaluation', e, 'tracking_mean_abs_error', tracking, ...
                   't', t, 'r', r, 'y', y, 'u', u);
 end
 
@@ -87,7 +90,7 @@ function x = tank_step(x, u, ts)
   end
 end
 
-function plot_run(t, r, y, u, png)
+function plot_run(t, r, y, u, g, png)
 % Headless Octave may have no graphics toolkit or fonts: a failed plot is a
 % note, not an error, so the numbers above are still checked. Octave's
 % gnuplot toolkit prints PNG through cairo (no Ghostscript needed); MATLAB
@@ -103,11 +106,11 @@ function plot_run(t, r, y, u, png)
     f = figure('visible', 'off');
     subplot(2, 1, 1);
     plot(t, r, 'k--', t, y, 'b');
-    ylabel('level x_2 (cm)');
+    ylabel(sprintf('%s (%s)', g.output_names{1}, g.output_units{1}));
     legend('set point', 'ResidualPPO', 'location', 'northeast');
     subplot(2, 1, 2);
     plot(t, u, 'r');
-    ylabel('pump u (V)');
+    ylabel(sprintf('%s (%s)', g.input_names{1}, g.input_units{1}));
     xlabel('time (s)');
     print(f, png, device);
     close(f);

@@ -32,11 +32,18 @@ for k = 1:5
   fprintf('slice %d: %d steps (%s)\n', k, done.Value, calllib('libaidrl', 'aidrl_status_text', st));
 end
 
+% The plant's output unit (C API 1.1): figures are in it. AIDRL_SIGNAL_OUTPUT = 1.
+[st, unit] = calllib('libaidrl', 'aidrl_signal_unit', h, int32(1), uint32(0), blanks(64), uint32(64), ...
+                        libpointer('uint32Ptr', uint32(0)));
+check_status(st, h);
+unit = strtrim(unit);
+
 % Evaluate on the fixed set.
 mr = libpointer('doublePtr', 0); sr = libpointer('doublePtr', 0);
 ma = libpointer('doublePtr', 0); sa = libpointer('doublePtr', 0);
 check_status(calllib('libaidrl', 'aidrl_evaluate', h, mr, sr, ma, sa), h);
-fprintf('mean return %.4f (std %.4f), mean |e| %.4f cm (std %.4f)\n', mr.Value, sr.Value, ma.Value, sa.Value);
+fprintf('mean return %.4f (std %.4f), mean |e| %.4f %s (std %.4f)\n', mr.Value, sr.Value, ma.Value, unit, ...
+        sa.Value);
 
 % One control step for a loop owned here: empty tanks, set point 5 cm.
 u = libpointer('doublePtr', 0);

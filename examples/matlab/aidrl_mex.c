@@ -10,14 +10,18 @@
  *   p = aidrl_mex('train', h, max_steps)      % struct: status, steps_done, steps, ...
  *   p = aidrl_mex('progress', h)
  *   aidrl_mex('stop', h)
- *   e = aidrl_mex('evaluate', h)              % struct: mean_return, std_return, ...
+ *   e = aidrl_mex('evaluate', h)              % struct: mean_return, std_return, ..., per output too
  *   u = aidrl_mex('step', h, x, y, r)         % one control step
  *   aidrl_mex('reset', h)
  *   aidrl_mex('save', h, path)   aidrl_mex('load', h, path)
  *   s = aidrl_mex('sizes', h)                 % struct: n_state, n_output, n_input, sample_time_s
+ *   g = aidrl_mex('signals', h)               % struct: output_names, output_units, ... (cell arrays)
  *   m = aidrl_mex('log', h)                   % cell array of 'level: text' lines, oldest first
  *   v = aidrl_mex('version')
  *   aidrl_mex('close', h)
+ *
+ * Figure names carry no unit (mean_abs_error): the figures are in the
+ * plant's units, which 'signals' returns.
  *
  * Written in the C MEX API only (Octave has no C++ MEX API) and with
  * mxGetPr/mxGetData, which both MATLAB APIs and Octave provide. Sessions
@@ -118,7 +122,7 @@ static void set_field(mxArray *s, const char *name, double v) {
 
 static mxArray *progress_struct(uint64_t h) {
   static const char *names[] = {"steps",          "total_steps",      "updates",
-                                "has_evaluation", "last_mean_return", "last_mean_abs_error_cm"};
+                                "has_evaluation", "last_mean_return", "last_mean_abs_error"};
   uint64_t steps = 0, total = 0, updates = 0;
   int32_t has_eval = 0;
   double mr = 0.0, mae = 0.0;
@@ -130,7 +134,7 @@ static mxArray *progress_struct(uint64_t h) {
   set_field(s, "updates", (double)updates);
   set_field(s, "has_evaluation", (double)has_eval);
   set_field(s, "last_mean_return", mr);
-  set_field(s, "last_mean_abs_error_cm", mae);
+  set_field(s, "last_mean_abs_error", mae);
   return s;
 }
 
@@ -159,12 +163,13 @@ static void cmd_train(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[]
 }
 
 static void cmd_evaluate(mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
-  static const char *names[] = {"mean_return",      "std_return", "mean_abs_error_cm",
-                                "std_abs_error_cm", "returns",    "mean_abs_errors_cm"};
+  static const char *names[] = {
+      "mean_return", "std_return",      "mean_abs_error",        "std_abs_error",
+      "returns",     "mean_abs_errors", "output_mean_abs_error", "output_std_abs_error"};
   uint64_t h;
   double mr, sr, ma, sa;
-  uint32_t n = 0;
-  mxArray *s, *ret, *mae;
+  uint32_t n = 0, ny = 0;
+  mxArray *s, *ret, *mae, *out_mean, *out_std;
   if (nrhs != 2) usage("evaluate", "e = aidrl_mex('evaluate', h)");
   h = get_handle(prhs[1], "evaluate");
   check("evaluate", h, aidrl_evaluate(h, &mr, &sr, &ma, &sa));
@@ -172,13 +177,61 @@ static void cmd_evaluate(mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
   ret = mxCreateDoubleMatrix(n, 1, mxREAL);
   mae = mxCreateDoubleMatrix(n, 1, mxREAL);
   check("evaluate", h, aidrl_evaluation_episodes(h, mxGetPr(ret), mxGetPr(mae), n, &n));
-  s = mxCreateStructMatrix(1, 1, 6, names);
+  /* Each output's own figures, in its unit (one row per output). */
+  check("evaluate", h, aidrl_evaluation_outputs(h, NULL, NULL, 0, &ny));
+  out_mean = mxCreateDoubleMatrix(ny, 1, mxREAL);
+  out_std = mxCreateDoubleMatrix(ny, 1, mxREAL);
+  check("evaluate", h, aidrl_evaluation_outputs(h, mxGetPr(out_mean), mxGetPr(out_std), ny, &ny));
+  s = mxCreateStructMatrix(1, 1, 8, names);
   set_field(s, "mean_return", mr);
   set_field(s, "std_return", sr);
-  set_field(s, "mean_abs_error_cm", ma);
-  set_field(s, "std_abs_error_cm", sa);
+  set_field(s, "mean_abs_error", ma);
+  set_field(s, "std_abs_error", sa);
   mxSetField(s, 0, "returns", ret);
-  mxSetField(s, 0, "mean_abs_errors_cm", mae);
+  mxSetField(s, 0, "mean_abs_errors", mae);
+  mxSetField(s, 0, "output_mean_abs_error", out_mean);
+  mxSetField(s, 0, "output_std_abs_error", out_std);
+  plhs[0] = s;
+}
+
+/* The names (unit = 0) or units (unit = 1) of one signal vector of n
+ * entries, as a column cell array of strings. mxMalloc'd text is freed by
+ * MATLAB if an error unwinds past it. */
+static mxArray *signal_texts(uint64_t h, int32_t signal, uint32_t n, int unit) {
+  mxArray *cell = mxCreateCellMatrix((mwSize)n, 1);
+  uint32_t i;
+  for (i = 0; i < n; ++i) {
+    uint32_t needed = 0;
+    char *text;
+    check("signals", h,
+          unit ? aidrl_signal_unit(h, signal, i, NULL, 0, &needed)
+               : aidrl_signal_name(h, signal, i, NULL, 0, &needed));
+    text = (char *)mxMalloc((size_t)needed + 1);
+    check("signals", h,
+          unit ? aidrl_signal_unit(h, signal, i, text, needed + 1, NULL)
+               : aidrl_signal_name(h, signal, i, text, needed + 1, NULL));
+    mxSetCell(cell, (mwIndex)i, mxCreateString(text));
+    mxFree(text);
+  }
+  return cell;
+}
+
+static void cmd_signals(mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
+  static const char *names[] = {"state_names",  "state_units", "output_names",
+                                "output_units", "input_names", "input_units"};
+  uint64_t h;
+  uint32_t nx = 0, ny = 0, nu = 0;
+  mxArray *s;
+  if (nrhs != 2) usage("signals", "g = aidrl_mex('signals', h)");
+  h = get_handle(prhs[1], "signals");
+  check("signals", h, aidrl_sizes(h, &nx, &ny, &nu));
+  s = mxCreateStructMatrix(1, 1, 6, names);
+  mxSetField(s, 0, "state_names", signal_texts(h, AIDRL_SIGNAL_STATE, nx, 0));
+  mxSetField(s, 0, "state_units", signal_texts(h, AIDRL_SIGNAL_STATE, nx, 1));
+  mxSetField(s, 0, "output_names", signal_texts(h, AIDRL_SIGNAL_OUTPUT, ny, 0));
+  mxSetField(s, 0, "output_units", signal_texts(h, AIDRL_SIGNAL_OUTPUT, ny, 1));
+  mxSetField(s, 0, "input_names", signal_texts(h, AIDRL_SIGNAL_INPUT, nu, 0));
+  mxSetField(s, 0, "input_units", signal_texts(h, AIDRL_SIGNAL_INPUT, nu, 1));
   plhs[0] = s;
 }
 
@@ -300,6 +353,8 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
     check(cmd, h, save ? aidrl_save(h, a) : aidrl_load(h, a));
   } else if (strcmp(cmd, "sizes") == 0) {
     cmd_sizes(plhs, nrhs, prhs);
+  } else if (strcmp(cmd, "signals") == 0) {
+    cmd_signals(plhs, nrhs, prhs);
   } else if (strcmp(cmd, "log") == 0) {
     cmd_log(plhs, nrhs, prhs);
   } else if (strcmp(cmd, "version") == 0) {
@@ -310,7 +365,7 @@ void mexFunction(int nlhs, mxArray *plhs[], int nrhs, const mxArray *prhs[]) {
   } else {
     mexErrMsgIdAndTxt("aidrl:args",
                       "unknown command '%s' (open, open_text, train, progress, stop, evaluate, "
-                      "step, reset, save, load, sizes, log, version, close)",
+                      "step, reset, save, load, sizes, signals, log, version, close)",
                       cmd);
   }
 }

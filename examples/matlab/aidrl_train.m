@@ -3,9 +3,9 @@ function p = aidrl_train(h, max_steps)
 %   P = AIDRL_TRAIN(H, MAX_STEPS) runs Algorithm 1 for up to MAX_STEPS more
 %   environment steps (rounded up to whole updates of 1000 samples for the
 %   paper's settings) and returns a struct with fields steps, total_steps,
-%   updates, has_evaluation, last_mean_return, last_mean_abs_error_cm,
-%   status, steps_done, done (1 once [training] total_steps is reached) and
-%   stopped. Long training is a loop of calls, so the session stays
+%   updates, has_evaluation, last_mean_return, last_mean_abs_error (in the
+%   output's unit, see AIDRL_SIGNALS), status, steps_done, done (1 once
+%   [training] total_steps is reached) and stopped. Long training is a loop of calls, so the session stays
 %   responsive between them:
 %
 %     p = aidrl_train(h, 1000);

@@ -60,7 +60,12 @@ class SingleTank {
     sample_time_ = params.real("sample_time");
     shape_.input_max[0] = params.real("u_max");  // input_min and input_safe stay 0: pump off
     shape_.state_max[0] = shape_.output_max[0] = params.real("level_max");
+    // link() copies the names and units: a braced list of any arrays is safe.
     shape_.link(AIDRL_PLANT_FLAG_SIMULATOR, sample_time_, {kLevel, kCm, kLevel, kCm, kPump, kVolt});
+    // The state the tank rests in: empty. Tracking runs (aidrl simulate,
+    // aidrl report) start there; without it the host would start from the
+    // middle of the nominal range.
+    shape_.set_state_start({0.0});
     params.log(AIDRL_LOG_DEBUG,
                "outlet " + format_number(outlet_) + ", pump_gain " + format_number(pump_gain_) + " cm/(V*s)");
   }

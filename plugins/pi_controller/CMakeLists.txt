@@ -20,4 +20,4 @@ endif()
 aidrl_add_plugin(pi_controller
   SOURCES pi_controller_plugin.cpp pi_law.cpp config.cpp schema.cpp nlopt_algorithms.cpp
           closed_loop_cost.cpp tuner.cpp
-  LINK NLopt::nlopt_cxx)
+  LINK NLopt::nlopt_cxx aidrl::prior_loops)

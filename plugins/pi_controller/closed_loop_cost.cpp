@@ -61,8 +61,9 @@ ClosedLoopCost::ClosedLoopCost(const aidrl_tuning_plant &plant, const PiLaw &law
       direction_(plant.info->n_output),
       max_overshoot_(plant.info->n_output) {}
 
-std::optional<CostTerms> ClosedLoopCost::evaluate(const Gains &gains, const std::function<bool()> &stop) {
+std::optional<CostTerms> ClosedLoopCost::evaluate(const LoopGains &gains, const std::function<bool()> &stop) {
   Sums sums;
+  sums.abs_error.assign(y_.size(), 0.0);
   law_.set_gains(gains);
   for (uint32_t ep = 0; ep < plant_.n_episodes; ++ep) {
     if (stop()) return std::nullopt;
@@ -99,7 +100,7 @@ void ClosedLoopCost::step(uint32_t ep, uint32_t t, const double *r, Sums &sums) 
     throw Error(s, "the tuning plant's step failed with status " + std::to_string(s) + " in episode " +
                        std::to_string(ep) + ", step " + std::to_string(t));
   for (std::size_t j = 0; j < y_.size(); ++j) {
-    sums.abs_error += std::fabs(r[j] - y_[j]);
+    sums.abs_error[j] += std::fabs(r[j] - y_[j]);
     max_overshoot_[j] = std::max(max_overshoot_[j], direction_[j] * (y_[j] - r[j]));
   }
   if (t > 0)
@@ -108,13 +109,15 @@ void ClosedLoopCost::step(uint32_t ep, uint32_t t, const double *r, Sums &sums) 
 }
 
 CostTerms ClosedLoopCost::terms(const Sums &sums) const {
-  const double ny = static_cast<double>(y_.size()), nu = static_cast<double>(u_.size());
   const double episodes = static_cast<double>(plant_.n_episodes);
   const double samples = episodes * plant_.episode_steps;
   CostTerms c;
-  c.mean_abs_error = sums.abs_error / (samples * ny);
-  c.input_variation = sums.variation / (samples * nu);
-  c.overshoot = sums.overshoot / (episodes * ny);
+  for (const double output_sum : sums.abs_error) {
+    c.output_abs_error.push_back(output_sum / samples);
+    c.mean_abs_error += output_sum / samples;
+  }
+  c.input_variation = sums.variation / samples;
+  c.overshoot = sums.overshoot / episodes;
   c.total =
       c.mean_abs_error + weights_.input_variation * c.input_variation + weights_.overshoot * c.overshoot;
   return c;

@@ -11,7 +11,8 @@
  * the first term is exactly the evaluation figure "mean |e| per step". The
  * overshoot of an episode is how far the output goes past the set point in
  * the direction it started towards it (0 if it never crosses). With several
- * outputs or inputs every term is also averaged over them.
+ * outputs or inputs every term is summed over them, as the host sums the
+ * outputs' errors into "mean |e|": all loops are tuned on one cost.
  */
 #ifndef AIDRL_PI_CONTROLLER_CLOSED_LOOP_COST_HPP
 #define AIDRL_PI_CONTROLLER_CLOSED_LOOP_COST_HPP
@@ -28,13 +29,15 @@
 
 namespace aidrl::pi_controller {
 
-/** The cost of one set of gains, term by term. */
+/** The cost of one set of gains, term by term (units: the plant's). */
 struct CostTerms {
-  /** Mean |r - y| per step (cm). */
+  /** Mean |r - y| per step, summed over outputs. */
   double mean_abs_error = 0.0;
-  /** Mean |u_k - u_{k-1}| of the applied input per step (V). */
+  /** Mean |r_j - y_j| per step of each output j. */
+  std::vector<double> output_abs_error;
+  /** Mean |u_k - u_{k-1}| of the applied input per step, summed over inputs. */
   double input_variation = 0.0;
-  /** Mean overshoot per episode (cm). */
+  /** Mean overshoot per episode, summed over outputs. */
   double overshoot = 0.0;
   /** The weighted sum that is minimised. */
   double total = 0.0;
@@ -55,18 +58,18 @@ class ClosedLoopCost {
    *  outlive this object) for a copy of law, weighted by weights. */
   ClosedLoopCost(const aidrl_tuning_plant &plant, const PiLaw &law, const CostWeights &weights);
 
-  /** The cost of gains over every episode. Before each episode stop() is
+  /** The cost of gains (one per loop) over every episode. Before each episode stop() is
    *  polled; when it returns true the evaluation is abandoned and
    *  std::nullopt returned (a partial cost must never count as a result).
    *  Throws aidrl::sdk::Error when the plant fails. */
-  std::optional<CostTerms> evaluate(const Gains &gains, const std::function<bool()> &stop);
+  std::optional<CostTerms> evaluate(const LoopGains &gains, const std::function<bool()> &stop);
 
  private:
   /** The sums of one evaluation, over its episodes, steps and channels. */
   struct Sums {
-    double abs_error = 0.0;  ///< of |r - y| after each step
-    double variation = 0.0;  ///< of |u_k - u_{k-1}| of the applied input
-    double overshoot = 0.0;  ///< of each episode's largest overshoot
+    std::vector<double> abs_error;  ///< of |r_j - y_j| after each step, per output j
+    double variation = 0.0;         ///< of |u_k - u_{k-1}| of the applied input
+    double overshoot = 0.0;         ///< of each episode's largest overshoot
   };
 
   /** Runs episode ep from its initial state and adds its terms to sums. */

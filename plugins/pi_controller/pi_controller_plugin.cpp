@@ -6,10 +6,11 @@
  * makes the C table around PiPrior, checking every pointer and length
  * before PiPrior sees them.
  *
- * Like the P prior it runs one loop per output/input pair with shared
- * gains, so it needs a plant with as many outputs as inputs, and it uses the
- * output only (the state is ignored). Anti-windup and clamping need the
- * plant's input bounds.
+ * Like the P prior it runs one loop per input, each with its own gains
+ * and driven by the output `pairing` names (prior_loops.hpp), so it needs a
+ * plant with as many outputs as inputs, and it uses the output only (the
+ * state is ignored). Anti-windup and clamping need the plant's input
+ * bounds.
  */
 #include "config.hpp"
 #include "pi_law.hpp"
@@ -20,6 +21,8 @@
 #include <aidrl/sdk/error.hpp>
 #include <aidrl/sdk/format.hpp>
 #include <aidrl/sdk/plugin_table.hpp>
+
+#include <prior_loops.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -68,20 +71,33 @@ void read_bounds(const aidrl_plant_info &plant, const LawSettings &law, std::vec
                                            "]; need input_min < input_max");
 }
 
-/** The law for plant, which must have one input per output and a sample
- *  time the integrator can use. */
-PiLaw make_law(const aidrl_plant_info &plant, const Config &config) {
+/** The number of loops of plant, which must have one input per output and
+ *  a sample time the integrator can use. */
+uint32_t loops_of(const aidrl_plant_info &plant) {
   if (plant.n_output != plant.n_input || plant.n_input == 0)
     throw Error(AIDRL_E_INVALID_ARG, "the plant has n_output = " + std::to_string(plant.n_output) +
                                          " and n_input = " + std::to_string(plant.n_input) +
                                          "; this prior needs as many outputs as inputs, at least "
-                                         "one (one PI loop per channel)");
+                                         "one (one PI loop per input)");
   if (!(plant.sample_time_s > 0.0) || !std::isfinite(plant.sample_time_s))
     throw Error(AIDRL_E_INVALID_ARG, "the plant's sample_time_s must be finite and > 0, got " +
                                          format_number(plant.sample_time_s));
+  return plant.n_input;
+}
+
+/** The law for plant (checked by loops_of) with config's settings. */
+PiLaw make_law(const aidrl_plant_info &plant, const Config &config) {
   std::vector<double> lo, hi;
   read_bounds(plant, config.law, lo, hi);
-  return PiLaw(config.law, config.gains, plant.sample_time_s, std::move(lo), std::move(hi));
+  return PiLaw(config.law, config.gains, config.pairing, plant.sample_time_s, std::move(lo), std::move(hi));
+}
+
+/** The value of one gain of g by its name; nullptr for another name. */
+const double *gain_named(const Gains &g, const std::string &name) {
+  if (name == "kp") return &g.kp;
+  if (name == "ki") return &g.ki;
+  if (name == "u0") return &g.u0;
+  return nullptr;
 }
 
 /** One PI prior: the host it logs to, its settings and the running law. */
@@ -89,7 +105,10 @@ class PiPrior {
  public:
   /** Throws Error when a setting or the plant does not suit the law. */
   PiPrior(const aidrl_host *host, const aidrl_plant_info &plant)
-      : host_(host), config_(read_config(host)), law_(make_law(plant, config_)), plant_(plant) {}
+      : host_(host),
+        config_(read_config(host, loops_of(plant))),
+        law_(make_law(plant, config_)),
+        plant_(plant) {}
 
   void reset() { law_.reset(); }
 
@@ -120,15 +139,20 @@ class PiPrior {
     config_.gains = report.after;
   }
 
-  /** The gains in use (kp, ki, u0) and tracking_gain. */
+  /** The gains in use, "kp[k]" (loop k; "kp" is loop 0), "ki[k]",
+   *  "u0[k]", and tracking_gain. */
   double get_param(const char *name) const {
-    const Gains &g = law_.gains();
-    if (std::strcmp(name, "kp") == 0) return g.kp;
-    if (std::strcmp(name, "ki") == 0) return g.ki;
-    if (std::strcmp(name, "u0") == 0) return g.u0;
     if (std::strcmp(name, "tracking_gain") == 0) return law_.settings().tracking_gain;
+    const auto loop_name = aidrl::prior_loops::parse_loop_name(name);
+    const LoopGains &gains = law_.gains();
+    if (loop_name && gain_named(gains.front(), loop_name->parameter) != nullptr) {
+      std::vector<double> values;
+      for (const Gains &g : gains) values.push_back(*gain_named(g, loop_name->parameter));
+      return aidrl::prior_loops::loop_value(*loop_name, values);
+    }
     throw Error(AIDRL_E_INVALID_ARG, std::string("no real parameter '") + name +
-                                         "' to read; get_param knows kp, ki, u0 and tracking_gain");
+                                         "' to read; get_param knows kp, ki, u0 (loop 0; kp[k], ki[k], "
+                                         "u0[k] for loop k) and tracking_gain");
   }
 
  private:
@@ -150,8 +174,8 @@ constexpr aidrl_prior_api kApi = aidrl::sdk::prior_api<PiPrior>();
 namespace {
 
 constexpr aidrl_plugin_descriptor kDescriptor = aidrl::sdk::make_descriptor(
-    AIDRL_KIND_PRIOR, "pi_controller", "0.1.0",
-    "PI prior u = kp*e + ki*sum(e*Ts) + u0 with anti-windup, gains set or tuned with NLopt",
+    AIDRL_KIND_PRIOR, "pi_controller", "0.2.0",
+    "PI prior u = kp*e + ki*sum(e*Ts) + u0 with anti-windup, one loop per input, gains set or tuned with NLopt",
     aidrl::pi_controller::kSchema, &aidrl::pi_controller::kApi);
 
 }  // namespace

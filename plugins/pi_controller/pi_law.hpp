@@ -3,15 +3,18 @@
  * The discrete PI law of the pi_controller prior, free of the plugin ABI so
  * that compute() and the tuner's closed loop run exactly the same code.
  *
- * Per channel, with e_k = r_k - y_k and sample period Ts:
+ * One loop per input i, each with its own gains, driven by the error of
+ * the output pairing[i] (e = r_j - y_j, j = pairing[i]); at sample t, with
+ * sample period Ts:
  *
- *     q_k = q_{k-1} + ki*Ts*e_k        (integral term, in volts)
- *     v_k = kp*e_k + q_k + u0          (the controller's output)
+ *     q_t = q_{t-1} + ki*Ts*e_t        (integral term, in the input's unit)
+ *     v_t = kp*e_t + q_t + u0          (the loop's output)
  *
  * i.e. u = kp*e + ki*sum(e*Ts) + u0 with the current error included in the
- * sum (backward Euler). The integral term is kept in volts, not in cm*s, so
- * that back-calculation needs no division by ki (ki may be 0) and a change
- * of ki between episodes (after tuning) does not make the output jump.
+ * sum (backward Euler). The integral term is kept in the input's unit (V on
+ * the double tank), not in output unit*s, so that back-calculation needs no
+ * division by ki (ki may be 0) and a change of ki between episodes (after
+ * tuning) does not make the output jump.
  *
  * Anti-windup, against the plant's input bounds [u_min, u_max]:
  *  - conditional: the step's integration is skipped when the output with it
@@ -28,6 +31,7 @@
 #define AIDRL_PI_CONTROLLER_PI_LAW_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,15 +58,19 @@ const char *anti_windup_name(AntiWindup scheme) noexcept;
 /** The scheme called name; std::nullopt for an unknown name. */
 std::optional<AntiWindup> parse_anti_windup(const std::string &name);
 
-/** The gains of the PI law. */
+/** The gains of one loop of the PI law (units: the loop's input unit per
+ *  its output unit; V/cm on the double tank). */
 struct Gains {
-  /** Proportional gain (V/cm). */
+  /** Proportional gain (input unit per output unit). */
   double kp = 0.0;
-  /** Integral gain (V/(cm*s)). */
+  /** Integral gain (input unit per output unit and second). */
   double ki = 0.0;
-  /** Output at zero error and empty integrator (V). */
+  /** Output at zero error and empty integrator (input unit). */
   double u0 = 0.0;
 };
+
+/** The gains of every loop, loop i driving input i. */
+using LoopGains = std::vector<Gains>;
 
 /** Everything about the law except its gains. */
 struct LawSettings {
@@ -74,27 +82,31 @@ struct LawSettings {
    *  default so that a residual learner can still move the applied input
    *  past the prior's bound; anti-windup works either way. */
   bool clamp_output = false;
-  /** When set, the first compute() after reset() sets the integrator so that
-   *  the output equals this input (V): a bumpless start from a known input. */
-  std::optional<double> start_input;
+  /** When set (one value per input), the first compute() after reset()
+   *  sets each integrator so that the output equals this input: a bumpless
+   *  start from a known input. */
+  std::optional<std::vector<double>> start_input;
 };
 
-/** One PI loop per channel with a shared set of gains. Not thread-safe; one
- *  object per closed loop. */
+/** One PI loop per input, each with its own gains and integrator. Not
+ *  thread-safe; one object per closed loop. */
 class PiLaw {
  public:
-  /** A law for u_min.size() channels (u_max the same length) with sample
-   *  period ts (s). The caller has validated the arguments. */
-  PiLaw(const LawSettings &settings, const Gains &gains, double ts, std::vector<double> u_min,
-        std::vector<double> u_max);
+  /** A law for u_min.size() inputs (u_max, gains and pairing the same
+   *  length) with sample period ts (s); pairing[i] is the output whose error
+   *  drives input i. The caller has validated the arguments. */
+  PiLaw(const LawSettings &settings, LoopGains gains, std::vector<uint32_t> pairing, double ts,
+        std::vector<double> u_min, std::vector<double> u_max);
 
-  /** Replaces the gains; the integrator keeps its value in volts. */
-  void set_gains(const Gains &gains) noexcept { gains_ = gains; }
-  /** The gains in use. */
-  const Gains &gains() const noexcept { return gains_; }
+  /** Replaces the gains (one per loop); the integrators keep their values. */
+  void set_gains(const LoopGains &gains) { gains_ = gains; }
+  /** The gains in use, one per loop. */
+  const LoopGains &gains() const noexcept { return gains_; }
   /** The settings in use. */
   const LawSettings &settings() const noexcept { return settings_; }
-  /** Number of channels. */
+  /** pairing()[i]: the output whose error drives input i. */
+  const std::vector<uint32_t> &pairing() const noexcept { return pairing_; }
+  /** Number of loops (= inputs = outputs). */
   std::size_t channels() const noexcept { return q_.size(); }
 
   /** Starts an episode: integrators to zero; with a start input set, the
@@ -104,14 +116,15 @@ class PiLaw {
   /** One sample: reads y and r (channels() values each) and writes u. */
   void compute(const double *y, const double *r, double *u) noexcept;
 
-  /** Integral term of channel i (V), for tests and logs. */
+  /** Integral term of loop i (input unit), for tests and logs. */
   double integral(std::size_t i) const { return q_.at(i); }
 
  private:
   double step_channel(std::size_t i, double e) noexcept;
 
   LawSettings settings_;
-  Gains gains_;
+  LoopGains gains_;
+  std::vector<uint32_t> pairing_;
   double ts_;
   std::vector<double> u_min_, u_max_;
   std::vector<double> q_;

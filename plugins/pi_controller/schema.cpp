@@ -25,7 +25,9 @@ namespace aidrl::pi_controller {
 namespace {
 
 using aidrl::sdk::bool_param;
+using aidrl::sdk::int_list_param;
 using aidrl::sdk::int_param;
+using aidrl::sdk::real_list_param;
 using aidrl::sdk::real_param;
 using aidrl::sdk::text_param;
 
@@ -38,20 +40,27 @@ using aidrl::sdk::text_param;
 constexpr double kMaxMagnitude = 1e12;
 
 constexpr aidrl_param_info kParams[] = {
-    // ---- the law
-    real_param("kp", 1.7, -kMaxMagnitude, kMaxMagnitude, "V/cm",
-               "Proportional gain from level error (r - y) to pump voltage. The default is tuned "
-               "for the double tank (mean |e| 0.444 cm per step on the evaluation set, P prior "
-               "1.858); tune() replaces it."),
-    real_param("ki", 0.012, -kMaxMagnitude, kMaxMagnitude, "V/(cm*s)",
-               "Integral gain: the integral term gains ki*e*Ts per sample; removes the "
-               "steady-state offset of a P law. The default is tuned for the double tank with the "
-               "other defaults."),
-    real_param("u0", 0.85, -kMaxMagnitude, kMaxMagnitude, "V",
-               "Input offset: the output at zero error with an empty integrator. With integral "
-               "action it shapes the start of an episode; the default is tuned for the double "
-               "tank, where 0.7-1.6 V hold the levels of the set-point range (the P prior's 5 V "
-               "suits a P law only)."),
+    // ---- the law: one loop per input; a single value is every loop's
+    real_list_param(
+        "kp", "1.7", -kMaxMagnitude, kMaxMagnitude, "input unit per output unit",
+        "Proportional gain of each loop, from the error r - y of its output to its input (V/cm "
+        "on the double tank); one value per input, or one for every loop. The default is "
+        "tuned for the double tank (mean |e| 0.444 cm per step on the evaluation set, P "
+        "prior 1.858); tune() replaces it. get_param reads loop k's as kp[k] (kp: loop 0), likewise ki[k], "
+        "u0[k]."),
+    real_list_param("ki", "0.012", -kMaxMagnitude, kMaxMagnitude, "input unit per (output unit*s)",
+                    "Integral gain of each loop: the integral term gains ki*e*Ts per sample; removes the "
+                    "steady-state offset of a P law. The default is tuned for the double tank "
+                    "(V/(cm*s)) with the other defaults."),
+    real_list_param("u0", "0.85", -kMaxMagnitude, kMaxMagnitude, "input unit",
+                    "Input offset of each loop: its output at zero error with an empty integrator. With "
+                    "integral action it shapes the start of an episode; the default is tuned for the "
+                    "double tank, where 0.7-1.6 V hold the levels of the set-point range (the P prior's "
+                    "5 V suits a P law only)."),
+    int_list_param("pairing", "", 0, 1e6, "",
+                   "For each input k, the index of the output whose error drives it (a decentralised "
+                   "PI: loop k from output pairing[k] to input k); every output drives exactly one "
+                   "input. Empty (the default): output k drives input k."),
     text_param("anti_windup", "conditional",
                "How the integrator is kept from winding up at the plant's input bounds: "
                "conditional stops integrating while the output is beyond a bound and the error "
@@ -66,36 +75,37 @@ constexpr aidrl_param_info kParams[] = {
                "When true, limit the output to the plant's input bounds; by default the plant "
                "saturates, which leaves room for a residual learner. Anti-windup works either "
                "way."),
-    real_param("start_input", 0.0, -kMaxMagnitude, kMaxMagnitude, "V",
-               "Optional: when set, the first output after a reset is this input and the "
-               "integrator is set to match (a bumpless start); when absent, reset() just empties "
-               "the integrator.",
-               AIDRL_PARAM_FLAG_OPTIONAL),
+    real_list_param("start_input", "0", -kMaxMagnitude, kMaxMagnitude, "input unit",
+                    "Optional, per input (or one for all): when set, the first output after a reset is "
+                    "this input and the integrator is set to match (a bumpless start); when absent, "
+                    "reset() just empties the integrator.",
+                    AIDRL_PARAM_FLAG_OPTIONAL),
 
-    // ---- tuning: search box (the host checks each end, config.cpp their order)
-    real_param("kp_min", 0.0, -kMaxMagnitude, kMaxMagnitude, "V/cm",
-               "Lower end of the tuner's search range for kp."),
-    real_param("kp_max", 10.0, -kMaxMagnitude, kMaxMagnitude, "V/cm",
-               "Upper end of the tuner's search range for kp."),
-    real_param("ki_min", 0.0, -kMaxMagnitude, kMaxMagnitude, "V/(cm*s)",
-               "Lower end of the tuner's search range for ki."),
-    real_param("ki_max", 0.2, -kMaxMagnitude, kMaxMagnitude, "V/(cm*s)",
-               "Upper end of the tuner's search range for ki."),
+    // ---- tuning: search box, per loop (the host checks each end, config.cpp their order)
+    real_list_param("kp_min", "0", -kMaxMagnitude, kMaxMagnitude, "input unit per output unit",
+                    "Lower end of the tuner's search range for kp, per loop (or one for all)."),
+    real_list_param("kp_max", "10", -kMaxMagnitude, kMaxMagnitude, "input unit per output unit",
+                    "Upper end of the tuner's search range for kp, per loop (or one for all)."),
+    real_list_param("ki_min", "0", -kMaxMagnitude, kMaxMagnitude, "input unit per (output unit*s)",
+                    "Lower end of the tuner's search range for ki, per loop (or one for all)."),
+    real_list_param("ki_max", "0.2", -kMaxMagnitude, kMaxMagnitude, "input unit per (output unit*s)",
+                    "Upper end of the tuner's search range for ki, per loop (or one for all)."),
     bool_param("tune_u0", false,
                "When true, the tuner searches u0 too, in [u0_min, u0_max]; otherwise u0 keeps its "
                "manifest value."),
-    real_param("u0_min", 0.0, -kMaxMagnitude, kMaxMagnitude, "V",
-               "Lower end of the search range for u0 (with tune_u0)."),
-    real_param("u0_max", 10.0, -kMaxMagnitude, kMaxMagnitude, "V",
-               "Upper end of the search range for u0 (with tune_u0)."),
+    real_list_param("u0_min", "0", -kMaxMagnitude, kMaxMagnitude, "input unit",
+                    "Lower end of the search range for u0 (with tune_u0), per loop (or one for all)."),
+    real_list_param("u0_max", "10", -kMaxMagnitude, kMaxMagnitude, "input unit",
+                    "Upper end of the search range for u0 (with tune_u0), per loop (or one for all)."),
 
     // ---- tuning: cost
-    real_param("tune_tv_weight", 0.0, 0.0, kMaxMagnitude, "cm/V",
-               "Weight of the applied input's total variation per step (V) added to the mean |e| "
-               "per step (cm): raise it to trade tracking for a calmer pump."),
+    real_param("tune_tv_weight", 0.0, 0.0, kMaxMagnitude, "output unit per input unit",
+               "Weight of the applied input's total variation per step (summed over inputs; V on "
+               "the double tank) added to the mean |e| per step (summed over outputs; cm): raise it "
+               "to trade tracking for a calmer input."),
     real_param("tune_overshoot_weight", 0.0, 0.0, kMaxMagnitude, "",
-               "Weight of the mean overshoot per episode (cm past the set point, in the direction "
-               "of approach) added to the mean |e| per step (cm)."),
+               "Weight of the mean overshoot per episode (past the set point, in the direction of "
+               "approach, summed over outputs) added to the mean |e| per step."),
 
     // ---- tuning: optimiser
     text_param("tune_algorithm", "sbplx",

@@ -14,7 +14,7 @@
 namespace aidrl::pi_controller {
 
 /** Number of parameters in kSchema. */
-inline constexpr std::size_t kParamCount = 23;
+inline constexpr std::size_t kParamCount = 24;
 
 /** The schema as the descriptor hands it out: pointers to static entries
  *  (schema.cpp defines it; a wrong kParamCount does not compile). */

@@ -9,6 +9,7 @@
 #include "nlopt_algorithms.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace aidrl::pi_controller {
 
@@ -22,20 +23,21 @@ struct Bounds {
 
 /** Weights of the penalties added to the mean |e| per step. */
 struct CostWeights {
-  /** Weight of the applied input's total variation per step (cm/V). */
+  /** Weight of the applied input's total variation per step (output unit
+   *  per input unit). */
   double input_variation = 0.0;
-  /** Weight of the mean overshoot per episode (cm/cm). */
+  /** Weight of the mean overshoot per episode (output unit per output unit). */
   double overshoot = 0.0;
 };
 
 /** The tuner's settings. */
 struct TuneSettings {
-  /** Search range of kp (V/cm). */
-  Bounds kp;
-  /** Search range of ki (V/(cm*s)). */
-  Bounds ki;
-  /** Search range of u0 (V), used when tune_u0 is set. */
-  Bounds u0;
+  /** Search range of each loop's kp (input unit per output unit). */
+  std::vector<Bounds> kp;
+  /** Search range of each loop's ki (input unit per output unit and second). */
+  std::vector<Bounds> ki;
+  /** Search range of each loop's u0 (input unit), used when tune_u0 is set. */
+  std::vector<Bounds> u0;
   /** Whether u0 is tuned too (otherwise it keeps its manifest value). */
   bool tune_u0 = false;
   /** The main algorithm (never NULL after validation). */

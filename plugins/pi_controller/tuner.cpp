@@ -45,14 +45,67 @@ std::string describe(nlopt::result r) {
   }
 }
 
-std::string gains_text(const Gains &g) {
-  return "kp " + format_number(g.kp) + " V/cm, ki " + format_number(g.ki) + " V/(cm*s), u0 " +
-         format_number(g.u0) + " V";
+/** The plant's units and names as the tuner's log prints them; a unit is
+ *  "" when the plant gives none or its outputs (inputs) differ. */
+struct LogUnits {
+  explicit LogUnits(const aidrl_plant_info &info)
+      : output(common_unit(info.output_units, info.n_output)),
+        input(common_unit(info.input_units, info.n_input)),
+        output_names(names(info.output_names, info.n_output, "output ")),
+        input_names(names(info.input_names, info.n_input, "input ")) {}
+  /** " cm" (with the space) or "". */
+  static std::string suffix(const std::string &unit) { return unit.empty() ? "" : " " + unit; }
+  std::string output, input;
+  std::vector<std::string> output_names, input_names;
+
+ private:
+  static std::string common_unit(const char *const *units, uint32_t n) {
+    if (units == nullptr || n == 0 || units[0] == nullptr) return "";
+    for (uint32_t i = 1; i < n; ++i)
+      if (units[i] == nullptr || std::string(units[i]) != units[0]) return "";
+    return units[0];
+  }
+  /** The plant's names, or "output 0", ... where it gives none. */
+  static std::vector<std::string> names(const char *const *given, uint32_t n, const char *fallback) {
+    std::vector<std::string> out;
+    for (uint32_t i = 0; i < n; ++i)
+      out.push_back(given != nullptr && given[i] != nullptr ? std::string(given[i])
+                                                            : fallback + std::to_string(i));
+    return out;
+  }
+};
+
+/** "kp 2 V/cm, ki 0 V/(cm*s), u0 5 V": one loop's gains. */
+std::string loop_gains_text(const Gains &g, const LogUnits &units) {
+  const bool both = !units.input.empty() && !units.output.empty();
+  const std::string kp_unit = both ? " " + units.input + "/" + units.output : "";
+  const std::string ki_unit = both ? " " + units.input + "/(" + units.output + "*s)" : "";
+  return "kp " + format_number(g.kp) + kp_unit + ", ki " + format_number(g.ki) + ki_unit + ", u0 " +
+         format_number(g.u0) + LogUnits::suffix(units.input);
 }
 
-std::string cost_text(const CostTerms &c) {
-  return format_number(c.total) + " (mean |e| " + format_number(c.mean_abs_error) + " cm, input variation " +
-         format_number(c.input_variation) + " V/step, overshoot " + format_number(c.overshoot) + " cm)";
+/** One loop's gains, or with several loops each as "loop 1 (u2 from h1):
+ *  kp ...", separated by "; ". */
+std::string gains_text(const LoopGains &gains, const std::vector<uint32_t> &pairing, const LogUnits &units) {
+  if (gains.size() == 1) return loop_gains_text(gains[0], units);
+  std::string text;
+  for (uint32_t k = 0; k < gains.size(); ++k)
+    text += (k == 0 ? "loop " : "; loop ") + std::to_string(k) + " (" + units.input_names.at(k) + " from " +
+            units.output_names.at(pairing.at(k)) + "): " + loop_gains_text(gains[k], units);
+  return text;
+}
+
+std::string cost_text(const CostTerms &c, const LogUnits &units) {
+  std::string per_output;
+  if (c.output_abs_error.size() > 1)
+    for (std::size_t j = 0; j < c.output_abs_error.size(); ++j)
+      per_output += (j == 0 ? " (" : ", ") + units.output_names[j] + " " +
+                    format_number(c.output_abs_error[j]) + (j + 1 == c.output_abs_error.size() ? ")" : "");
+  const std::string summed = c.output_abs_error.size() > 1 ? "summed mean |e| " : "mean |e| ";
+  return format_number(c.total) + " (" + summed + format_number(c.mean_abs_error) +
+         LogUnits::suffix(units.output) + per_output + ", input variation " +
+         format_number(c.input_variation) + LogUnits::suffix(units.input) + "/step, overshoot " +
+         format_number(c.overshoot) + LogUnits::suffix(units.output) + ")";
 }
 
 /** The search state shared by the NLopt phases. */
@@ -65,12 +118,17 @@ class Search {
         stop_(stop),
         seed_(plant.seed),
         cost_(plant, law, settings.weights),
-        fixed_(law.gains()) {
-    lower_ = {settings.kp.min, settings.ki.min};
-    upper_ = {settings.kp.max, settings.ki.max};
-    if (settings.tune_u0) {
-      lower_.push_back(settings.u0.min);
-      upper_.push_back(settings.u0.max);
+        fixed_(law.gains()),
+        pairing_(law.pairing()),
+        units_(*plant.info) {
+    // Loop after loop: kp, ki (and u0) of loop 0, then of loop 1, ...; one
+    // loop is the point of the single-loop tuner, unchanged.
+    for (std::size_t k = 0; k < fixed_.size(); ++k) {
+      lower_.insert(lower_.end(), {settings.kp[k].min, settings.ki[k].min});
+      upper_.insert(upper_.end(), {settings.kp[k].max, settings.ki[k].max});
+      if (!settings.tune_u0) continue;
+      lower_.push_back(settings.u0[k].min);
+      upper_.push_back(settings.u0[k].max);
     }
   }
 
@@ -151,18 +209,30 @@ class Search {
   const CostTerms &best_cost() const { return best_cost_; }
 
   /** The gains a point stands for (u0 fixed unless tuned). */
-  Gains to_gains(const std::vector<double> &x) const {
-    Gains g = fixed_;
-    g.kp = x[0];
-    g.ki = x[1];
-    if (x.size() > 2) g.u0 = x[2];
-    return g;
+  LoopGains to_gains(const std::vector<double> &x) const {
+    LoopGains gains = fixed_;
+    const std::size_t per_loop = settings_.tune_u0 ? 3 : 2;
+    for (std::size_t k = 0; k < gains.size(); ++k) {
+      const double *loop = &x[k * per_loop];
+      gains[k].kp = loop[0];
+      gains[k].ki = loop[1];
+      if (settings_.tune_u0) gains[k].u0 = loop[2];
+    }
+    return gains;
   }
 
+  /** The gains as the log prints them. */
+  std::string text(const LoopGains &gains) const { return gains_text(gains, pairing_, units_); }
+  /** A cost as the log prints it. */
+  std::string text(const CostTerms &cost) const { return cost_text(cost, units_); }
+
  private:
-  std::vector<double> to_vector(const Gains &g) const {
-    std::vector<double> x = {g.kp, g.ki};
-    if (settings_.tune_u0) x.push_back(g.u0);
+  std::vector<double> to_vector(const LoopGains &gains) const {
+    std::vector<double> x;
+    for (const Gains &g : gains) {
+      x.insert(x.end(), {g.kp, g.ki});
+      if (settings_.tune_u0) x.push_back(g.u0);
+    }
     return x;
   }
 
@@ -219,7 +289,7 @@ class Search {
     if (settings_.log_every <= 0 || evaluations_ % settings_.log_every != 0) return;
     log_(AIDRL_LOG_INFO, std::to_string(evaluations_) + "/" + std::to_string(settings_.max_evaluations) +
                              " evaluations, best cost " + format_number(best_cost_.total) + " at " +
-                             gains_text(to_gains(best_x_)));
+                             text(to_gains(best_x_)));
   }
 
   const TuneSettings &settings_;
@@ -227,7 +297,9 @@ class Search {
   const StopFn &stop_;
   uint64_t seed_;
   ClosedLoopCost cost_;
-  Gains fixed_;
+  LoopGains fixed_;
+  std::vector<uint32_t> pairing_;
+  LogUnits units_;
   std::vector<double> lower_, upper_;
   std::vector<double> best_x_;
   CostTerms best_cost_;
@@ -238,15 +310,25 @@ class Search {
   std::exception_ptr failure_;
 };
 
+/** "kp in [0, 10]", or with loops of other ranges "kp in [0, 10], [0, 5]". */
+std::string ranges_text(const char *name, const std::vector<Bounds> &ranges) {
+  std::string text = std::string(name) + " in ";
+  const auto same = [&](const Bounds &b) { return b.min == ranges[0].min && b.max == ranges[0].max; };
+  const std::size_t shown = std::all_of(ranges.begin(), ranges.end(), same) ? 1 : ranges.size();
+  for (std::size_t k = 0; k < shown; ++k)
+    text += (k == 0 ? "[" : ", [") + format_number(ranges[k].min) + ", " + format_number(ranges[k].max) + "]";
+  return text;
+}
+
 /** "tuning with sbplx: kp in [0, 10], ...": what the search will do. */
 std::string plan_text(const TuneSettings &settings, const aidrl_tuning_plant &plant) {
   const AlgorithmInfo &main = *settings.algorithm;
   std::string text = std::string("tuning with ") + main.name;
   if (main.global && settings.polish != nullptr) text += std::string(" + ") + settings.polish->name;
-  text += ": kp in [" + format_number(settings.kp.min) + ", " + format_number(settings.kp.max) +
-          "], ki in [" + format_number(settings.ki.min) + ", " + format_number(settings.ki.max) + "]";
-  if (settings.tune_u0)
-    text += ", u0 in [" + format_number(settings.u0.min) + ", " + format_number(settings.u0.max) + "]";
+  text += ": " + ranges_text("kp", settings.kp) + ", " + ranges_text("ki", settings.ki);
+  if (settings.tune_u0) text += ", " + ranges_text("u0", settings.u0);
+  if (settings.kp.size() > 1)
+    text += " (" + std::to_string(settings.kp.size()) + " loops tuned together on the summed cost)";
   return text + ", budget " + std::to_string(settings.max_evaluations) + " evaluations of " +
          std::to_string(plant.n_episodes) + " episodes x " + std::to_string(plant.episode_steps) + " steps";
 }
@@ -266,7 +348,7 @@ aidrl::sdk::Error no_finite_cost(const Search &search, const TuneReport &report)
   return aidrl::sdk::Error(AIDRL_E_INTERNAL,
                            "the closed-loop cost was not finite at any of the " +
                                std::to_string(search.evaluations() + 1) + " points evaluated (at the start " +
-                               gains_text(report.before) + ": " + cost_text(report.cost_before) +
+                               search.text(report.before) + ": " + search.text(report.cost_before) +
                                "); the tuning plant gives non-finite levels; the gains are unchanged");
 }
 
@@ -292,12 +374,12 @@ void run_phases(Search &search, const TuneSettings &settings, TuneReport &report
 
 /** "tuning done (...): gains before -> after; cost before -> after". The
  *  time is rounded to 10 ms, so its shortest form is short. */
-std::string summary_text(const TuneReport &report) {
+std::string summary_text(const Search &search, const TuneReport &report) {
   std::string summary = "tuning done (" + report.outcome + ", " + std::to_string(report.evaluations) +
                         " evaluations, " + format_number(std::round(report.seconds * 100.0) / 100.0) +
-                        " s): " + gains_text(report.before) + " -> " + gains_text(report.after);
+                        " s): " + search.text(report.before) + " -> " + search.text(report.after);
   if (report.has_cost_before)
-    summary += "; cost " + cost_text(report.cost_before) + " -> " + cost_text(report.cost_after);
+    summary += "; cost " + search.text(report.cost_before) + " -> " + search.text(report.cost_after);
   return summary;
 }
 
@@ -312,7 +394,7 @@ TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant, const T
   log(AIDRL_LOG_INFO, plan_text(settings, plant));
   if (search.measure_start(report)) {
     log(AIDRL_LOG_INFO,
-        "tuning starts from " + gains_text(report.before) + ", cost " + cost_text(report.cost_before));
+        "tuning starts from " + search.text(report.before) + ", cost " + search.text(report.cost_before));
     run_phases(search, settings, report);
   } else {
     report.stopped = true;
@@ -323,7 +405,7 @@ TuneReport tune_gains(const PiLaw &law, const aidrl_tuning_plant &plant, const T
   if (report.stopped)
     log(AIDRL_LOG_WARNING, "tuning stopped by request after " + std::to_string(report.evaluations) +
                                " evaluations; keeping the best gains so far");
-  log(AIDRL_LOG_INFO, summary_text(report));
+  log(AIDRL_LOG_INFO, summary_text(search, report));
   return report;
 }
 

@@ -2,8 +2,9 @@
  * @file tuner.hpp
  * Tuning the PI gains with NLopt on the host's simulation plant.
  *
- * The search runs over kp, ki (and u0 with tune_u0) inside the manifest's
- * box, from the current gains clipped into it. A local algorithm gets the
+ * The search runs over kp, ki (and u0 with tune_u0) of every loop at once,
+ * one NLopt problem, inside the manifest's box, from the current gains
+ * clipped into it; the cost sums the outputs' errors (closed_loop_cost.hpp). A local algorithm gets the
  * whole budget. A global one gets (1 - tune_polish_fraction) of it and the
  * local polish the rest, starting from the global search's best point.
  * Stochastic algorithms draw from NLopt's generator, seeded with the tuning
@@ -28,10 +29,11 @@ namespace aidrl::pi_controller {
 
 /** What a tuning run did. */
 struct TuneReport {
-  /** Gains before tuning. */
-  Gains before;
-  /** Gains after tuning: the best evaluated (before, if nothing was). */
-  Gains after;
+  /** Gains of every loop before tuning. */
+  LoopGains before;
+  /** Gains of every loop after tuning: the best evaluated (before, if
+   *  nothing was). */
+  LoopGains after;
   /** Cost of the gains before tuning (valid when has_cost_before). */
   CostTerms cost_before;
   /** Whether cost_before was measured (false after an immediate stop). */

@@ -1,7 +1,7 @@
 # ABI compatibility: a plugin built against the frozen ABI 1.0 header
 # (frozen/aidrl/plugin_v1_0.h, never edited) must load and run in the current
 # host, and the current plugin.h must keep every 1.0 member and constant.
-# Below: plugins built against a future 1.1 header in today's host, and
+# Below: plugins built against a future 1.2 header in today's (1.1) host, and
 # today's plugins in a host built against the frozen 1.0 header.
 # Registered as "abi_compat/...".
 
@@ -41,9 +41,9 @@ catch_discover_tests(test_abi_compat TEST_PREFIX "abi_compat/" PROPERTIES TIMEOU
 # ---------------------------------------------------------------------------
 # Both directions of the minor-version promise, with the real plugins.
 
-# (a) Plugins built against a future 1.1 header (plugin.h with a member
+# (a) Plugins built against a future 1.2 header (plugin.h with a member
 # appended to aidrl_host, aidrl_learner_config, aidrl_tuning_plant and
-# aidrl_plant_info, a function appended to aidrl_plant_api, and minor 1) in
+# aidrl_plant_info, a function appended to aidrl_plant_api, and minor 2) in
 # today's host: the shipped ppo and pi_controller rebuilt against it from
 # their own targets' sources, and a probe plant that reads the host's
 # appended member only under AIDRL_STRUCT_HAS() and hands the host a larger

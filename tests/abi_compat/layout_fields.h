@@ -67,11 +67,12 @@
 /* The last member of every struct of the current plugin.h, with the
  * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant: expanded against the current
  * header only (the frozen one has neither reserved members nor the
- * constants). When a minor appends a member, it becomes the last one here. */
+ * constants). When a minor appends a member, it becomes the last one here
+ * (1.1: aidrl_plant_info's state_start). */
 #define AIDRL_CURRENT_STRUCT_ENDS(END)                                 \
   END(aidrl_param_info, reserved0, AIDRL_PARAM_INFO_SIZE_V1_0)         \
   END(aidrl_host, stop_requested, AIDRL_HOST_SIZE_V1_0)                \
-  END(aidrl_plant_info, input_units, AIDRL_PLANT_INFO_SIZE_V1_0)       \
+  END(aidrl_plant_info, state_start, AIDRL_PLANT_INFO_SIZE_V1_0)       \
   END(aidrl_plant_api, set_param, AIDRL_PLANT_API_SIZE_V1_0)           \
   END(aidrl_tuning_plant, seed, AIDRL_TUNING_PLANT_SIZE_V1_0)          \
   END(aidrl_prior_api, get_param, AIDRL_PRIOR_API_SIZE_V1_0)           \

@@ -2,9 +2,11 @@
 // The frozen header's layout must survive in the current plugin.h member by
 // member, with no tail padding in any struct; a plugin built against the
 // frozen header must load and run in today's host (PluginLibrary, Session)
-// exactly as it computes; and plugins built against a future 1.1 header
-// must run in today's host, which hands them 1.0-sized structs. The other
-// direction, today's plugins in a 1.0 host, is frozen_host.c (a ctest).
+// exactly as it computes, with the host supplying what 1.1 added (the
+// start state: the middle of each state range); and plugins built against
+// a future 1.2 header must run in today's 1.1 host, which hands them the
+// structs of its own size. The other direction, today's plugins in a 1.0
+// host, is frozen_host.c (a ctest).
 #include "layout_fields.h"
 
 #include <aidrl/core/errors.hpp>
@@ -115,6 +117,20 @@ TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0
         offsetof(aidrl_learner_config, steps_per_update) + sizeof(uint32_t));
 }
 
+TEST_CASE("ABI 1.1 appends state_start to aidrl_plant_info and nothing else", "[abi_compat]") {
+  CHECK(AIDRL_ABI_MAJOR == 1);
+  CHECK(AIDRL_ABI_MINOR == 1);
+  CHECK(offsetof(aidrl_plant_info, state_start) == AIDRL_PLANT_INFO_SIZE_V1_0);
+  CHECK(AIDRL_PLANT_INFO_SIZE_V1_1 == AIDRL_PLANT_INFO_SIZE_V1_0 + sizeof(const double *));
+  CHECK(sizeof(aidrl_plant_info) == AIDRL_PLANT_INFO_SIZE_V1_1);
+  // A 1.0 plugin's info (struct_size = the 1.0 end) does not cover it.
+  aidrl_plant_info info{};
+  info.struct_size = AIDRL_PLANT_INFO_SIZE_V1_0;
+  CHECK_FALSE(AIDRL_STRUCT_HAS(&info, aidrl_plant_info, state_start));
+  info.struct_size = AIDRL_PLANT_INFO_SIZE_V1_1;
+  CHECK(AIDRL_STRUCT_HAS(&info, aidrl_plant_info, state_start));
+}
+
 TEST_CASE("AIDRL_STRUCT_HAS covers exactly the members inside struct_size", "[abi_compat]") {
   aidrl_learner_config config{};
   config.struct_size = static_cast<uint32_t>(offsetof(aidrl_learner_config, seed));
@@ -133,7 +149,7 @@ TEST_CASE("a plugin built against the frozen v1.0 header loads in the current ho
   CHECK(lib->kind() == AIDRL_KIND_PLANT);
   CHECK(lib->descriptor().abi_major == 1);
   CHECK(lib->descriptor().abi_minor == 0);
-  CHECK(lib->abi_minor() == 0);  // the lower of plugin (0) and host
+  CHECK(lib->abi_minor() == 0);  // the lower of plugin (0) and host (1)
   REQUIRE(lib->schema().params.size() == 3);
   CHECK(std::string(lib->schema().params[0]->name) == "tau");
 }
@@ -152,6 +168,14 @@ TEST_CASE("a session runs the frozen plugin's plant exactly as it computes", "[a
   CHECK(session.plant().info().n_state == 1);
   CHECK(session.plant().info().sample_time_s == 0.5);
   CHECK(session.plant().info().simulator);
+  // Its 1.0 info ends before state_start: the host starts it in the middle
+  // of its state range [0, 10] cm, never reading past the struct.
+  CHECK(session.plant().info().raw->struct_size < AIDRL_PLANT_INFO_SIZE_V1_1);
+  CHECK(session.plant().info().state_start == std::vector<double>{5.0});
+  CHECK_FALSE(session.plant().info().state_start_declared);
+  CHECK(session.tracking().start_state == std::vector<double>{5.0});
+  CHECK(session.tracking().start_description ==
+        "the middle of each state's nominal range (the plant declares no start state) (x = 5 cm)");
 
   const aidrl::EvalResult r = session.evaluate();
   REQUIRE(r.returns.size() == 5);
@@ -180,11 +204,11 @@ TEST_CASE("a session runs the frozen plugin's plant exactly as it computes", "[a
 }
 
 // ---------------------------------------------------------------------------
-// A plugin built against a future 1.1 header (tests/abi_compat/future: the
+// A plugin built against a future 1.2 header (tests/abi_compat/future: the
 // current plugin.h with uint64_t future_member appended to aidrl_host,
 // aidrl_learner_config, aidrl_tuning_plant and aidrl_plant_info, a function
-// appended to aidrl_plant_api, and minor 1) in today's host, whose structs
-// have the 1.0 size. Before the fix, ppo and pi_controller compared
+// appended to aidrl_plant_api, and minor 2) in today's 1.1 host, whose
+// structs are smaller. Before the fix, ppo and pi_controller compared
 // struct_size with their own (now larger) sizeof and refused.
 
 namespace {
@@ -206,7 +230,7 @@ const char *const kTankWithP =
 
 }  // namespace
 
-TEST_CASE("a plant built against a future 1.1 header runs in today's host and finds no future_member",
+TEST_CASE("a plant built against a future 1.2 header runs in today's host and finds no future_member",
           "[abi_compat][future]") {
   // Both directions of growth at once: the probe reads a 1.0 aidrl_host,
   // and hands today's host (and today's p_controller, which reads the
@@ -219,12 +243,16 @@ TEST_CASE("a plant built against a future 1.1 header runs in today's host and fi
   KeepLogger logger;
   aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
                          future_first(&logger));
-  CHECK(session.plant().library().descriptor().abi_minor == 1);
-  CHECK(session.plant().library().abi_minor() == 0);  // the lower: today's host is 1.0
+  CHECK(session.plant().library().descriptor().abi_minor == 2);
+  CHECK(session.plant().library().abi_minor() == 1);  // the lower: today's host is 1.1
   const auto *table = static_cast<const aidrl_plant_api *>(session.plant().library().descriptor().api);
   CHECK(table->struct_size == sizeof(aidrl_plant_api) + sizeof(void *));
   REQUIRE(session.plant().info().raw != nullptr);
   CHECK(session.plant().info().raw->struct_size == sizeof(aidrl_plant_info) + sizeof(uint64_t));
+  // The 1.1 member inside the larger struct is read: the probe declares x = 3 cm.
+  CHECK(session.plant().info().state_start == std::vector<double>{3.0});
+  CHECK(session.plant().info().state_start_declared);
+  CHECK(session.tracking().start_description == "the plant's nominal start state (x = 3 cm)");
 
   const aidrl::EvalResult r = session.evaluate();
   REQUIRE(r.returns.size() == 5);
@@ -240,15 +268,16 @@ TEST_CASE("a plant built against a future 1.1 header runs in today's host and fi
     CHECK(r.returns[static_cast<size_t>(e)] == Approx(ret).epsilon(1e-12));
   }
   // The probe read aidrl_host::future_member only under AIDRL_STRUCT_HAS:
-  // today's host declares its 1.0 size, so the member is absent.
+  // today's host declares its own size (aidrl_host has not grown since
+  // 1.0) and minor 1, so the member is absent.
   const std::string expected = "future_probe: host struct_size " + std::to_string(AIDRL_HOST_SIZE_V1_0) +
-                               ", abi_minor 0: future_member absent (0)";
+                               ", abi_minor 1: future_member absent (0)";
   bool seen = false;
   for (const std::string &l : logger.lines()) seen |= l.find(expected) != std::string::npos;
   CHECK(seen);
 }
 
-TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in today's host",
+TEST_CASE("ppo rebuilt against a future 1.2 header is created and learns in today's host",
           "[abi_compat][future]") {
   KeepLogger logger;
   const std::string text = std::string(kTankWithP) +
@@ -260,7 +289,8 @@ TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in toda
                          future_first(&logger));
   REQUIRE(session.learner() != nullptr);
   CHECK(in_future_dir(session.learner()->library()));
-  CHECK(session.learner()->library().descriptor().abi_minor == 1);
+  CHECK(session.learner()->library().descriptor().abi_minor == 2);
+  CHECK(session.learner()->library().abi_minor() == 1);
 
   // A residual learner starts from a zero mean action: the evaluation is
   // the P prior's own, the reference figure of examples/p_prior.toml.
@@ -280,7 +310,7 @@ TEST_CASE("ppo rebuilt against a future 1.1 header is created and learns in toda
   CHECK(stats.values[8] == 200.0);
 }
 
-TEST_CASE("pi_controller rebuilt against a future 1.1 header tunes in today's host", "[abi_compat][future]") {
+TEST_CASE("pi_controller rebuilt against a future 1.2 header tunes in today's host", "[abi_compat][future]") {
   KeepLogger logger;
   const std::string text =
       "[plant]\nplugin = \"double_tank\"\n\n"
@@ -295,6 +325,7 @@ TEST_CASE("pi_controller rebuilt against a future 1.1 header tunes in today's ho
   // Before the fix: "the tuning plant's struct_size 72 is below 80".
   const aidrl::TuneReport report = aidrl::tune_prior(session);
   REQUIRE(report.after.count("kp") == 1);
-  CHECK(std::isfinite(report.after.at("kp")));
+  REQUIRE(report.after.at("kp").size() == 1);  // one loop
+  CHECK(std::isfinite(report.after.at("kp").front()));
   CHECK(report.cost_after <= report.cost_before);
 }

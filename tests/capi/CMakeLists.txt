@@ -82,11 +82,19 @@ else()
   set_tests_properties(capi/octave_mex_demo PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
+# --- A fixture plant with two outputs and two inputs in units other than the
+# double tank's, in a folder of its own that the tests' manifests name.
+set(AIDRL_TEST_TWO_OUTPUT_DIR "${CMAKE_BINARY_DIR}/test_plugins_capi")
+unset(AIDRL_INSTALL_PLUGIN_DIR)
+aidrl_add_plugin(capi_two_outputs SOURCES two_output_plant_plugin.cpp)
+set_target_properties(aidrl_capi_two_outputs PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${AIDRL_TEST_TWO_OUTPUT_DIR}")
+
 # --- The boundary's behaviour and the examples against the CLI (Catch2).
 add_executable(test_capi
   support.cpp
   test_capi_handles.cpp
   test_capi_session.cpp
+  test_capi_signals.cpp
   test_capi_log.cpp
   test_examples.cpp
   test_capi_trust.cpp
@@ -100,12 +108,13 @@ target_compile_definitions(test_capi PRIVATE
   AIDRL_TEST_CLI="$<TARGET_FILE:aidrl>"
   AIDRL_TEST_C_EXAMPLE="$<TARGET_FILE:aidrl_c_example>"
   AIDRL_TEST_PLANTED_PLUGIN="$<TARGET_FILE:aidrl_planted_double_tank>"
+  AIDRL_TEST_TWO_OUTPUT_DIR="${AIDRL_TEST_TWO_OUTPUT_DIR}"
   AIDRL_TEST_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
   AIDRL_TEST_VERSION_MINOR=${PROJECT_VERSION_MINOR}
   AIDRL_TEST_VERSION_PATCH=${PROJECT_VERSION_PATCH}
   ${octave_defs})
 add_dependencies(test_capi aidrl aidrl_c_example aidrl_double_tank aidrl_p_controller aidrl_ppo
-  aidrl_planted_double_tank)
+  aidrl_planted_double_tank aidrl_capi_two_outputs)
 if(TARGET aidrl_mex)
   add_dependencies(test_capi aidrl_mex)
 endif()

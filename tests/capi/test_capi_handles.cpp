@@ -22,8 +22,10 @@ TEST_CASE("versions: the library, the C API and the plugin ABI", "[capi]") {
   REQUIRE(aidrl_api_version(&api_major, &api_minor, &abi_major, &abi_minor) == AIDRL_OK);
   CHECK(api_major == AIDRL_C_API_MAJOR);
   CHECK(api_minor == AIDRL_C_API_MINOR);
+  CHECK(api_major == 1);
+  CHECK(api_minor == 1);  // 1.1: signal names, units and ranges; per-output evaluation figures
   CHECK(abi_major == 1);
-  CHECK(abi_minor == 0);
+  CHECK(abi_minor == 1);  // 1.1: aidrl_plant_info.state_start
   CHECK(aidrl_version(nullptr, nullptr, nullptr) == AIDRL_OK);
 }
 

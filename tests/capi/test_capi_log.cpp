@@ -47,7 +47,7 @@ TEST_CASE("training queues one info line per evaluation", "[capi]") {
   REQUIRE(aidrl_train(h, 2000, &done) == AIDRL_DONE);
   const std::vector<std::string> lines = drain(h);
   REQUIRE(lines.size() == 3);  // step 0, 1000, 2000
-  CHECK(lines[0].rfind("1 evaluation: step 0 (0 updates): mean return -371.6515", 0) == 0);
+  CHECK(lines[0] == "1 evaluation: step 0 (0 updates): mean return -371.6515, mean |e| 1.858258 cm per step");
   CHECK(lines[2].rfind("1 evaluation: step 2000 (2 updates)", 0) == 0);
 
   SECTION("a level above info keeps them out") {

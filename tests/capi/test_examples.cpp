@@ -34,8 +34,8 @@ double at(const std::map<std::string, double> &kv, const std::string &key) {
 void check_evaluation(const std::map<std::string, double> &kv, const nlohmann::json &cli) {
   CHECK(at(kv, "mean_return") == Approx(cli["mean_return"].get<double>()).margin(1e-8));
   CHECK(at(kv, "std_return") == Approx(cli["std_return"].get<double>()).margin(1e-8));
-  CHECK(at(kv, "mean_abs_error_cm") == Approx(cli["mean_abs_error_cm"].get<double>()).margin(1e-9));
-  CHECK(at(kv, "std_abs_error_cm") == Approx(cli["std_abs_error_cm"].get<double>()).margin(1e-9));
+  CHECK(at(kv, "mean_abs_error") == Approx(cli["mean_abs_error"].get<double>()).margin(1e-9));
+  CHECK(at(kv, "std_abs_error") == Approx(cli["std_abs_error"].get<double>()).margin(1e-9));
 }
 
 }  // namespace
@@ -51,6 +51,8 @@ TEST_CASE("the C example agrees with the CLI", "[capi][examples]") {
   REQUIRE(r.exit_code == 0);
   const auto kv = key_values(r.out);
   CHECK(at(kv, "trained_steps") == 5000);
+  // The unit comes from the plant through aidrl_signal_unit, not from the program.
+  CHECK(r.out.find("output_unit: cm (IAE in cm*s)\n") != std::string::npos);
 
   // The evaluation of the trained learner, through the checkpoint.
   check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
@@ -60,11 +62,13 @@ TEST_CASE("the C example agrees with the CLI", "[capi][examples]") {
   // exactly like the core's loop with the double_tank plugin.
   const nlohmann::json sim = cli_json("simulate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
                                       quote(ckpt) + " --out " + quote(tmp.file("sim.csv")));
-  CHECK(at(kv, "tracking_mean_abs_error_cm") == Approx(sim["mean_abs_error_cm"].get<double>()).margin(1e-8));
+  CHECK(at(kv, "tracking_mean_abs_error") == Approx(sim["mean_abs_error"].get<double>()).margin(1e-8));
+  CHECK(at(kv, "tracking_iae") == Approx(sim["iae"].get<double>()).margin(1e-5));  // printed with 6 decimals
+  CHECK(sim["output_unit"] == "cm");
   const nlohmann::json prior =
       cli_json("simulate " + quote(example("p_prior.toml")) + " --out " + quote(tmp.file("prior.csv")));
-  CHECK(at(kv, "prior_tracking_mean_abs_error_cm") ==
-        Approx(prior["mean_abs_error_cm"].get<double>()).margin(1e-8));
+  CHECK(at(kv, "prior_tracking_mean_abs_error") ==
+        Approx(prior["mean_abs_error"].get<double>()).margin(1e-8));
 }
 
 #ifdef AIDRL_TEST_OCTAVE
@@ -84,11 +88,12 @@ TEST_CASE("the Octave MEX demo agrees with the CLI", "[capi][examples][octave]")
   REQUIRE(r.exit_code == 0);
   const auto kv = key_values(r.out);
   CHECK(at(kv, "trained_steps") == 3000);
+  CHECK(r.out.find("output_unit: cm\n") != std::string::npos);  // from aidrl_signals
   check_evaluation(kv, cli_json("evaluate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
                                 quote(ckpt) + " --csv ''"));
   const nlohmann::json sim = cli_json("simulate " + quote(example("residual_ppo.toml")) + " --checkpoint " +
                                       quote(ckpt) + " --out " + quote(tmp.file("sim.csv")));
-  CHECK(at(kv, "tracking_mean_abs_error_cm") == Approx(sim["mean_abs_error_cm"].get<double>()).margin(1e-8));
+  CHECK(at(kv, "tracking_mean_abs_error") == Approx(sim["mean_abs_error"].get<double>()).margin(1e-8));
   // Headless Octave may lack a graphics toolkit; then the demo says so.
   CHECK((r.out.find("plot = ") != std::string::npos || r.out.find("plot skipped: ") != std::string::npos));
 }

@@ -28,6 +28,8 @@ TEST_CASE("the double_tank plant conforms", "[check][shipped]") { require_confor
 TEST_CASE("the p_controller prior conforms", "[check][shipped]") { require_conforms("p_controller"); }
 TEST_CASE("the pi_controller prior conforms", "[check][shipped]") { require_conforms("pi_controller"); }
 TEST_CASE("the ppo learner conforms", "[check][shipped]") { require_conforms("ppo"); }
+TEST_CASE("the heater plant conforms", "[check][shipped]") { require_conforms("heater"); }
+TEST_CASE("the quadruple_tank plant conforms", "[check][shipped]") { require_conforms("quadruple_tank"); }
 
 #ifdef AIDRL_RIG_EMULATOR
 TEST_CASE("the serial_rig plant conforms against the emulator, its device given with --set",

@@ -28,8 +28,11 @@ add_executable(test_core
   test_plugin_loading.cpp
   test_plugin_trust.cpp
   test_eval_set_errors.cpp
+  test_eval_set_draw.cpp
+  test_tune_loops.cpp
   test_input_hardening.cpp
   test_task_mapping.cpp
+  test_task_ranges.cpp
   test_trainer.cpp
   test_checkpoints.cpp
   test_realtime_stop.cpp
@@ -39,7 +42,8 @@ add_executable(test_core
   test_experiment.cpp
   test_experiment_processes.cpp
   test_run_locks.cpp
-  test_learning.cpp)
+  test_learning.cpp
+  test_tracking.cpp)
 target_link_libraries(test_core PRIVATE aidrl_core Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_options(test_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_core PRIVATE

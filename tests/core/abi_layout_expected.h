@@ -1,5 +1,7 @@
 /* The v1 ABI structs' sizes and member offsets, frozen as built on x86_64
- * (LP64): ABI 1.x may only append members, so none of these may change.
+ * (LP64): ABI 1.x may only append members, so no offset may change; a size
+ * grows only by a minor's appended members (1.1: aidrl_plant_info's
+ * state_start, 136 -> 144 bytes).
  * Written as a table of macros that both the C99 and the C++11 checks
  * expand, so the numbers exist once. */
 #ifndef AIDRL_TESTS_ABI_LAYOUT_EXPECTED_H
@@ -35,7 +37,7 @@
   CHECK_OFFSET(aidrl_host, monotonic_ns, 48)               \
   CHECK_OFFSET(aidrl_host, stop_requested, 56)             \
   CHECK_LAST(aidrl_host, stop_requested)                   \
-  CHECK_SIZE(aidrl_plant_info, 136)                        \
+  CHECK_SIZE(aidrl_plant_info, 144)                        \
   CHECK_OFFSET(aidrl_plant_info, flags, 4)                 \
   CHECK_OFFSET(aidrl_plant_info, n_state, 8)               \
   CHECK_OFFSET(aidrl_plant_info, n_output, 12)             \
@@ -54,7 +56,8 @@
   CHECK_OFFSET(aidrl_plant_info, output_units, 112)        \
   CHECK_OFFSET(aidrl_plant_info, input_names, 120)         \
   CHECK_OFFSET(aidrl_plant_info, input_units, 128)         \
-  CHECK_LAST(aidrl_plant_info, input_units)                \
+  CHECK_OFFSET(aidrl_plant_info, state_start, 136)         \
+  CHECK_LAST(aidrl_plant_info, state_start)                \
   CHECK_SIZE(aidrl_plant_api, 72)                          \
   CHECK_OFFSET(aidrl_plant_api, create, 8)                 \
   CHECK_OFFSET(aidrl_plant_api, destroy, 16)               \

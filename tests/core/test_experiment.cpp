@@ -162,3 +162,113 @@ TEST_CASE("experiment: a run folder made with other settings is refused, not mix
   CHECK(r.failures[0].find("total_steps") != std::string::npos);
   CHECK(r.progress.skipped == 0);
 }
+
+// ---- the tracking run of an experiment --------------------------------------
+
+namespace {
+
+const char *const kOneRun =
+    "[experiment]\nseeds = [1]\ntotal_steps = 1000\neval_every = 0\n"
+    "[[baseline]]\nname = \"P prior\"\nmanifest = \"method.toml\"\n"
+    "[[method]]\nname = \"M\"\nmanifest = \"method.toml\"\n";
+
+// The [tracking] section of a run or baseline folder's manifest.toml.
+std::string tracking_section(const fs::path &manifest) {
+  const std::string text = aidrl_test::read_text(manifest.string());
+  const std::size_t at = text.find("\n[tracking]\n");
+  if (at == std::string::npos) return "";
+  const std::size_t end = text.find("\n[", at + 1);
+  return text.substr(at + 1, end == std::string::npos ? std::string::npos : end - at);
+}
+
+// The plant info and tracking plan of a manifest (the fixtures found first).
+struct Opened {
+  explicit Opened(const std::string &text)
+      : session(aidrl_test::parse_manifest(text, dir.path()), aidrl_test::fixture_options(&log)) {}
+  TempDir dir;
+  aidrl_test::CapturingLogger log;
+  Session session;
+};
+
+}  // namespace
+
+TEST_CASE("experiment: each run folder records its manifest's [tracking], which the report runs",
+          "[experiment][tracking]") {
+  TempDir dir;
+  aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
+  aidrl_test::CapturingLogger log;
+  const std::string file = write_experiment(dir, kOneRun);
+  aidrl_test::write_text(dir.file("method.toml"), aidrl_test::read_text(dir.file("method.toml")) +
+                                                      "[tracking]\nsetpoints = [3, 7]\nsteps_each = 50\n");
+  const ExperimentSpec spec = ExperimentSpec::load(file);
+  CHECK(spec.tracking_setpoints.empty());  // not given: the manifests decide
+  CHECK(spec.tracking_steps_each == 0);
+  const std::string out = dir.file("out");
+  REQUIRE(run_experiment(spec, quiet_options(out, &log)).failures.empty());
+  const std::string expected =
+      "[tracking]\nsetpoints = [3.0, 7.0]  # output unit\nsteps_each = 50  # samples\n"
+      "start_state = [0.0, 0.0]  # state unit\n";
+  CHECK(tracking_section(fs::path(out) / "M" / "seed_1" / "manifest.toml") == expected);
+  CHECK(tracking_section(fs::path(out) / "baselines" / "P_prior" / "manifest.toml") == expected);
+}
+
+TEST_CASE("experiment: the older [experiment] tracking keys still set the tracking run of a one-output plant",
+          "[experiment][tracking]") {
+  TempDir dir;
+  aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
+  aidrl_test::CapturingLogger log;
+  std::string body = kOneRun;
+  body.replace(body.find("eval_every = 0\n"), 15,
+               "eval_every = 0\ntracking_setpoints = [4, 8.5]\ntracking_steps_each = 30\n");
+  const ExperimentSpec spec = ExperimentSpec::load(write_experiment(dir, body));
+  CHECK(spec.tracking_setpoints == std::vector<double>{4.0, 8.5});
+  CHECK(spec.tracking_setpoints_line == 5);
+  CHECK(spec.tracking_steps_each == 30);
+  CHECK(spec.tracking_steps_each_line == 6);
+  const std::string out = dir.file("out");
+  REQUIRE(run_experiment(spec, quiet_options(out, &log)).failures.empty());
+  CHECK_THAT(tracking_section(fs::path(out) / "M" / "seed_1" / "manifest.toml"),
+             Catch::Contains("setpoints = [4.0, 8.5]  # output unit\nsteps_each = 30  # samples\n"));
+  CHECK_THAT(tracking_section(fs::path(out) / "baselines" / "P_prior" / "manifest.toml"),
+             Catch::Contains("setpoints = [4.0, 8.5]"));
+
+  // steps_each alone keeps the manifest's set points.
+  ExperimentSpec steps_only = spec;
+  steps_only.tracking_setpoints.clear();
+  Opened tank("[plant]\nplugin = \"double_tank\"\n");
+  const TrackingPlan plan =
+      experiment_tracking_plan(steps_only, tank.session.tracking(), tank.session.plant().info());
+  CHECK(plan.setpoints == tank.session.tracking().setpoints);
+  CHECK(plan.steps_each == 30);
+}
+
+TEST_CASE("experiment: the older tracking keys are refused for several outputs and outside the range",
+          "[experiment][tracking]") {
+  TempDir dir;
+  std::string body = kOneRun;
+  body.replace(body.find("eval_every = 0\n"), 15, "eval_every = 0\ntracking_setpoints = [4, 25]\n");
+  const std::string file = write_experiment(dir, body);
+  const ExperimentSpec spec = ExperimentSpec::load(file);
+  Opened tank("[plant]\nplugin = \"double_tank\"\n");
+  CHECK_THROWS_WITH(
+      experiment_tracking_plan(spec, tank.session.tracking(), tank.session.plant().info()),
+      Catch::Contains(file + ":5: [experiment] tracking_setpoints: set point 25 cm of output x2 is "
+                             "outside [-10, 20] cm"));
+  Opened twin("[plant]\nplugin = \"twin_lag\"\n");
+  CHECK_THROWS_WITH(
+      experiment_tracking_plan(spec, twin.session.tracking(), twin.session.plant().info()),
+      Catch::Contains(file +
+                      ":5: [experiment] tracking_setpoints: this older form holds one set point per step, "
+                      "for a plant with one output; the plant has 2 outputs: give the set points in "
+                      "[tracking] setpoints of the methods' manifests, one list per output"));
+  CHECK_THROWS_WITH(
+      ExperimentSpec::load(write_experiment(dir, "[experiment]\ntracking_setpoints = 3\n")),
+      Catch::Contains("experiment.toml:2: [experiment] tracking_setpoints must be a non-empty list "
+                      "of numbers"));
+  CHECK_THROWS_WITH(
+      ExperimentSpec::load(write_experiment(dir, "[experiment]\ntracking_setpoints = [3, \"x\"]\n")),
+      Catch::Contains("experiment.toml:2: [experiment] tracking_setpoints: numbers only"));
+  CHECK_THROWS_WITH(ExperimentSpec::load(write_experiment(dir, "[experiment]\ntracking_steps_each = 0\n")),
+                    Catch::Contains("experiment.toml:2: [experiment] tracking_steps_each must be a positive "
+                                    "integer"));
+}

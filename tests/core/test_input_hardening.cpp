@@ -372,31 +372,34 @@ TEST_CASE("set points and initial states in the evaluation CSV must be ones the 
   CHECK(shipped.eval_episodes().size() == 100);
 }
 
-TEST_CASE("[task] set-point and initial-state limits must be ones the plant admits", "[input][task]") {
+TEST_CASE("[task] set-point and initial limits lie in the plant's nominal ranges", "[input][task]") {
   const std::string plant = "[plant]\nplugin = \"double_tank\"\n\n[task]\n";  // [task] is line 4
-  CHECK_THAT(
-      session_error(plant + "setpoint_min = -50\n"),
-      Contains("test.toml:5: [task] setpoint_min: set point -50 cm of output x2 is outside [-10, 20] cm") &&
-          Contains("leave setpoint_min out"));
+  CHECK_THAT(session_error(plant + "setpoint_min = -50\n"),
+             Contains("test.toml:5: [task] setpoint_min: -50 cm for output x2 is outside the plant's nominal "
+                      "range [0, 10] cm") &&
+                 Contains("leave setpoint_min out"));
   CHECK_THAT(session_error(plant + "episode_steps = 10\nsetpoint_max = 1e300\n"),
-             Contains("test.toml:6: [task] setpoint_max: set point 1e+300 cm of output x2 is outside"));
+             Contains("test.toml:6: [task] setpoint_max: 1e+300 cm for output x2 is outside"));
   CHECK_THAT(session_error(plant + "setpoint_max = inf\n"),
-             Contains("test.toml:5: [task] setpoint_max: set point inf of output x2 is not a finite number"));
+             Contains("test.toml:5: [task] setpoint_max: inf for output x2 is not a finite number"));
   CHECK_THAT(session_error(plant + "initial_state_max = 1e6\n"),
-             Contains("test.toml:5: [task] initial_state_max: initial value 1e+06 cm of state x1 is outside "
-                      "[-10, 20] cm"));
-  CHECK_THAT(session_error(plant + "initial_state_min = -10.5\n"),
-             Contains("test.toml:5: [task] initial_state_min: initial value -10.5 cm of state x1"));
-  // Beyond the nominal range but inside the admitted one: tracking high levels.
-  CHECK_NOTHROW(open_session(plant + "setpoint_min = 12\nsetpoint_max = 20\ninitial_state_min = -10\n"));
+             Contains("test.toml:5: [task] initial_state_max: 1e+06 cm for state x1 is outside the plant's "
+                      "nominal range [0, 10] cm"));
+  CHECK_THAT(session_error(plant + "initial_state_min = -0.5\n"),
+             Contains("test.toml:5: [task] initial_state_min: -0.5 cm for state x1"));
+  // Beyond the nominal range but inside the widened one is refused too: the
+  // nominal range is what the observation is scaled for.
+  CHECK_THAT(session_error(plant + "setpoint_min = 5\nsetpoint_max = 12\n"),
+             Contains("test.toml:6: [task] setpoint_max: 12 cm for output x2 is outside"));
+  // The ends themselves are admitted.
+  CHECK_NOTHROW(open_session(plant + "setpoint_min = 0\nsetpoint_max = 10\ninitial_state_max = 10\n"));
   // An override is checked too, and said to be one.
   Manifest m = parse_manifest(plant, ".");
   m.set_override("task", "setpoint_min", "-50");
   CapturingLogger log;
   const std::string overridden =
       message_of<ManifestError>([&] { Session s(std::move(m), fixture_options(&log)); });
-  CHECK_THAT(overridden,
-             Contains("test.toml (command-line override): [task] setpoint_min: set point -50 cm"));
+  CHECK_THAT(overridden, Contains("test.toml (command-line override): [task] setpoint_min: -50 cm"));
 }
 
 TEST_CASE("aidrl simulate refuses set points and initial levels the plant does not admit", "[input][cli]") {
@@ -448,7 +451,7 @@ TEST_CASE("user strings in errors are escaped: no raw ESC byte reaches the termi
     write_text(path, std::string(kTankHeader) + "0,\x1b[2J,1,1\n");
     const std::string cell = message_of<DataError>([&] { load_eval_episodes(path, 1, 2); });
     CHECK_FALSE(has_escape_byte(cell));
-    CHECK_THAT(cell, Contains(path + ":2: column 2: '\\x1B[2J' is not a finite number"));
+    CHECK_THAT(cell, Contains(path + ":2: column 2 (setpoint_cm): '\\x1B[2J' is not a finite number"));
     write_text(path, "\x1b[2Jepisode,a,b,c\n0,1,1,1\n");
     const std::string header = message_of<DataError>([&] { load_eval_episodes(path, 1, 2); });
     CHECK_FALSE(has_escape_byte(header));

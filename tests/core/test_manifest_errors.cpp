@@ -39,7 +39,7 @@ TEST_CASE("an unknown key names file, line and key and suggests the closest know
                                       m.find("[prior]") != std::string::npos &&
                                       m.find("unknown key 'kpp'") != std::string::npos &&
                                       m.find("did you mean 'kp'?") != std::string::npos &&
-                                      m.find("Known keys: kp, u0, clamp") != std::string::npos;
+                                      m.find("Known keys: kp, u0, pairing, clamp") != std::string::npos;
                              },
                              "names test.toml:6, [prior], 'kpp' and suggests 'kp'"));
 }
@@ -54,8 +54,10 @@ TEST_CASE("an unknown key in a core section is caught the same way", "[manifest]
 TEST_CASE("a string where a real belongs is a type error on its line", "[manifest]") {
   const std::string text = std::string(kPlantAndPrior) + "kp = \"two\"\n";
   REQUIRE_THROWS_AS(open_session(text), ManifestError);
-  REQUIRE_THROWS_WITH(open_session(text), Contains("test.toml:6:") && Contains("kp") &&
-                                              Contains("wrong type: expected a number, got a string"));
+  // kp is a list (one gain per loop) that takes a single number too.
+  REQUIRE_THROWS_WITH(open_session(text),
+                      Contains("test.toml:6:") && Contains("kp") &&
+                          Contains("wrong type: expected a number or a list, e.g. [1, 2], got a string"));
 }
 
 TEST_CASE("a real where an integer belongs is a type error, an integer where a real belongs is fine",
@@ -165,7 +167,7 @@ TEST_CASE("a --set override is validated like the manifest and named as an overr
     REQUIRE_THROWS_AS(Session(m, fixture_options(&log)), ManifestError);
     REQUIRE_THROWS_WITH(Session(m, fixture_options(&log)),
                         Contains("test.toml (command-line override)") && Contains("kp") &&
-                            Contains("wrong type: expected a number, got a string"));
+                            Contains("wrong type: expected a number or a list, e.g. [1, 2], got a string"));
   }
   SECTION("unknown key, with a suggestion") {
     Manifest m = parse_manifest(kPlantAndPrior, ".");
@@ -190,7 +192,41 @@ TEST_CASE("a --set override is validated like the manifest and named as an overr
     m.set_override("training", "seed", "12");  // a section the file does not have
     Session s(m, fixture_options(&log));
     CHECK(s.seed() == 12);
-    CHECK_THAT(s.resolved_manifest(), Contains("kp = 3.5"));
+    CHECK_THAT(s.resolved_manifest(), Contains("kp = [3.5]"));  // a list of one gain for every loop
+  }
+}
+
+TEST_CASE("a [task] key of one value per entry is checked for length and range, in the file and in overrides",
+          "[manifest][task]") {
+  const std::string task = std::string(kPlantAndPrior) + "\n[task]\n";  // [task] is line 7
+  REQUIRE_THROWS_AS(open_session(task + "setpoint_max = [6, 7]\n"), ManifestError);
+  REQUIRE_THROWS_WITH(
+      open_session(task + "setpoint_max = [6, 7]\n"),
+      Contains("test.toml:8: [task] setpoint_max: 2 values for 1 output; give one number (x2)"));
+  REQUIRE_THROWS_WITH(
+      open_session(task + "episode_steps = 20\naction_offset = [1, 2, 3]\n"),
+      Contains("test.toml:9: [task] action_offset: 3 values for 1 input; give one number (u)"));
+  CapturingLogger log;
+  SECTION("an override out of the nominal range") {
+    Manifest m = parse_manifest(task, ".");
+    m.set_override("task", "setpoint_max", "[12]");
+    REQUIRE_THROWS_WITH(
+        Session(m, fixture_options(&log)),
+        Contains("test.toml (command-line override): [task] setpoint_max: 12 cm for output x2 is "
+                 "outside the plant's nominal range [0, 10] cm"));
+  }
+  SECTION("an override of the wrong length") {
+    Manifest m = parse_manifest(task, ".");
+    m.set_override("task", "error_weights", "[1, 2]");
+    REQUIRE_THROWS_WITH(
+        Session(m, fixture_options(&log)),
+        Contains("test.toml (command-line override): [task] error_weights: 2 values for 1 output"));
+  }
+  SECTION("a good override broadcasts") {
+    Manifest m = parse_manifest(task + "action_scale = [1.0]\n", ".");
+    m.set_override("task", "action_scale", "2.5");
+    Session s(m, fixture_options(&log));
+    CHECK(s.task().action_scale == std::vector<double>{2.5});
   }
 }
 

@@ -34,10 +34,10 @@ ParamValue value_of(int32_t type, double number) {
 }
 
 // format_value's text read back by the manifest parser as [evaluation] seed
-// (integer) or as a [task] real: what a resolved manifest does.
+// (integer) or as a [task] number: what a resolved manifest does.
 double read_back_real(const std::string &text) {
   const Manifest m = parse_manifest("[task]\naction_offset = " + text + "\n", ".");
-  return m.resolve("task", task_schema(), {}).real("action_offset");
+  return m.resolve("task", task_schema(), {}).list("action_offset").at(0);  // one number: a list of one
 }
 
 std::string read_back_string(const std::string &text) {

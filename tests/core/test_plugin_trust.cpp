@@ -145,12 +145,11 @@ TEST_CASE("a report does not load plugins from a run folder, even one its manife
   CapturingLogger log;
   ControllerRunOptions o;
   o.logger = &log;
-  o.tracking.setpoints = {3.0};
-  o.tracking.steps_each = 5;
+  o.tracking = TrackingOverride{{{3.0}}, 5};
   const ControllerRuns runs = run_controller("p", {PolicySource{1, manifest, ""}}, 0, o);
   CHECK_FALSE(w.planted_code_ran());
   CHECK(runs.evaluation.size() == 1);
-  CHECK(runs.tracking.output.size() == 5);
+  CHECK(runs.tracking.size() == 5);
 }
 
 TEST_CASE("aidrl report on run folders holding a planted plugin does not load it", "[plugins][trust][cli]") {

@@ -30,7 +30,23 @@ TEST_CASE("P prior on examples/p_prior.toml gives the docs/canonical-task.md ref
   // One output and the abs_error reward: mean |e| per step is -return / T.
   for (std::size_t i = 0; i < r.returns.size(); ++i)
     CHECK(r.mean_abs_errors[i] == Approx(-r.returns[i] / 200.0).epsilon(1e-12));
+  // One output: its own figures are the summed ones, exactly.
+  REQUIRE(r.output_abs_errors.size() == 1);
+  CHECK(r.output_abs_errors[0] == r.mean_abs_errors);
+  REQUIRE(r.output_abs_error_spread.size() == 1);
+  CHECK(r.output_abs_error_spread[0].mean == r.abs_error_spread.mean);
+  CHECK(r.output_abs_error_spread[0].std == r.abs_error_spread.std);
   CHECK(log.messages(AIDRL_LOG_WARNING).empty());
+}
+
+TEST_CASE("examples/p_prior.toml names the shipped evaluation set, whose header has the plant's names",
+          "[reference]") {
+  // The figure above is the shipped CSV's: [evaluation] episodes must name
+  // it, since without it a set is drawn.
+  const Manifest m = Manifest::load(source_dir() + "/examples/p_prior.toml");
+  const ParamSet evaluation = m.resolve("evaluation", evaluation_schema(), {});
+  CHECK(evaluation.text("episodes") == "data/double_tank_eval_episodes.csv");
+  CHECK(lines_of(read_text(eval_episodes_csv())).at(0) == "episode,setpoint_x2,x1_0,x2_0");
 }
 
 TEST_CASE("the closed loop reproduces the reference trajectory of episode 0 under the P prior",

@@ -264,10 +264,10 @@ episodes = 5
                                        dir.path()),
             aidrl_test::fixture_options(&log));
   const TuneReport r = tune_prior(s);
-  CHECK(r.before.at("kp") == 2.0);
+  CHECK(r.before.at("kp") == std::vector<double>{2.0});  // kp is a list: one value per loop
   CHECK(r.cost_after < r.cost_before);
   CHECK(r.eval_after->abs_error_spread.mean < r.eval_before->abs_error_spread.mean);
-  CHECK(r.after.at("kp") == s.prior()->get_param("kp"));
+  CHECK(r.after.at("kp").at(0) == s.prior()->get_param("kp"));
   const std::string tuned = s.resolved_manifest_with_prior(r.after);
   aidrl_test::write_text(dir.file("tuned.toml"), tuned);
   Session again(Manifest::load(dir.file("tuned.toml")), aidrl_test::fixture_options(&log));

@@ -1,7 +1,8 @@
 // The task's maps between plant and learner (docs/canonical-task.md "Policy input and
-// output"): observation = each nominal range mapped linearly onto [-1, 1],
-// not clipped; reward = -|r - y| (or -(r - y)^2); the control law
-// u = u_prior + scale * a with a prior, u = offset + scale * a without.
+// output", docs/observation.md): observation = each nominal range mapped
+// linearly onto [-1, 1], not clipped; reward = -sum_i w_i |r_i - y_i| (or
+// squared); the control law u = u_prior + scale * a with a prior,
+// u = offset + scale * a without, scale and offset per input.
 // The action-side checks go through the closed loop with test_learner set
 // to a known deterministic action.
 #include "test_support.hpp"
@@ -28,14 +29,17 @@ PlantInfo tank_info() {
   p.state_max = {10.0, 10.0};
   p.output_min = {0.0};
   p.output_max = {10.0};
+  p.input_min = {0.0};
+  p.input_max = {10.0};
   p.state_names = {"x1", "x2"};
   return p;
 }
 
+// A [task] value as the manifest gives it: a list (one number is a list of one).
 ParamValue real_value(double v) {
   ParamValue p;
-  p.type = AIDRL_PARAM_REAL;
-  p.number = v;
+  p.type = AIDRL_PARAM_REAL_LIST;
+  p.list = {v};
   return p;
 }
 
@@ -55,8 +59,9 @@ TEST_CASE("the default observation is v/5 - 1 for [x1, x2, r], not clipped", "[t
   const PlantInfo info = tank_info();
   const Task task = Task::from_params(ParamSet::defaults(task_schema()), info);
   CHECK(task.episode_steps == 200);
-  CHECK(task.action_scale == 5.0);
-  CHECK(task.action_offset == 5.0);
+  CHECK(task.action_scale == std::vector<double>{5.0});   // half the input range [0, 10]
+  CHECK(task.action_offset == std::vector<double>{5.0});  // its middle
+  CHECK(task.error_weights == std::vector<double>{1.0});
   REQUIRE(task.n_obs(info) == 3);
   const double cases[][3] = {{0, 5, 10}, {2.5, 7.5, 3.797369}, {12, -1, 0.1}, {8.276772, 0.767284, 9.99}};
   for (const auto &c : cases) {
@@ -115,21 +120,22 @@ TEST_CASE("an empty set-point range is a ManifestError", "[task]") {
   REQUIRE_THROWS_AS(Task::from_params(p, tank_info()), ManifestError);
   REQUIRE_THROWS_WITH(Task::from_params(p, tank_info()),
                       Catch::Contains("setpoint_min must be below setpoint_max"));
+  REQUIRE_THROWS_WITH(Task::from_params(p, tank_info()),
+                      Catch::Contains("the range [4, 4] of output 1 is empty"));
 }
 
-TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared, summed over outputs", "[task]") {
+TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared", "[task]") {
   ParamSet p = ParamSet::defaults(task_schema());
   const Task abs_task = Task::from_params(p, tank_info());
-  const double y[2] = {3.0, 1.0}, r[2] = {5.0, -0.5};
+  const double y[1] = {3.0}, r[1] = {5.0};
   CHECK(abs_task.reward_of(y, r, 1) == -2.0);
-  CHECK(abs_task.reward_of(y, r, 2) == -3.5);
+  CHECK_THROWS_AS(abs_task.reward_of(y, r, 2), std::logic_error);  // one weight per output
   ParamValue sq;
   sq.type = AIDRL_PARAM_STRING;
   sq.text = "squared_error";
   p.set("reward", sq);
   const Task sq_task = Task::from_params(p, tank_info());
   CHECK(sq_task.reward_of(y, r, 1) == -4.0);
-  CHECK(sq_task.reward_of(y, r, 2) == -6.25);
 
   // In the loop: the reward of a step is that of the output it reached.
   FixtureSession fs(
@@ -145,11 +151,11 @@ TEST_CASE("reward is -|r - y| by default and -(r - y)^2 when squared, summed ove
   }
 }
 
-TEST_CASE("with a prior the plant gets u = u_prior + 5 a", "[task]") {
+TEST_CASE("with a prior the plant gets u = u_prior + scale a", "[task]") {
   // lag_plant does not saturate, so the input asked for is the input applied.
   FixtureSession fs(
       "[plant]\nplugin = \"lag_plant\"\n\n[prior]\nplugin = \"p_controller\"\n\n"
-      "[learner]\nplugin = \"test_learner\"\ninit_bias = 0.1\n");
+      "[learner]\nplugin = \"test_learner\"\ninit_bias = 0.1\n\n[task]\naction_scale = 5.0\n");
   ClosedLoop &loop = fs.session.loop();
   const double x0[2] = {1.0, 2.0}, r[1] = {3.0};
   loop.start(0, x0, r);
@@ -165,16 +171,17 @@ TEST_CASE("with a prior the plant gets u = u_prior + 5 a", "[task]") {
   CHECK(loop.u()[0] == Approx(loop.u_prior()[0] + 0.5).margin(1e-12));
 }
 
-TEST_CASE("without a prior the plant gets u = 5 + 5 a, or offset + scale * a from [task]", "[task]") {
+TEST_CASE("without a prior the plant gets u = offset + scale a, by default from the input range", "[task]") {
   const std::string base =
       "[plant]\nplugin = \"lag_plant\"\n\n[learner]\nplugin = \"test_learner\"\ninit_bias = -0.3\n";
   const double x0[2] = {1.0, 2.0}, r[1] = {3.0};
   {
+    // lag_plant declares the input range [-1000, 1000]: offset 0, scale 1000.
     FixtureSession fs(base);
     fs.session.loop().start(0, x0, r);
     fs.session.loop().step(false, false, false);
-    CHECK(fs.session.loop().u()[0] == 5.0 + 5.0 * -0.3);
-    CHECK(fs.session.loop().u_applied()[0] == 5.0 + 5.0 * -0.3);
+    CHECK(fs.session.loop().u()[0] == 0.0 + 1000.0 * -0.3);
+    CHECK(fs.session.loop().u_applied()[0] == 1000.0 * -0.3);
   }
   {
     FixtureSession fs(base + "\n[task]\naction_scale = 2.0\naction_offset = 1.0\n");

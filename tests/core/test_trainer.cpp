@@ -107,7 +107,7 @@ TEST_CASE("the run folder holds the resolved manifest, the logs and the checkpoi
 
   const auto evals = lines_of(read_text(out + "/evaluations.csv"));
   REQUIRE(evals.size() == 4);
-  CHECK(evals[0] == "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm");
+  CHECK(evals[0] == "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error");
   CHECK(evals[1].rfind("0,0,", 0) == 0);
   CHECK(evals[2].rfind("2000,2,", 0) == 0);
   CHECK(evals[3].rfind("3000,3,", 0) == 0);
@@ -123,7 +123,7 @@ TEST_CASE("the run folder holds the resolved manifest, the logs and the checkpoi
   CHECK_THAT(resolved, Contains("plugin = \"test_learner\""));
   CHECK_THAT(resolved, Contains("total_steps = 3000"));
   CHECK_THAT(resolved, Contains("c1 = 0.0019"));  // a double_tank default
-  CHECK_THAT(resolved, Contains("kp = 2.0"));     // a p_controller default
+  CHECK_THAT(resolved, Contains("kp = [2.0]"));   // a p_controller default: one gain for every loop
 }
 
 TEST_CASE("the run folder's manifest.toml reads back into the same session", "[trainer]") {

@@ -61,7 +61,8 @@ TEST_CASE("the P prior scores the reference figure on the 100 evaluation episode
           "[double_tank][reference]") {
   const auto rows = read_csv(AIDRL_EVAL_EPISODES_CSV);
   REQUIRE(rows.size() == 101);
-  REQUIRE(rows[0] == std::vector<std::string>{"episode", "setpoint_cm", "x1_0_cm", "x2_0_cm"});
+  // The header names the plant's signals (docs/evaluation-set.md).
+  REQUIRE(rows[0] == std::vector<std::string>{"episode", "setpoint_x2", "x1_0", "x2_0"});
   const DoubleTankModel model;
   SeededRandom unused(0);
   double total_return = 0.0;

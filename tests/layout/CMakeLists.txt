@@ -6,3 +6,13 @@ add_test(NAME layout/the_source_tree_keeps_its_layers
 add_test(NAME layout/the_layering_check_reports_every_break
          COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake
                  -DTREE=${CMAKE_CURRENT_SOURCE_DIR}/bad_tree -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering_selftest.cmake)
+
+# The host is plant-neutral: no double-tank name, unit or set point in the
+# text core/ and capi/ show users (check_plant_neutral.cmake says where it
+# looks), and a self-test on a miniature tree with a hit of each kind.
+add_test(NAME layout/the_host_names_no_particular_plant
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plant_neutral.cmake)
+add_test(NAME layout/the_plant_neutral_check_reports_every_hit
+         COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_plant_neutral.cmake
+                 -DTREE=${CMAKE_CURRENT_SOURCE_DIR}/neutral_bad_tree
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plant_neutral_selftest.cmake)

@@ -15,14 +15,16 @@ if(NOT TARGET aidrl_core)
 endif()
 
 # The double-tank tuning plant and the evaluation protocol, on the model
-# library the plant plugin runs (the plant plugin is not loaded).
-add_library(aidrl_pi_test_support STATIC episodes.cpp tank_tuning_plant.cpp closed_loop_eval.cpp)
+# library the plant plugin runs (the plant plugin is not loaded), and the
+# two-loop lag pair of the multi-loop tests.
+add_library(aidrl_pi_test_support STATIC episodes.cpp tank_tuning_plant.cpp closed_loop_eval.cpp
+  lag_pair_plant.cpp)
 target_include_directories(aidrl_pi_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(aidrl_pi_test_support PUBLIC aidrl_core aidrl_sdk aidrl::double_tank_model)
 target_compile_options(aidrl_pi_test_support PRIVATE ${AIDRL_WARNINGS})
 
 add_executable(test_pi_controller test_pi_schema.cpp test_pi_law.cpp test_pi_tuning.cpp
-  test_pi_failures.cpp)
+  test_pi_failures.cpp test_pi_loops.cpp)
 target_link_libraries(test_pi_controller PRIVATE aidrl_pi_test_support Catch2::Catch2WithMain)
 target_compile_definitions(test_pi_controller PRIVATE
   AIDRL_PI_CONTROLLER_PLUGIN="$<TARGET_FILE:aidrl_pi_controller>"

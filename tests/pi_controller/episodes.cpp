@@ -12,7 +12,10 @@ std::vector<Episode> read_eval_episodes(const std::string &path) {
   if (!in) throw std::runtime_error("cannot read " + path);
   std::string line;
   std::getline(in, line);
-  if (line.rfind("episode,setpoint_cm,x1_0_cm,x2_0_cm", 0) != 0)
+  // The header names the double tank's signals (setpoint_x2,x1_0,x2_0; the
+  // unit-suffixed names of older files are accepted too).
+  if (line.rfind("episode,setpoint_x2,x1_0,x2_0", 0) != 0 &&
+      line.rfind("episode,setpoint_cm,x1_0_cm,x2_0_cm", 0) != 0)
     throw std::runtime_error(path + ": unexpected header '" + line + "'");
   std::vector<Episode> episodes;
   while (std::getline(in, line)) {

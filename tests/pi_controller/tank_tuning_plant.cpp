@@ -25,6 +25,16 @@ TankTuningPlant::TankTuningPlant(const std::vector<Episode> &episodes, uint32_t 
   info_.state_max = x_max_;
   info_.output_min = &x_min_[1];
   info_.output_max = &x_max_[1];
+  // The names and units the double-tank plugin gives, which the tuner's
+  // log prints.
+  static const char *const kStateNames[] = {"x1", "x2"}, *const kStateUnits[] = {"cm", "cm"};
+  static const char *const kInputNames[] = {"u"}, *const kInputUnits[] = {"V"};
+  info_.state_names = kStateNames;
+  info_.state_units = kStateUnits;
+  info_.output_names = &kStateNames[1];
+  info_.output_units = &kStateUnits[1];
+  info_.input_names = kInputNames;
+  info_.input_units = kInputUnits;
 
   plant_.struct_size = sizeof(aidrl_tuning_plant);
   plant_.ctx = this;

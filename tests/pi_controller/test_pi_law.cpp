@@ -253,7 +253,11 @@ TEST_CASE("pi_controller: get_param reads the gains in use", "[pi_controller][la
     double v = 0.0;
     CHECK(prior.api().get_param(prior.get(), "anti_windup", &v) == AIDRL_E_INVALID_ARG);
     CHECK(prior.last_error() ==
-          "no real parameter 'anti_windup' to read; get_param knows kp, ki, u0 and tracking_gain");
+          "no real parameter 'anti_windup' to read; get_param knows kp, ki, u0 (loop 0; kp[k], ki[k], "
+          "u0[k] for loop k) and tracking_gain");
+    CHECK(prior.param("kp[0]") == 1.0);  // the one loop by its index
+    CHECK(prior.api().get_param(prior.get(), "ki[1]", &v) == AIDRL_E_INVALID_ARG);
+    CHECK(prior.last_error() == "no loop 1 in 'ki[1]': the prior has 1 loops (ki[0] to ki[0])");
     CHECK(prior.api().get_param(prior.get(), nullptr, &v) == AIDRL_E_INVALID_ARG);
     CHECK(prior.last_error() == "name is NULL");
     CHECK(prior.api().get_param(prior.get(), "kp", &v) == AIDRL_OK);

@@ -28,11 +28,11 @@ const aidrl_param_info *find_param(const aidrl_plugin_descriptor &d, const char 
   return nullptr;
 }
 
-std::vector<std::string> split_choices(const char *choices) {
+std::vector<std::string> split_choices(const char *choices, char separator = '|') {
   std::vector<std::string> out;
   std::stringstream in(choices);
   std::string item;
-  while (std::getline(in, item, '|')) out.push_back(item);
+  while (std::getline(in, item, separator)) out.push_back(item);
   return out;
 }
 
@@ -86,6 +86,13 @@ TEST_CASE("pi_controller: every parameter is documented, with unit and a default
       REQUIRE(p.choices != nullptr);
       const std::vector<std::string> choices = split_choices(p.choices);
       CHECK(std::find(choices.begin(), choices.end(), p.default_text) != choices.end());
+    } else if (p.type == AIDRL_PARAM_REAL_LIST || p.type == AIDRL_PARAM_INT_LIST) {
+      REQUIRE(p.default_text != nullptr);  // one value for every loop ("" for the identity pairing)
+      for (const std::string &item : split_choices(p.default_text, ',')) {
+        const double v = std::stod(item);
+        CHECK(p.min_value <= v);
+        CHECK(v <= p.max_value);
+      }
     } else {
       CHECK(p.default_text == nullptr);
       CHECK(p.min_value <= p.default_value);
@@ -96,6 +103,7 @@ TEST_CASE("pi_controller: every parameter is documented, with unit and a default
   for (const char *name : {"kp",
                            "ki",
                            "u0",
+                           "pairing",
                            "anti_windup",
                            "tracking_gain",
                            "clamp",
@@ -123,13 +131,20 @@ TEST_CASE("pi_controller: every parameter is documented, with unit and a default
   const aidrl_param_info *aw = find_param(d, "anti_windup");
   const aidrl_param_info *start = find_param(d, "start_input");
   REQUIRE((kp && ki && u0 && aw && start));
-  CHECK(std::string(kp->unit) == "V/cm");
-  CHECK(std::string(ki->unit) == "V/(cm*s)");
-  CHECK(std::string(u0->unit) == "V");
-  // The defaults of the tuning run the schema's comment describes.
-  CHECK(kp->default_value == 1.7);
-  CHECK(ki->default_value == 0.012);
-  CHECK(u0->default_value == 0.85);
+  // Units of any plant (V/cm, V/(cm*s), V on the double tank).
+  CHECK(std::string(kp->unit) == "input unit per output unit");
+  CHECK(std::string(ki->unit) == "input unit per (output unit*s)");
+  CHECK(std::string(u0->unit) == "input unit");
+  // One value per loop; the defaults of the tuning run the schema's comment
+  // describes, for every loop.
+  for (const aidrl_param_info *gain : {kp, ki, u0}) CHECK(gain->type == AIDRL_PARAM_REAL_LIST);
+  CHECK(std::string(kp->default_text) == "1.7");
+  CHECK(std::string(ki->default_text) == "0.012");
+  CHECK(std::string(u0->default_text) == "0.85");
+  const aidrl_param_info *pairing = find_param(d, "pairing");
+  REQUIRE(pairing != nullptr);
+  CHECK(pairing->type == AIDRL_PARAM_INT_LIST);
+  CHECK(std::string(pairing->default_text).empty());
   CHECK(std::string(aw->choices) == "conditional|back_calculation|none");
   CHECK(std::string(aw->default_text) == "conditional");
   CHECK((start->flags & AIDRL_PARAM_FLAG_OPTIONAL) != 0);
@@ -194,8 +209,11 @@ TEST_CASE("pi_controller: the host refuses, before create(), the values the plug
     INFO(name << " = " << text);
     CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(std::string("[prior] ") + name + ": " + why));
   };
-  refused("kp_max", "inf", "value inf is out of range [-1e+12, 1e+12] V/cm");
-  refused("ki", "-inf", "value -inf is out of range [-1e+12, 1e+12] V/(cm*s)");
+  refused("kp_max", "inf", "value inf is out of range [-1e+12, 1e+12] input unit per output unit");
+  refused("ki", "[0.1, -inf]", "value -inf is out of range [-1e+12, 1e+12] input unit per (output unit*s)");
+  refused("pairing", "[0, -1]", "value -1 is out of range [0, 1e+06]");
+  refused("pairing", "[0.5]", "wrong type: expected an integer");
+  refused("kp", "[\"fast\"]", "wrong type: expected a number, got a string");
   refused("u0", "nan", "value is NaN");
   refused("tracking_gain", "-1.0", "value -1.0 is out of range [0, 1e+12] 1/s");
   refused("tune_tv_weight", "-0.5", "value -0.5 is out of range");
@@ -258,7 +276,7 @@ TEST_CASE("pi_controller: plants it cannot control are refused", "[pi_controller
     CHECK(prior.create_status() == AIDRL_E_INVALID_ARG);
     CHECK(prior.create_error() ==
           "the plant has n_output = 1 and n_input = 2; this prior needs as many outputs as "
-          "inputs, at least one (one PI loop per channel)");
+          "inputs, at least one (one PI loop per input)");
   }
   SECTION("no sample time") {
     FakePlantInfo plant;

@@ -59,7 +59,7 @@ static std::string number(double v) {
 }
 
 void write_run(const std::string &dir, const std::string &method, uint64_t seed,
-               const std::vector<Eval> &evals, bool finished, const std::string &label) {
+               const std::vector<Eval> &evals, bool finished, const std::string &label, Keys keys) {
   const nlohmann::json info{{"experiment", "synthetic"},
                             {"experiment_file", ""},
                             {"method", method},
@@ -72,23 +72,26 @@ void write_run(const std::string &dir, const std::string &method, uint64_t seed,
                             {"status", finished ? "finished" : "running"}};
   write_text(dir + "/run.json", info.dump(2));
   write_text(dir + "/manifest.toml", "[training]\nseed = " + std::to_string(seed) + "\n");
-  std::string csv = "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n";
+  std::string csv = keys == Keys::current
+                        ? "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error\n"
+                        : "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n";
   for (const Eval &e : evals)
     csv += std::to_string(e.steps) + "," + std::to_string(e.steps / 1000) + "," +
-           number(-200.0 * e.mean_abs_error_cm) + ",1," + number(e.mean_abs_error_cm) + ",0.005\n";
+           number(-200.0 * e.mean_abs_error) + ",1," + number(e.mean_abs_error) + ",0.005\n";
   write_text(dir + "/evaluations.csv", csv);
   if (finished) write_text(dir + "/final.ckpt", "");
 }
 
-void write_baseline(const std::string &dir, const std::string &name, double mean_abs_error_cm) {
+void write_baseline(const std::string &dir, const std::string &name, double mean_abs_error, Keys keys) {
+  const bool current = keys == Keys::current;
   const nlohmann::json j{{"name", name},
                          {"label", name},
                          {"manifest", "/nowhere.toml"},
                          {"episodes", 100},
-                         {"mean_return", -200.0 * mean_abs_error_cm},
+                         {"mean_return", -200.0 * mean_abs_error},
                          {"std_return", 10.0},
-                         {"mean_abs_error_cm", mean_abs_error_cm},
-                         {"std_abs_error_cm", 0.05},
+                         {current ? "mean_abs_error" : "mean_abs_error_cm", mean_abs_error},
+                         {current ? "std_abs_error" : "std_abs_error_cm", 0.05},
                          {"returns", nlohmann::json::array()}};
   write_text(dir + "/baseline.json", j.dump(2));
   write_text(dir + "/manifest.toml", "");

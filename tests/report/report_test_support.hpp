@@ -36,16 +36,22 @@ bool exists(const std::string &path);
 /// One evaluation: steps and mean |e| per step (the return is -200 times it).
 struct Eval {
   uint64_t steps;
-  double mean_abs_error_cm;
+  double mean_abs_error;
 };
+
+/// The key names of the files written: this aidrl's, or those of an older
+/// one that carried the double tank's unit (mean_abs_error_cm, ...).
+enum class Keys { current, legacy };
 
 /// Writes an experiment run folder: run.json, manifest.toml, evaluations.csv
 /// and, if finished, an (empty) final.ckpt.
 void write_run(const std::string &dir, const std::string &method, uint64_t seed,
-               const std::vector<Eval> &evals, bool finished = true, const std::string &label = "");
+               const std::vector<Eval> &evals, bool finished = true, const std::string &label = "",
+               Keys keys = Keys::current);
 
 /// Writes a baseline folder: baseline.json and manifest.toml.
-void write_baseline(const std::string &dir, const std::string &name, double mean_abs_error_cm);
+void write_baseline(const std::string &dir, const std::string &name, double mean_abs_error,
+                    Keys keys = Keys::current);
 
 /// Runs a shell command; returns its stdout and sets status.
 std::string run_command(const std::string &command_line, int &status);

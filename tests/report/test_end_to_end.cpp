@@ -26,7 +26,7 @@ class NullLogger : public aidrl::Logger {
 
 struct Row {
   uint64_t steps;
-  double mean_return, mean_abs_error_cm;
+  double mean_return, mean_abs_error;
 };
 
 // evaluations.csv read independently of the report's reader.
@@ -34,7 +34,7 @@ std::vector<Row> rows_of(const std::string &path) {
   std::istringstream in(read_text(path));
   std::string line;
   std::getline(in, line);
-  REQUIRE(line == "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm");
+  REQUIRE(line == "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error");
   std::vector<Row> rows;
   while (std::getline(in, line)) {
     std::vector<std::string> c;
@@ -133,27 +133,26 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
     const json &p = m["curve"][i];
     CHECK(p["steps"] == s1[i].steps);
     CHECK(p["seeds"] == 2);
-    CHECK(p["mean_abs_error_cm"].get<double>() ==
-          Approx((s1[i].mean_abs_error_cm + s2[i].mean_abs_error_cm) / 2));
-    CHECK(p["std_abs_error_cm"].get<double>() ==
-          Approx(std::fabs(s1[i].mean_abs_error_cm - s2[i].mean_abs_error_cm) / 2));
+    CHECK(p["mean_abs_error"].get<double>() == Approx((s1[i].mean_abs_error + s2[i].mean_abs_error) / 2));
+    CHECK(p["std_abs_error"].get<double>() ==
+          Approx(std::fabs(s1[i].mean_abs_error - s2[i].mean_abs_error) / 2));
     CHECK(p["mean_return"].get<double>() == Approx((s1[i].mean_return + s2[i].mean_return) / 2));
     CHECK(p["std_return"].get<double>() == Approx(std::fabs(s1[i].mean_return - s2[i].mean_return) / 2));
   }
   CHECK(m["final_steps"] == 5000);
-  CHECK(m["mean_abs_error_cm"] == m["curve"][2]["mean_abs_error_cm"]);
+  CHECK(m["mean_abs_error"] == m["curve"][2]["mean_abs_error"]);
   CHECK(m["std_return"] == m["curve"][2]["std_return"]);
 
   // The prior's level is the baseline's, and ResidualPPO starts exactly on it.
   const json baseline = json::parse(read_text(tmp.at("out/baselines/P_prior/baseline.json")));
-  CHECK(j["prior_level"]["mean_abs_error_cm"] == baseline["mean_abs_error_cm"]);
-  CHECK(s1[0].mean_abs_error_cm == Approx(baseline["mean_abs_error_cm"].get<double>()).epsilon(1e-12));
+  CHECK(j["prior_level"]["mean_abs_error"] == baseline["mean_abs_error"]);
+  CHECK(s1[0].mean_abs_error == Approx(baseline["mean_abs_error"].get<double>()).epsilon(1e-12));
   CHECK(m["samples_to_prior_level"]["steps_of_mean_curve"] == 0);
   for (std::size_t seed = 1; seed <= 2; ++seed) {
     const std::vector<Row> &rows = seed == 1 ? s1 : s2;
     json expected = nullptr;  // first step strictly below the baseline
     for (const Row &row : rows)
-      if (row.mean_abs_error_cm < baseline["mean_abs_error_cm"].get<double>()) {
+      if (row.mean_abs_error < baseline["mean_abs_error"].get<double>()) {
         expected = row.steps;
         break;
       }
@@ -164,22 +163,22 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
   // report's own trajectories is the logs' final figure.
   REQUIRE(m["evaluation_set"].is_object());
   CHECK(m["evaluation_set"]["episodes"] == 100);
-  CHECK(m["evaluation_set"]["mean_abs_error_cm"].get<double>() ==
-        Approx(m["mean_abs_error_cm"].get<double>()).epsilon(1e-12));
-  CHECK(m["evaluation_set"]["std_abs_error_cm"].get<double>() ==
-        Approx(m["std_abs_error_cm"].get<double>()).epsilon(1e-9).margin(1e-12));
+  CHECK(m["evaluation_set"]["mean_abs_error"].get<double>() ==
+        Approx(m["mean_abs_error"].get<double>()).epsilon(1e-12));
+  CHECK(m["evaluation_set"]["std_abs_error"].get<double>() ==
+        Approx(m["std_abs_error"].get<double>()).epsilon(1e-9).margin(1e-12));
   CHECK(m["evaluation_set"]["seeds"] == json::array({1, 2}));
   // The tracking run: 2 segments of 100 periods of 2 s, from seed 1's policy.
   const json &tracking = m["tracking"];
   CHECK(tracking["seed"] == 1);
   CHECK(tracking["duration_s"] == 400.0);
   REQUIRE(tracking["segments"].size() == 2);
-  CHECK(tracking["segments"][0]["step_size_cm"] == 3.0);
-  CHECK(tracking["segments"][1]["step_size_cm"] == 4.0);
+  CHECK(tracking["segments"][0]["step_size"] == 3.0);
+  CHECK(tracking["segments"][1]["step_size"] == 4.0);
   CHECK(tracking["segments"][1]["start_time_s"] == 200.0);
   const json &b = j["baselines"][0];
-  CHECK(b["evaluation_set"]["mean_abs_error_cm"].get<double>() ==
-        Approx(baseline["mean_abs_error_cm"].get<double>()).epsilon(1e-12));
+  CHECK(b["evaluation_set"]["mean_abs_error"].get<double>() ==
+        Approx(baseline["mean_abs_error"].get<double>()).epsilon(1e-12));
 
   // The command line prints the same object with --json (from the logs alone, quickly).
   int status = -1;
@@ -189,7 +188,32 @@ TEST_CASE("a tiny experiment reported end to end", "[end-to-end]") {
                   status);
   REQUIRE(status == 0);
   const json cli = json::parse(out);
-  CHECK(cli["methods"][0]["mean_abs_error_cm"] == m["mean_abs_error_cm"]);
-  CHECK(cli["methods"][0]["std_abs_error_cm"] == m["std_abs_error_cm"]);
+  CHECK(cli["methods"][0]["mean_abs_error"] == m["mean_abs_error"]);
+  CHECK(cli["methods"][0]["std_abs_error"] == m["std_abs_error"]);
   CHECK(cli["baselines"][0]["mean_return"] == baseline["mean_return"]);
+
+  // Units from the plant (the double tank: cm and V), beside the figures and
+  // in run.json; the tracking run starts from the plant's nominal start state.
+  CHECK(j["output_unit"] == "cm");
+  CHECK(j["input_unit"] == "V");
+  CHECK(m["tracking"]["output_unit"] == "cm");
+  CHECK(m["evaluation_set"]["input_unit"] == "V");
+  CHECK(j["outputs"] == json::array({{{"name", "x2"}, {"unit", "cm"}}}));
+  const json run_info = json::parse(read_text(tmp.at("out/ResidualPPO/seed_1/run.json")));
+  CHECK(run_info["status"] == "finished");
+  CHECK(run_info["output_unit"] == "cm");
+  CHECK(run_info["input_unit"] == "V");
+  CHECK(run_info["outputs"] == json::array({{{"name", "x2"}, {"unit", "cm"}}}));
+  CHECK(run_info["inputs"][0]["unit"] == "V");
+  CHECK(baseline["output_unit"] == "cm");
+  const std::string start = j["tracking_run"]["start_description"].get<std::string>();
+  CHECK_FALSE(start.empty());
+  CHECK(j["tracking_run"]["setpoints"] == json::array({{3.0}, {7.0}}));
+  const std::string md = read_text(tmp.at("report/report.md"));
+  CHECK(md.find("samples each, from " + start) != std::string::npos);
+  CHECK(md.find("empty tanks") == std::string::npos);
+  CHECK(md.find("Mean \\|e\\| per step (cm)") != std::string::npos);
+  CHECK(read_text(tmp.at("report/tracking_segments.csv"))
+            .rfind("controller,label,output,segment,start_time_s,setpoint,step_size,iae,mean_abs_error,",
+                   0) == 0);
 }

@@ -37,7 +37,7 @@ TEST_CASE("two shards in two folders merge into one table per method", "[merge]"
   CHECK(found.warnings.empty());
   REQUIRE(found.runs.size() == 5);
   REQUIRE(found.baselines.size() == 1);
-  CHECK(found.baselines[0].mean_abs_error_cm == 1.9);
+  CHECK(found.baselines[0].mean_abs_error == 1.9);
 
   const auto methods = aidrl::group_by_method(found.runs, {"PPO", "ResidualPPO"});
   REQUIRE(methods.size() == 2);
@@ -53,18 +53,18 @@ TEST_CASE("two shards in two folders merge into one table per method", "[merge]"
   const aidrl::CurvePoint &p = ppo.curve[1];
   CHECK(p.steps == 1000);
   CHECK(p.seeds == 3);
-  CHECK(p.mean_abs_error_cm.mean == Approx(2.0));
-  CHECK(p.mean_abs_error_cm.std == Approx(std::sqrt(2.0 / 3.0)));
+  CHECK(p.mean_abs_error.mean == Approx(2.0));
+  CHECK(p.mean_abs_error.std == Approx(std::sqrt(2.0 / 3.0)));
   CHECK(p.mean_return.mean == Approx(-400.0));
   CHECK(p.mean_return.std == Approx(200.0 * std::sqrt(2.0 / 3.0)));
   // Step 2000: 2.0, 1.6, 1.2: mean 1.6, std sqrt((0.16 + 0 + 0.16) / 3).
-  CHECK(ppo.curve[2].mean_abs_error_cm.mean == Approx(1.6));
-  CHECK(ppo.curve[2].mean_abs_error_cm.std == Approx(std::sqrt(0.32 / 3.0)));
+  CHECK(ppo.curve[2].mean_abs_error.mean == Approx(1.6));
+  CHECK(ppo.curve[2].mean_abs_error.std == Approx(std::sqrt(0.32 / 3.0)));
 
   const auto &rp = method(methods, "ResidualPPO");
   REQUIRE(rp.runs.size() == 2);
-  CHECK(rp.curve[2].mean_abs_error_cm.mean == Approx(1.45));
-  CHECK(rp.curve[2].mean_abs_error_cm.std == Approx(0.05));
+  CHECK(rp.curve[2].mean_abs_error.mean == Approx(1.45));
+  CHECK(rp.curve[2].mean_abs_error.std == Approx(0.05));
 }
 
 TEST_CASE("samples to the prior's level: of the mean curve and per seed", "[merge]") {
@@ -118,7 +118,7 @@ TEST_CASE("the same run in two shards is kept once, with a warning", "[merge]") 
 TEST_CASE("a run folder of plain aidrl train is named by its folder or its manifest", "[merge]") {
   TempDir tmp;
   const std::string csv =
-      "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-400,1,2,0.1\n";
+      "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error\n0,0,-400,1,2,0.1\n";
   // runs/ppo-seed7: the default --out of `aidrl train examples/ppo.toml --seed 7`.
   write_text(tmp.at("runs/ppo-seed7/evaluations.csv"), csv);
   write_text(
@@ -142,7 +142,7 @@ TEST_CASE("a run folder of plain aidrl train is named by its folder or its manif
 TEST_CASE("evaluations.csv problems name the file and line", "[merge]") {
   TempDir tmp;
   write_text(tmp.at("e.csv"),
-             "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-1,0,x,0\n");
+             "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error\n0,0,-1,0,x,0\n");
   try {
     aidrl::read_evaluations_csv(tmp.at("e.csv"));
     FAIL("no error");
@@ -153,7 +153,7 @@ TEST_CASE("evaluations.csv problems name the file and line", "[merge]") {
   write_text(tmp.at("f.csv"), "steps,mean_return\n0,-1\n");
   CHECK_THROWS_AS(aidrl::read_evaluations_csv(tmp.at("f.csv")), aidrl::DataError);
   // Steps must increase (a corrupt merge of two logs).
-  write_text(tmp.at("g.csv"), "steps,mean_return,mean_abs_error_cm\n1000,-1,1\n0,-1,1\n");
+  write_text(tmp.at("g.csv"), "steps,mean_return,mean_abs_error\n1000,-1,1\n0,-1,1\n");
   CHECK_THROWS_AS(aidrl::read_evaluations_csv(tmp.at("g.csv")), aidrl::DataError);
 }
 
@@ -201,7 +201,7 @@ TEST_CASE("a report from the logs alone: tables without closed-loop runs", "[mer
   for (const char *f : {"summary.csv", "summary_methods.csv", "summary.json", "report.md"})
     CHECK(exists(tmp.at(std::string("report/") + f)));
   REQUIRE(r.data.methods.size() == 1);
-  CHECK(r.data.methods[0].final.mean_abs_error_cm.mean == Approx(2.0));
+  CHECK(r.data.methods[0].final.mean_abs_error.mean == Approx(2.0));
   REQUIRE(r.data.methods[0].to_prior_level);
   CHECK_FALSE(r.data.methods[0].to_prior_level->of_mean);  // the mean at 1000 is 2.0, above 1.9
   CHECK(r.data.methods[0].to_prior_level->per_seed[0].second == std::optional<uint64_t>(1000));

@@ -54,7 +54,7 @@ TEST_CASE("evaluate --force replaces evaluation.csv and says so", "[signals][out
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("mean return -371.6515") &&
                         Catch::Contains("written to evaluation.csv (replaced the file that was there)"));
-  CHECK(read_text(dir.file("evaluation.csv")).rfind("episode,return,mean_abs_error_cm\n", 0) == 0);
+  CHECK(read_text(dir.file("evaluation.csv")).rfind("episode,return,mean_abs_error\n", 0) == 0);
 }
 
 TEST_CASE("evaluate writes a new default file and replaces a --csv file it was given", "[signals][output]") {

@@ -67,7 +67,7 @@ class Setup {
     char templ[] = "/tmp/aidrl-closing-XXXXXX";
     if (mkdtemp(templ) == nullptr) throw std::runtime_error("mkdtemp failed");
     dir_ = templ;
-    std::ofstream(dir_ + "/eval.csv") << "episode,r,x1,x2\n0,5,0,0\n1,3,0,0\n";
+    std::ofstream(dir_ + "/eval.csv") << "episode,setpoint_x2,x1_0,x2_0\n0,5,0,0\n1,3,0,0\n";
     std::ofstream(dir_ + "/m.toml") << "[plant]\nplugin = \"" << plant << "\"\n"
                                     << "[prior]\nplugin = \"p_controller\"\n"
                                     << "[task]\nepisode_steps = 20\n"

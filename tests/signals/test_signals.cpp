@@ -72,7 +72,7 @@ std::string rig_plant(const std::string &device) {
 }
 
 std::string eval_set(const TempDir &dir, int episodes) {
-  std::string csv = "episode,setpoint_cm,x1_0_cm,x2_0_cm\n";
+  std::string csv = "episode,setpoint_x2,x1_0,x2_0\n";
   for (int i = 0; i < episodes; ++i) csv += std::to_string(i) + "," + std::to_string(3 + i % 5) + ",0,0\n";
   const std::string path = dir.file("eval_" + std::to_string(episodes) + ".csv");
   write_file(path, csv);
@@ -158,14 +158,14 @@ Command report_command(const TempDir &dir, Rig &rig) {
   ::mkdir((src + "/run").c_str(), 0755);
   write_file(src + "/run/manifest.toml", manifest);
   write_file(src + "/run/evaluations.csv",
-             "steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm\n0,0,-10,0,1,0\n");
+             "steps,updates,mean_return,std_return,mean_abs_error,std_abs_error\n0,0,-10,0,1,0\n");
   ::mkdir((src + "/baselines").c_str(), 0755);
   for (int i = 0; i < 40; ++i) {
     const std::string b = src + "/baselines/b" + std::to_string(100 + i);
     ::mkdir(b.c_str(), 0755);
     write_file(b + "/manifest.toml", manifest);
     write_file(b + "/baseline.json", "{\"name\": \"b" + std::to_string(100 + i) +
-                                         "\", \"mean_return\": -10, \"mean_abs_error_cm\": 1}\n");
+                                         "\", \"mean_return\": -10, \"mean_abs_error\": 1}\n");
   }
   rig.emulator().fault("delay 30 100000");
   return {{"report", src, "--out", dir.file("report"), "--no-plots"}, false};

@@ -1,5 +1,5 @@
 /*
- * aidrl host C API, version 1.0 (libaidrl).
+ * aidrl host C API, version 1.1 (libaidrl).
  *
  * Drive the aidrl toolkit from C, MATLAB (loadlibrary/calllib or MEX),
  * Octave (MEX) or any language with a C FFI: open a session from a
@@ -57,7 +57,7 @@ extern "C" {
  *  function; check it against aidrl_api_version() at run time. */
 #define AIDRL_C_API_MAJOR 1
 /** Minor version of this C API. Minors only add functions and codes. */
-#define AIDRL_C_API_MINOR 0
+#define AIDRL_C_API_MINOR 1
 
 /* ------------------------------------------------------------------------ */
 /** @name Status codes
@@ -199,11 +199,65 @@ AIDRL_API int32_t aidrl_sample_time(uint64_t handle, double *seconds);
 /** The bounds the plant saturates input k to. Any pointer may be NULL.
  *  @param handle an open session.
  *  @param k which input (0 .. n_input - 1).
- *  @param input_min receives the lower bound (V for the double tank).
+ *  @param input_min receives the lower bound, in the input's unit
+ *  (aidrl_signal_unit() with AIDRL_SIGNAL_INPUT).
  *  @param input_max receives the upper bound.
  *  @return AIDRL_OK, AIDRL_E_INVALID_ARG for k out of range, or
  *  AIDRL_E_INVALID_HANDLE. */
 AIDRL_API int32_t aidrl_input_bounds(uint64_t handle, uint32_t k, double *input_min, double *input_max);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
+/** @name Names, units and ranges of the plant's signals (C API 1.1)
+ *  What the plant declares about each entry of its state, output and input
+ *  vectors, so a caller labels figures and plots with the plant's own names
+ *  and units (e.g. an output "T" in "degC" and an input "power" in "%" for
+ *  a heater) instead of assuming them.
+ *  @{ */
+
+/** The state vector x (n_state entries). */
+#define AIDRL_SIGNAL_STATE 0
+/** The output vector y and the set point r (n_output entries). */
+#define AIDRL_SIGNAL_OUTPUT 1
+/** The input vector u (n_input entries). */
+#define AIDRL_SIGNAL_INPUT 2
+
+/** The name of entry index of a signal vector, e.g. "x2".
+ *  @param handle an open session.
+ *  @param signal AIDRL_SIGNAL_STATE, AIDRL_SIGNAL_OUTPUT or
+ *  AIDRL_SIGNAL_INPUT.
+ *  @param index which entry (0 .. the vector's length - 1).
+ *  @param buf receives the NUL-terminated name, truncated to cap - 1 bytes
+ *  (may be NULL when cap is 0).
+ *  @param cap capacity of buf in bytes.
+ *  @param needed receives the name's full length without the NUL (may be
+ *  NULL).
+ *  @return AIDRL_OK; AIDRL_INCOMPLETE when the name was truncated;
+ *  AIDRL_E_INVALID_ARG for an unknown signal, an index out of range or a
+ *  NULL buf with cap > 0; AIDRL_E_INVALID_HANDLE. */
+AIDRL_API int32_t aidrl_signal_name(uint64_t handle, int32_t signal, uint32_t index, char *buf, uint32_t cap,
+                                    uint32_t *needed);
+
+/** The unit of entry index of a signal vector, as the plant declares it
+ *  (UTF-8, e.g. "degC" or "%"; "" for a dimensionless signal).
+ *  Arguments and results as aidrl_signal_name(). */
+AIDRL_API int32_t aidrl_signal_unit(uint64_t handle, int32_t signal, uint32_t index, char *buf, uint32_t cap,
+                                    uint32_t *needed);
+
+/** The nominal range of entry index of a signal vector, in its unit: for
+ *  states and outputs the range the plant declares (set points and initial
+ *  states are drawn inside it by default), for inputs the saturation
+ *  bounds (as aidrl_input_bounds()). Any pointer may be NULL.
+ *  @param handle an open session.
+ *  @param signal AIDRL_SIGNAL_STATE, AIDRL_SIGNAL_OUTPUT or
+ *  AIDRL_SIGNAL_INPUT.
+ *  @param index which entry (0 .. the vector's length - 1).
+ *  @param range_min receives the lower end.
+ *  @param range_max receives the upper end.
+ *  @return AIDRL_OK; AIDRL_E_INVALID_ARG for an unknown signal or an index
+ *  out of range; AIDRL_E_INVALID_HANDLE. */
+AIDRL_API int32_t aidrl_signal_range(uint64_t handle, int32_t signal, uint32_t index, double *range_min,
+                                     double *range_max);
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -249,7 +303,8 @@ AIDRL_API int32_t aidrl_request_stop(uint64_t handle);
  *  @param last_mean_return receives the mean return of the most recent
  *  evaluation (0 if none).
  *  @param last_mean_abs_error receives its mean |r - y| per step, in the
- *  output's unit (cm for the double tank; 0 if none).
+ *  output's unit (summed over the outputs when there are several; 0 if
+ *  none).
  *  @return AIDRL_OK or AIDRL_E_INVALID_HANDLE. */
 AIDRL_API int32_t aidrl_progress(uint64_t handle, uint64_t *steps, uint64_t *total_steps, uint64_t *updates,
                                  int32_t *has_evaluation, double *last_mean_return,
@@ -269,7 +324,9 @@ AIDRL_API int32_t aidrl_progress(uint64_t handle, uint64_t *steps, uint64_t *tot
  *  @param mean_return receives the mean episode return (sum of rewards).
  *  @param std_return receives its standard deviation.
  *  @param mean_abs_error receives the mean of the per-episode mean |r - y|
- *  per step, in the output's unit (cm).
+ *  per step, in the output's unit. With several outputs |r - y| is the sum
+ *  over outputs of |r_i - y_i| (aidrl_evaluation_outputs() gives each
+ *  output's own figures).
  *  @param std_abs_error receives its standard deviation.
  *  @return AIDRL_OK or an error (e.g. AIDRL_E_FORMAT for a bad episodes
  *  file). */
@@ -281,14 +338,33 @@ AIDRL_API int32_t aidrl_evaluate(uint64_t handle, double *mean_return, double *s
  *  @param handle an open session.
  *  @param returns receives each episode's return (capacity cap; may be NULL
  *  when cap is 0).
- *  @param mean_abs_errors receives each episode's mean |r - y| per step
- *  (capacity cap; may be NULL when cap is 0).
+ *  @param mean_abs_errors receives each episode's mean |r - y| per step,
+ *  summed over outputs, in the output's unit (capacity cap; may be NULL
+ *  when cap is 0).
  *  @param cap capacity of both arrays, in elements.
  *  @param n_episodes receives the number of episodes (may be NULL).
  *  @return AIDRL_OK; AIDRL_INCOMPLETE when cap < the number of episodes
  *  (the first cap are written); AIDRL_E_BAD_STATE before any evaluation. */
 AIDRL_API int32_t aidrl_evaluation_episodes(uint64_t handle, double *returns, double *mean_abs_errors,
                                             uint32_t cap, uint32_t *n_episodes);
+
+/** Per-output figures of the most recent evaluation (C API 1.1): for each
+ *  output i, the mean over episodes of the per-episode mean |r_i - y_i|
+ *  per step and its standard deviation (population), in that output's unit
+ *  (aidrl_signal_unit() with AIDRL_SIGNAL_OUTPUT). With one output they
+ *  equal aidrl_evaluate()'s mean_abs_error and std_abs_error.
+ *  @param handle an open session.
+ *  @param mean_abs_error receives each output's mean (capacity cap; may be
+ *  NULL when cap is 0).
+ *  @param std_abs_error receives each output's standard deviation
+ *  (capacity cap; may be NULL when cap is 0).
+ *  @param cap capacity of both arrays, in elements.
+ *  @param n_output receives the number of outputs (may be NULL).
+ *  @return AIDRL_OK; AIDRL_INCOMPLETE when cap < the number of outputs
+ *  (the first cap are written); AIDRL_E_INVALID_ARG for a NULL array with
+ *  cap > 0; AIDRL_E_BAD_STATE before any evaluation. */
+AIDRL_API int32_t aidrl_evaluation_outputs(uint64_t handle, double *mean_abs_error, double *std_abs_error,
+                                           uint32_t cap, uint32_t *n_output);
 /** @} */
 
 /* ------------------------------------------------------------------------ */

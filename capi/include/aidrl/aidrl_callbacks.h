@@ -29,7 +29,8 @@ extern "C" {
  *  @param total_steps the target ([training] total_steps).
  *  @param has_evaluation 1 once an evaluation has been made.
  *  @param last_mean_return mean return of the most recent evaluation.
- *  @param last_mean_abs_error its mean |r - y| per step (cm). */
+ *  @param last_mean_abs_error its mean |r - y| per step, in the output's
+ *  unit (summed over the outputs when there are several). */
 typedef void (*aidrl_progress_fn)(void *user, uint64_t steps, uint64_t total_steps, int32_t has_evaluation,
                                   double last_mean_return, double last_mean_abs_error);
 

@@ -10,9 +10,9 @@ namespace {
 /// The plant info a prior is created for: two states, one output, one
 /// input, a simulator, sample time 1 s (priors are checked without a plant).
 struct ReferencePlant {
-  static constexpr const char *kStateNames[2] = {"x1", "x2"}, *kStateUnits[2] = {"cm", "cm"};
-  static constexpr const char *kOutputNames[1] = {"y1"}, *kOutputUnits[1] = {"cm"};
-  static constexpr const char *kInputNames[1] = {"u1"}, *kInputUnits[1] = {"V"};
+  static constexpr const char *kStateNames[2] = {"x1", "x2"}, *kStateUnits[2] = {"m", "m"};
+  static constexpr const char *kOutputNames[1] = {"y1"}, *kOutputUnits[1] = {"m"};
+  static constexpr const char *kInputNames[1] = {"u1"}, *kInputUnits[1] = {"A"};
   sdk::PlantInfoStore<2, 1, 1> store;
 
   ReferencePlant() {

@@ -14,8 +14,9 @@
 namespace aidrl::check {
 
 /// The plant a prior is checked against: a single-loop plant with two
-/// states in [0, 30] cm, one output in [0, 30] cm and one input in
-/// [0, 12] V (safe 0 V), sampled every second, like the double tank.
+/// states in [0, 30] m, one output in [0, 30] m and one input in
+/// [0, 12] A (safe 0 A), sampled every second: the double tank's shape in
+/// units of no shipped plant, so no prior can lean on them.
 const aidrl_plant_info &reference_plant_info();
 
 /// The learner config of every check: 3 observations, 1 action, residual,

@@ -1,9 +1,9 @@
 // Merging runs into methods: the across-seed learning curve and the samples
 // each method needs to reach a level (the prior's mean |e| per step).
 #include <aidrl/core/report.hpp>
-#include <cmath>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace aidrl {
@@ -35,39 +35,73 @@ std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs,
   return methods;
 }
 
+std::string common_unit(const std::vector<SignalLabel> &signals) {
+  if (signals.empty()) return "";
+  for (const SignalLabel &s : signals)
+    if (s.unit != signals.front().unit) return "mixed";
+  return signals.front().unit;
+}
+
+namespace {
+
+// Each seed's figures at one evaluation step.
+struct AtStep {
+  std::vector<double> returns, abs_errors;
+  std::vector<std::vector<double>> output_abs_errors;  ///< [seed][output]
+};
+
+// Across seeds of each output's figure, when every seed has the same outputs.
+std::vector<Spread> per_output_spreads(const std::vector<std::vector<double>> &per_seed, std::size_t seeds) {
+  if (per_seed.size() != seeds || per_seed.empty() || per_seed.front().empty()) return {};
+  std::vector<Spread> out;
+  for (std::size_t i = 0; i < per_seed.front().size(); ++i) {
+    std::vector<double> values;
+    for (const std::vector<double> &seed : per_seed) {
+      if (seed.size() != per_seed.front().size()) return {};
+      values.push_back(seed[i]);
+    }
+    out.push_back(spread_of(values));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<CurvePoint> across_seed_curve(const std::vector<RunFolder> &runs) {
-  // steps -> each seed's figures at that step
-  std::map<uint64_t, std::pair<std::vector<double>, std::vector<double>>> at;
+  std::map<uint64_t, AtStep> at;
   for (const RunFolder &r : runs)
     for (const EvaluationRow &e : r.evaluations) {
-      at[e.steps].first.push_back(e.mean_return);
-      at[e.steps].second.push_back(e.mean_abs_error_cm);
+      AtStep &a = at[e.steps];
+      a.returns.push_back(e.mean_return);
+      a.abs_errors.push_back(e.mean_abs_error);
+      if (!e.output_mean_abs_errors.empty()) a.output_abs_errors.push_back(e.output_mean_abs_errors);
     }
   std::vector<CurvePoint> curve;
   for (const auto &[steps, values] : at) {
     CurvePoint p;
     p.steps = steps;
-    p.seeds = values.first.size();
-    p.mean_return = spread_of(values.first);
-    p.mean_abs_error_cm = spread_of(values.second);
+    p.seeds = values.returns.size();
+    p.mean_return = spread_of(values.returns);
+    p.mean_abs_error = spread_of(values.abs_errors);
+    p.output_mean_abs_errors = per_output_spreads(values.output_abs_errors, p.seeds);
     curve.push_back(p);
   }
   return curve;
 }
 
-SamplesToLevel samples_to_level(const MethodRuns &method, double level_cm, bool strict) {
+SamplesToLevel samples_to_level(const MethodRuns &method, double level, bool strict) {
   SamplesToLevel s;
-  s.level_cm = level_cm;
+  s.level = level;
   s.strict = strict;
   // "At the level" allows the rounding of an average over seeds: the mean of
   // n copies of the prior's figure may differ from it in the last bit, and a
   // learner that starts as the prior must count as at its level.
-  const double tie = 1e-12 * std::fabs(level_cm);
+  const double tie = 1e-12 * std::fabs(level);
   auto reaches = [&](double abs_error) {
-    return strict ? abs_error < level_cm - tie : abs_error <= level_cm + tie;
+    return strict ? abs_error < level - tie : abs_error <= level + tie;
   };
   for (const CurvePoint &p : method.curve)
-    if (reaches(p.mean_abs_error_cm.mean)) {
+    if (reaches(p.mean_abs_error.mean)) {
       s.of_mean = p.steps;
       break;
     }
@@ -75,7 +109,7 @@ SamplesToLevel samples_to_level(const MethodRuns &method, double level_cm, bool 
   for (const RunFolder &r : method.runs) {
     std::optional<uint64_t> first;
     for (const EvaluationRow &e : r.evaluations)
-      if (reaches(e.mean_abs_error_cm)) {
+      if (reaches(e.mean_abs_error)) {
         first = e.steps;
         break;
       }

@@ -1,9 +1,11 @@
 // The report's own closed-loop runs: each controller's deterministic policy
-// on the evaluation set and on the tracking run, recorded sample by sample
-// so that metrics.hpp can measure them. Simulation only.
+// on the evaluation set and on the tracking run (run_tracking, the plan of
+// its manifest), recorded sample by sample, every output and input, so that
+// metrics.hpp can measure them. Simulation only.
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/report.hpp>
 #include <aidrl/core/session.hpp>
+#include <aidrl/core/tracking.hpp>
 #include <aidrl/core/trainer.hpp>
 
 #include <cmath>
@@ -22,32 +24,29 @@ void check_stop(const StopFlag *stop) {
   if (stop != nullptr && stop->load()) throw Error("report stopped on request");
 }
 
-// Steps the loop `steps` times and records the first output and input.
-void record(ClosedLoop &loop, int steps, bool ends_episode, Trajectory &t, double &abs_error_sum) {
-  for (int k = 0; k < steps; ++k) {
-    loop.step(false, false, ends_episode && k == steps - 1);
-    for (std::size_t j = 0; j < loop.r().size(); ++j) abs_error_sum += std::fabs(loop.r()[j] - loop.y()[j]);
-    t.add(loop.r()[0], loop.u_applied()[0], loop.y()[0]);
-  }
+// The plan a controller's tracking run follows: its manifest's, with the
+// set points of an experiment file's override.
+TrackingPlan plan_for(Session &s, const ControllerRunOptions &o) {
+  TrackingPlan plan = s.tracking();
+  if (!o.tracking) return plan;
+  plan.setpoints.clear();
+  // One value per segment (the old single-output keys) holds for every output.
+  const std::size_t n_output = s.plant().info().n_output;
+  for (const std::vector<double> &r : o.tracking->setpoints)
+    plan.setpoints.push_back(r.size() == 1 ? std::vector<double>(n_output, r.front()) : r);
+  if (o.tracking->steps_each > 0) plan.steps_each = o.tracking->steps_each;
+  return plan;
 }
 
-Trajectory tracking_run(Session &s, const TrackingPlan &plan) {
+MultiTrajectory tracking_run(Session &s, const TrackingPlan &plan, const StopFlag *stop) {
   const PlantInfo &info = s.plant().info();
-  ClosedLoop &loop = s.loop();
-  Trajectory t;
-  t.sample_time_s = info.sample_time_s;
-  const std::vector<double> empty_tanks(info.n_state, 0.0);
-  double unused = 0.0;
-  for (std::size_t i = 0; i < plan.setpoints.size(); ++i) {
-    const std::vector<double> r(info.n_output, plan.setpoints[i]);
-    if (i == 0) {
-      loop.start(0, empty_tanks.data(), r.data());
-      t.initial_output = loop.y()[0];
-    } else {
-      loop.set_setpoint(r.data());
-    }
-    record(loop, plan.steps_each, false, t, unused);
-  }
+  MultiTrajectory t(info.n_output, info.n_input, info.sample_time_s);
+  run_tracking(s.loop(), info, plan, 0, stop, [&](const ClosedLoop &loop, const TrackingSample &sample) {
+    if (sample.step == 0)
+      t.initial_output = loop.y();
+    else
+      t.add(loop.r().data(), loop.u_applied().data(), loop.y().data());
+  });
   return t;
 }
 
@@ -74,23 +73,40 @@ void prepare_policy(const std::string &label, const PolicySource &src, Session &
   }
 }
 
-// What the first policy's plant tells about all of them: the metric options,
-// the input bounds and the names and units of the signals measured.
-void describe_plant(const std::string &label, Session &s, const ControllerRunOptions &o,
-                    ControllerRuns &out) {
+// What the first policy's plant tells about all of them: the metric options
+// (per output, from its set-point range), the input bounds and the names and
+// units of the signals measured.
+void describe_plant(Session &s, const ControllerRunOptions &o, ControllerRuns &out) {
   const PlantInfo &info = s.plant().info();
   const Task &task = s.task();
-  out.metrics = o.metrics ? *o.metrics : report_metric_options(task.setpoint_max[0] - task.setpoint_min[0]);
-  out.input_bounds = {info.input_min[0], info.input_max[0]};
-  out.output_name = info.output_names[0];
-  out.input_name = info.input_names[0];
-  out.output_unit = info.output_units[0];
-  out.input_unit = info.input_units[0];
-  if (info.n_output != 1 || info.n_input != 1)
-    out.notes.push_back(label + ": the plant has " + std::to_string(info.n_output) + " outputs and " +
-                        std::to_string(info.n_input) +
-                        " inputs; the control metrics are of the first of each (" + out.output_name + ", " +
-                        out.input_name + ")");
+  for (uint32_t i = 0; i < info.n_output; ++i) {
+    out.metrics.push_back(o.metrics ? *o.metrics
+                                    : report_metric_options(task.setpoint_max[i] - task.setpoint_min[i]));
+    out.outputs.push_back({info.output_names[i], info.output_units[i]});
+  }
+  for (uint32_t j = 0; j < info.n_input; ++j) {
+    out.input_bounds.push_back({info.input_min[j], info.input_max[j]});
+    out.inputs.push_back({info.input_names[j], info.input_units[j]});
+  }
+}
+
+// One evaluation episode, recorded; abs_error_sums[i] += |r_i - y_i| per
+// step, in the order Session::evaluate adds them.
+MultiTrajectory evaluation_episode(Session &s, const EvalEpisode &e, uint64_t seed,
+                                   std::vector<double> &abs_error_sums) {
+  const PlantInfo &info = s.plant().info();
+  ClosedLoop &loop = s.loop();
+  const int steps = s.task().episode_steps;
+  loop.start(seed + static_cast<uint64_t>(e.index), e.initial.data(), e.setpoint.data());
+  MultiTrajectory t(info.n_output, info.n_input, info.sample_time_s);
+  t.initial_output = loop.y();
+  for (int k = 0; k < steps; ++k) {
+    loop.step(false, false, k == steps - 1);
+    for (std::size_t i = 0; i < abs_error_sums.size(); ++i)
+      abs_error_sums[i] += std::fabs(loop.r()[i] - loop.y()[i]);
+    t.add(loop.r().data(), loop.u_applied().data(), loop.y().data());
+  }
+  return t;
 }
 
 // The evaluation set exactly as Session::evaluate runs it (same plant
@@ -98,22 +114,20 @@ void describe_plant(const std::string &label, Session &s, const ControllerRunOpt
 void run_evaluation_set(Session &s, const PolicySource &src, const StopFlag *stop, ControllerRuns &out) {
   const int steps = s.task().episode_steps;
   const auto seed = static_cast<uint64_t>(s.evaluation().integer("seed"));
-  std::vector<TrajectoryMetrics> episodes;
+  std::vector<MultiTrajectoryMetrics> episodes;
   std::vector<double> mean_abs_errors;
   for (const EvalEpisode &e : s.eval_episodes()) {
     check_stop(stop);
-    s.loop().start(seed + static_cast<uint64_t>(e.index), e.initial.data(), e.setpoint.data());
-    Trajectory t;
-    t.sample_time_s = s.plant().info().sample_time_s;
-    t.initial_output = s.loop().y()[0];
-    double abs_error = 0.0;
-    record(s.loop(), steps, true, t, abs_error);
-    mean_abs_errors.push_back(abs_error / steps);
-    episodes.push_back(trajectory_metrics(t, out.input_bounds, out.metrics));
+    std::vector<double> sums(out.outputs.size(), 0.0);
+    const MultiTrajectory t = evaluation_episode(s, e, seed, sums);
+    double summed = 0.0;
+    for (double sum : sums) summed += sum;
+    mean_abs_errors.push_back(summed / steps);
+    episodes.push_back(multi_trajectory_metrics(t, out.input_bounds, out.metrics));
   }
   out.evaluation_seeds.push_back(src.seed);
-  out.evaluation.push_back(average_over_episodes(episodes));
-  out.evaluation_mean_abs_error_cm.push_back(spread_of(mean_abs_errors).mean);
+  out.evaluation.push_back(average_over_episodes_by_output(episodes));
+  out.evaluation_mean_abs_error.push_back(spread_of(mean_abs_errors).mean);
 }
 
 }  // namespace
@@ -121,8 +135,8 @@ void run_evaluation_set(Session &s, const PolicySource &src, const StopFlag *sto
 ControllerRuns run_controller(const std::string &label, const std::vector<PolicySource> &sources,
                               std::size_t tracking_index, const ControllerRunOptions &o) {
   if (sources.empty()) throw Error(label + ": no policy to run");
-  if (o.tracking.setpoints.empty() || o.tracking.steps_each <= 0)
-    throw Error(label + ": the tracking run needs at least one set point and tracking_steps_each > 0");
+  if (o.tracking && o.tracking->setpoints.empty())
+    throw Error(label + ": the tracking run needs at least one set point");
   if (tracking_index >= sources.size()) tracking_index = 0;
   ControllerRuns out;
   out.label = label;
@@ -130,13 +144,14 @@ ControllerRuns run_controller(const std::string &label, const std::vector<Policy
     const PolicySource &src = sources[i];
     Session s(Manifest::load(src.manifest), report_session_options(o));
     prepare_policy(label, src, s);
-    if (i == 0) describe_plant(label, s, o, out);
+    if (i == 0) describe_plant(s, o, out);
     s.restore_nominal_plant();
     run_evaluation_set(s, src, o.stop, out);
     if (i == tracking_index) {
       check_stop(o.stop);
-      out.tracking = tracking_run(s, o.tracking);
-      out.tracking_metrics = trajectory_metrics(out.tracking, out.input_bounds, out.metrics);
+      out.tracking_plan = plan_for(s, o);
+      out.tracking = tracking_run(s, out.tracking_plan, o.stop);
+      out.tracking_metrics = multi_trajectory_metrics(out.tracking, out.input_bounds, out.metrics);
       if (!src.checkpoint.empty()) out.tracking_seed = src.seed;
     }
   }

@@ -63,27 +63,56 @@ std::string tracking_file(const std::string &kind, const std::string &id) {
 }
 
 std::string curve_data(const MethodReport &m) {
-  std::string s = "# steps,seeds,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm (across seeds)\n";
+  std::string s = "# steps,seeds,mean_return,std_return,mean_abs_error,std_abs_error (across seeds)\n";
   for (const CurvePoint &p : m.runs.curve)
     s += std::to_string(p.steps) + "," + std::to_string(p.seeds) + "," + number(p.mean_return.mean) + "," +
-         number(p.mean_return.std) + "," + number(p.mean_abs_error_cm.mean) + "," +
-         number(p.mean_abs_error_cm.std) + "\n";
+         number(p.mean_return.std) + "," + number(p.mean_abs_error.mean) + "," +
+         number(p.mean_abs_error.std) + "\n";
   return s;
 }
 
+// The columns of a tracking data file: time, then the set point and the
+// output of each output, then each input (1-based, as gnuplot counts).
+struct TrackingColumns {
+  std::size_t n_output, n_input;
+  std::size_t setpoint(std::size_t i) const { return 2 + i; }
+  std::size_t output(std::size_t i) const { return 2 + n_output + i; }
+  std::size_t input(std::size_t j) const { return 2 + 2 * n_output + j; }
+};
+
 // The tracking run in the controller's view: row k is time k*Ts, the set
-// point and input from then on, and the output measured then. The last row
-// repeats the last set point and input so a step plot reaches the end.
+// points and inputs from then on, and the outputs measured then. The last
+// row repeats the last set points and inputs so a step plot reaches the end.
 std::string tracking_data(const ControllerRuns &c) {
-  const Trajectory &t = c.tracking;
-  std::string s =
-      "# time_s,setpoint,output,input: set point and input held from time_s on, output measured at time_s\n";
+  const MultiTrajectory &t = c.tracking;
+  std::string s = "# time_s";
+  for (const SignalLabel &o : c.outputs) s += ",setpoint_" + o.name;
+  for (const SignalLabel &o : c.outputs) s += "," + o.name;
+  for (const SignalLabel &u : c.inputs) s += "," + u.name + "_applied";
+  s += ": set points and inputs held from time_s on, outputs measured at time_s\n";
   const std::size_t n = t.size();
   for (std::size_t k = 0; k <= n; ++k) {
     const std::size_t next = k < n ? k : n - 1;
-    s += number(static_cast<double>(k) * t.sample_time_s) + "," + number(t.setpoint[next]) + "," +
-         number(k == 0 ? t.initial_output : t.output[k - 1]) + "," + number(t.input[next]) + "\n";
+    s += number(static_cast<double>(k) * t.sample_time_s);
+    for (std::size_t i = 0; i < t.n_output(); ++i) s += "," + number(t.setpoint[i][next]);
+    for (std::size_t i = 0; i < t.n_output(); ++i)
+      s += "," + number(k == 0 ? t.initial_output[i] : t.output[i][k - 1]);
+    for (std::size_t j = 0; j < t.n_input(); ++j) s += "," + number(t.input[j][next]);
+    s += "\n";
   }
+  return s;
+}
+
+// "(unit)" for an axis label, "" when the unit is unknown.
+std::string axis_unit(const std::string &unit) {
+  if (unit.empty()) return "";
+  return unit == "mixed" ? " (mixed units)" : " (" + unit + ")";
+}
+
+// "h1" or "h1, h2" for an axis label.
+std::string names_text(const std::vector<SignalLabel> &signals) {
+  std::string s;
+  for (const SignalLabel &x : signals) s += (s.empty() ? "" : ", ") + x.name;
   return s;
 }
 
@@ -120,15 +149,17 @@ std::pair<double, double> abs_error_range(const ReportData &d) {
   };
   for (const MethodReport &m : d.methods)
     for (const CurvePoint &p : m.runs.curve)
-      include(p.mean_abs_error_cm.mean, p.mean_abs_error_cm.mean + p.mean_abs_error_cm.std);
-  for (const BaselineReport &b : d.baselines) include(b.folder.mean_abs_error_cm, b.folder.mean_abs_error_cm);
+      include(p.mean_abs_error.mean, p.mean_abs_error.mean + p.mean_abs_error.std);
+  for (const BaselineReport &b : d.baselines) include(b.folder.mean_abs_error, b.folder.mean_abs_error);
   if (!(lo > 0)) return {0.1, 10.0};
   return {lo / 1.5, hi * 2.0};  // room below the lowest mean and above for the key
 }
 
 std::string learning_curve(const ReportData &d, bool abs_error) {
   const int column = abs_error ? 5 : 3;
-  const std::string what = abs_error ? "mean |e| per step" : "mean return";
+  const std::string what =
+      abs_error ? (d.outputs.size() > 1 ? "mean |e| per step, summed over the outputs," : "mean |e| per step")
+                : "mean return";
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key " +
                      std::string(abs_error ? "top right" : "bottom right") + " box opaque\n";
   body += "  set title " +
@@ -139,14 +170,15 @@ std::string learning_curve(const ReportData &d, bool abs_error) {
   const std::string mean = "$" + std::to_string(column), std = "$" + std::to_string(column + 1);
   if (abs_error) {
     const auto [lo, hi] = abs_error_range(d);
-    body += "  set ylabel " + quoted("mean |e| per step (" + d.output_unit + ", log scale)") + "\n";
+    const std::string unit = d.output_unit.empty() ? "" : d.output_unit + ", ";
+    body += "  set ylabel " + quoted("mean |e| per step (" + unit + "log scale)") + "\n";
     body += "  set logscale y\n  set yrange [" + number(lo) + ":" + number(hi) + "]\n";
     body +=
         "  set ytics (0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500)\n  set mytics 10\n";
     // A band reaching zero or below ends at the bottom of the log axis.
     lower = "(" + mean + "-" + std + " > " + number(lo) + " ? " + mean + "-" + std + " : " + number(lo) + ")";
   } else {
-    body += "  set ylabel " + quoted("mean return (sum of rewards, " + d.output_unit + ")") + "\n";
+    body += "  set ylabel 'mean return (sum of rewards)'\n";
     body += "  set offsets graph 0, 0, 0.05, 0\n";
     lower = "(" + mean + "-" + std + ")";
   }
@@ -163,11 +195,11 @@ std::string learning_curve(const ReportData &d, bool abs_error) {
   }
   for (std::size_t i = 0; i < d.baselines.size(); ++i) {
     const BaselineFolder &b = d.baselines[i].folder;
-    const double level = abs_error ? b.mean_abs_error_cm : b.mean_return;
+    const double level = abs_error ? b.mean_abs_error : b.mean_return;
     items.push_back(number(level) + " with lines dt " + std::to_string(2 + i) + " lw 2 lc rgb " +
                     quoted(baseline_colour(i)) + " title " +
                     quoted(b.label + " (" + fixed(level, abs_error ? 3 : 1) +
-                           (abs_error ? " " + d.output_unit : "") + ")"));
+                           (abs_error && !d.output_unit.empty() ? " " + d.output_unit : "") + ")"));
   }
   body += "  plot ";
   for (std::size_t i = 0; i < items.size(); ++i) body += (i ? ", \\\n       " : "") + items[i];
@@ -197,44 +229,87 @@ std::vector<Tracked> tracked(const ReportData &d) {
   return out;
 }
 
-std::string setpoints_text(const TrackingPlan &p, const std::string &unit) {
+std::string setpoints_text(const ReportData &d) {
   std::string s;
-  for (double v : p.setpoints) s += (s.empty() ? "" : ", ") + csv_number(v);
-  return s + " " + unit;
+  for (const std::vector<double> &segment : d.tracking.setpoints) {
+    std::string r;
+    for (double v : segment) r += (r.empty() ? "" : ", ") + csv_number(v);
+    s += (s.empty() ? "" : ", ") + (segment.size() > 1 ? "(" + r + ")" : r);
+  }
+  return s + (d.output_unit.empty() ? "" : " " + d.output_unit);
 }
 
+// A dash pattern per signal, so that several outputs of one controller (one
+// colour) stay apart.
+std::string dash(std::size_t signal) { return std::to_string(1 + 3 * signal); }
+
 std::string tracking_output(const ReportData &d, const std::vector<Tracked> &t) {
+  const std::size_t ny = d.outputs.size();
+  const TrackingColumns col{ny, d.inputs.size()};
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key top right box opaque\n";
-  body += "  set title " +
-          quoted(title_prefix(d) + "tracking set points " + setpoints_text(d.tracking, d.output_unit) + ", " +
-                 std::to_string(d.tracking.steps_each) + " samples each, from empty tanks") +
-          "\n";
+  body +=
+      "  set title " +
+      quoted(title_prefix(d) + "tracking set points " + setpoints_text(d) + ", " +
+             std::to_string(d.tracking.steps_each) + " samples each, from " + d.tracking.start_description) +
+      "\n";
   body += "  set xlabel 'time (s)'\n  set ylabel " +
-          quoted("output " + d.output_name + " (" + d.output_unit + ")") + "\n";
-  body += "  set xrange [0:*]\n  set yrange [0:*]\n  set offsets graph 0, 0, 0.12, 0\n";
-  body += "  plot " + quoted(t.front().file) +
-          " using 1:2 with steps dt 2 lw 2 lc rgb '#777777' title 'set point'";
+          quoted((ny > 1 ? "outputs " : "output ") + names_text(d.outputs) + axis_unit(d.output_unit)) + "\n";
+  body += "  set xrange [0:*]\n  set offsets graph 0, 0, 0.12, 0.05\n";
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < ny; ++i)
+    items.push_back(quoted(t.front().file) + " using 1:" + std::to_string(col.setpoint(i)) +
+                    " with steps dt 2 lw 2 lc rgb '#777777' title " +
+                    quoted(ny > 1 ? "set point of " + d.outputs[i].name : "set point"));
   for (const Tracked &c : t)
-    body += ", \\\n       " + quoted(c.file) + " using 1:3 with lines lw 2 lc rgb " + quoted(c.colour) +
-            " title " + quoted(c.label);
+    for (std::size_t i = 0; i < ny; ++i)
+      items.push_back(quoted(c.file) + " using 1:" + std::to_string(col.output(i)) + " with lines lw 2 dt " +
+                      dash(i) + " lc rgb " + quoted(c.colour) + " title " +
+                      quoted(ny > 1 ? c.label + ": " + d.outputs[i].name : c.label));
+  body += "  plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) body += (i ? ", \\\n       " : "") + items[i];
   return body + "\n";
 }
 
+// "0 and 10 <unit>" of each input.
+std::string limits_text(const ReportData &d) {
+  std::string s;
+  for (std::size_t j = 0; j < d.input_bounds.size(); ++j) {
+    const std::string unit = j < d.inputs.size() && !d.inputs[j].unit.empty() ? " " + d.inputs[j].unit : "";
+    s += (j ? "; " : "") + csv_number(d.input_bounds[j].min) + " and " + csv_number(d.input_bounds[j].max) +
+         unit;
+    if (d.input_bounds.size() > 1 && j < d.inputs.size()) s += " for " + d.inputs[j].name;
+  }
+  return s;
+}
+
 std::string tracking_input(const ReportData &d, const std::vector<Tracked> &t) {
-  const double lo = d.input_bounds.min, hi = d.input_bounds.max, margin = 0.05 * (hi - lo);
+  const std::size_t nu = d.inputs.size();
+  const TrackingColumns col{d.outputs.size(), nu};
+  double lo = d.input_bounds.front().min, hi = d.input_bounds.front().max;
+  for (const InputBounds &b : d.input_bounds) {
+    lo = std::min(lo, b.min);
+    hi = std::max(hi, b.max);
+  }
+  const double margin = 0.05 * (hi - lo);
   std::string body = "  reset\n  set datafile separator ','\n  set grid\n  set key top right box opaque\n";
   body += "  set title " + quoted(title_prefix(d) + "input of the tracking run, applied (after saturation)") +
           "\n";
   body += "  set xlabel 'time (s)'\n  set ylabel " +
-          quoted("input " + d.input_name + " (" + d.input_unit + ")") + "\n";
+          quoted((nu > 1 ? "inputs " : "input ") + names_text(d.inputs) + axis_unit(d.input_unit)) + "\n";
   body += "  set xrange [0:*]\n  set yrange [" + number(lo - margin) + ":" + number(hi + margin * 5) + "]\n";
-  body +=
-      "  plot " + number(lo) + " with lines dt 3 lw 1.5 lc rgb '#999999' title " +
-      quoted("saturation limits (" + csv_number(lo) + " and " + csv_number(hi) + " " + d.input_unit + ")") +
-      ", \\\n       " + number(hi) + " with lines dt 3 lw 1.5 lc rgb '#999999' notitle";
+  std::vector<std::string> items;
+  for (std::size_t j = 0; j < d.input_bounds.size(); ++j)
+    for (const double limit : {d.input_bounds[j].min, d.input_bounds[j].max})
+      items.push_back(number(limit) + " with lines dt 3 lw 1.5 lc rgb '#999999' " +
+                      (items.empty() ? "title " + quoted("saturation limits (" + limits_text(d) + ")")
+                                     : std::string("notitle")));
   for (const Tracked &c : t)
-    body += ", \\\n       " + quoted(c.file) + " using 1:4 with steps lw 1.5 lc rgb " + quoted(c.colour) +
-            " title " + quoted(c.label);
+    for (std::size_t j = 0; j < nu; ++j)
+      items.push_back(quoted(c.file) + " using 1:" + std::to_string(col.input(j)) + " with steps lw 1.5 dt " +
+                      dash(j) + " lc rgb " + quoted(c.colour) + " title " +
+                      quoted(nu > 1 ? c.label + ": " + d.inputs[j].name : c.label));
+  body += "  plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) body += (i ? ", \\\n       " : "") + items[i];
   return body + "\n";
 }
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -145,7 +146,7 @@ struct Walker {
     }
     // Every shard 0 writes the baselines; identical copies are expected.
     const BaselineFolder &kept = found.baselines[it->second];
-    if (kept.mean_abs_error_cm != b.mean_abs_error_cm || kept.mean_return != b.mean_return)
+    if (kept.mean_abs_error != b.mean_abs_error || kept.mean_return != b.mean_return)
       found.warnings.push_back("baseline " + b.id + " is in " + kept.dir + " and " + b.dir +
                                " with different figures; kept " + kept.dir);
   }
@@ -167,31 +168,50 @@ struct Walker {
 
 }  // namespace
 
-std::vector<EvaluationRow> read_evaluations_csv(const std::string &path) {
-  std::istringstream in(read_file(path));
-  std::string line;
-  int line_no = 0;
+namespace {
+
+constexpr const char *kMeanAbsError = "mean_abs_error";
+constexpr const char *kStdAbsError = "std_abs_error";
+// The names an older aidrl wrote, with the double tank's unit in them.
+constexpr const char *kLegacyMeanAbsError = "mean_abs_error_cm";
+constexpr const char *kLegacyStdAbsError = "std_abs_error_cm";
+
+// The header of an evaluations.csv: where each column is, which name the
+// error figures have (this aidrl's or an older one's), and the outputs of
+// the per-output columns mean_abs_error_<output>.
+struct EvaluationHeader {
   std::map<std::string, std::size_t> column;
-  std::vector<EvaluationRow> rows;
-  auto cell = [&](const std::vector<std::string> &cells, const char *name) -> const std::string * {
+  std::string mean_key = kMeanAbsError, std_key = kStdAbsError;
+  std::vector<std::string> outputs;
+  std::vector<std::size_t> output_columns;
+
+  EvaluationHeader(const std::vector<std::string> &cells, const std::string &path) {
+    for (std::size_t c = 0; c < cells.size(); ++c) column[cells[c]] = c;
+    if (!column.count(kMeanAbsError) && column.count(kLegacyMeanAbsError)) {
+      mean_key = kLegacyMeanAbsError;
+      std_key = kLegacyStdAbsError;
+    }
+    for (const std::string &need : {std::string("steps"), std::string("mean_return"), mean_key})
+      if (!column.count(need))
+        throw DataError(path + ":1: no column '" + need +
+                        "' (expected steps,updates,mean_return,std_return,mean_abs_error,std_abs_error, then "
+                        "mean_abs_error_<output>,std_abs_error_<output> per output of a plant with several; "
+                        "an older aidrl's mean_abs_error_cm,std_abs_error_cm are read too)");
+    if (mean_key != kMeanAbsError) return;  // an older log has no per-output columns
+    const std::string prefix = std::string(kMeanAbsError) + "_";
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      if (cells[c].rfind(prefix, 0) == 0 && cells[c].size() > prefix.size()) {
+        outputs.push_back(cells[c].substr(prefix.size()));
+        output_columns.push_back(c);
+      }
+  }
+
+  const std::string *cell(const std::vector<std::string> &cells, const std::string &name) const {
     const auto it = column.find(name);
     return it == column.end() ? nullptr : &cells[it->second];
-  };
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line, ',');
-    if (column.empty()) {
-      for (std::size_t c = 0; c < cells.size(); ++c) column[cells[c]] = c;
-      for (const char *need : {"steps", "mean_return", "mean_abs_error_cm"})
-        if (!column.count(need))
-          throw DataError(
-              path + ":1: no column '" + need +
-              "' (expected steps,updates,mean_return,std_return,mean_abs_error_cm,std_abs_error_cm)");
-      continue;
-    }
-    const std::string where = path + ":" + std::to_string(line_no);
+  }
+
+  EvaluationRow row(const std::vector<std::string> &cells, const std::string &where) const {
     if (cells.size() != column.size())
       throw DataError(where + ": " + std::to_string(cells.size()) + " columns, the header has " +
                       std::to_string(column.size()));
@@ -200,47 +220,102 @@ std::vector<EvaluationRow> read_evaluations_csv(const std::string &path) {
     if (const std::string *c = cell(cells, "updates"))
       r.updates = static_cast<uint64_t>(parse_number(*c, where));
     r.mean_return = parse_number(*cell(cells, "mean_return"), where);
-    r.mean_abs_error_cm = parse_number(*cell(cells, "mean_abs_error_cm"), where);
+    r.mean_abs_error = parse_number(*cell(cells, mean_key), where);
     if (const std::string *c = cell(cells, "std_return")) r.std_return = parse_number(*c, where);
-    if (const std::string *c = cell(cells, "std_abs_error_cm")) r.std_abs_error_cm = parse_number(*c, where);
-    if (!rows.empty() && r.steps <= rows.back().steps)
-      throw DataError(where + ": steps " + std::to_string(r.steps) + " after " +
-                      std::to_string(rows.back().steps) + "; evaluations must be in increasing steps");
-    rows.push_back(r);
+    if (const std::string *c = cell(cells, std_key)) r.std_abs_error = parse_number(*c, where);
+    for (std::size_t c : output_columns) r.output_mean_abs_errors.push_back(parse_number(cells[c], where));
+    return r;
   }
-  if (column.empty()) throw DataError(path + ": empty file (no header)");
-  return rows;
+};
+
+}  // namespace
+
+EvaluationLog read_evaluation_log(const std::string &path) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  int line_no = 0;
+  std::optional<EvaluationHeader> header;
+  EvaluationLog log;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line, ',');
+    if (!header) {
+      header.emplace(cells, path);
+      log.output_names = header->outputs;
+      continue;
+    }
+    const std::string where = path + ":" + std::to_string(line_no);
+    EvaluationRow r = header->row(cells, where);
+    if (!log.rows.empty() && r.steps <= log.rows.back().steps)
+      throw DataError(where + ": steps " + std::to_string(r.steps) + " after " +
+                      std::to_string(log.rows.back().steps) + "; evaluations must be in increasing steps");
+    log.rows.push_back(std::move(r));
+  }
+  if (!header) throw DataError(path + ": empty file (no header)");
+  return log;
 }
+
+std::vector<EvaluationRow> read_evaluations_csv(const std::string &path) {
+  return read_evaluation_log(path).rows;
+}
+
+namespace {
+
+// run.json's "outputs" or "inputs": [{"name": .., "unit": ..}, ...].
+std::vector<SignalLabel> signals_of(const nlohmann::json &j, const char *key, const std::string &path) {
+  std::vector<SignalLabel> out;
+  if (!j.contains(key)) return out;
+  if (!j[key].is_array()) throw DataError(path + ": '" + key + "' must be a list of {name, unit}");
+  for (const nlohmann::json &s : j[key]) {
+    if (!s.is_object()) throw DataError(path + ": '" + key + "' must be a list of {name, unit}");
+    out.push_back(
+        {json_field<std::string>(s, "name", path, ""), json_field<std::string>(s, "unit", path, "")});
+  }
+  return out;
+}
+
+void read_run_info(const std::string &info_path, RunFolder &r) {
+  const nlohmann::json j = read_json(info_path);
+  r.method = json_field<std::string>(j, "method", info_path, "");
+  if (r.method.empty()) throw DataError(info_path + ": no 'method'");
+  r.label = json_field<std::string>(j, "label", info_path, r.method);
+  r.seed = json_field<uint64_t>(j, "seed", info_path, 0);
+  r.status = json_field<std::string>(j, "status", info_path, "");
+  r.experiment = json_field<std::string>(j, "experiment", info_path, "");
+  r.experiment_file = json_field<std::string>(j, "experiment_file", info_path, "");
+  r.total_steps = json_field<uint64_t>(j, "total_steps", info_path, 0);
+  r.outputs = signals_of(j, "outputs", info_path);
+  r.inputs = signals_of(j, "inputs", info_path);
+}
+
+}  // namespace
 
 RunFolder read_run_folder(const std::string &dir_text) {
   const fs::path dir(dir_text);
   RunFolder r;
   r.dir = dir.string();
-  r.evaluations = read_evaluations_csv((dir / "evaluations.csv").string());
+  EvaluationLog log = read_evaluation_log((dir / "evaluations.csv").string());
+  r.evaluations = std::move(log.rows);
   r.has_final_checkpoint = is_file(dir / "final.ckpt");
   const std::string info_path = (dir / "run.json").string();
   if (is_file(info_path)) {
-    const nlohmann::json j = read_json(info_path);
-    r.method = json_field<std::string>(j, "method", info_path, "");
-    if (r.method.empty()) throw DataError(info_path + ": no 'method'");
-    r.label = json_field<std::string>(j, "label", info_path, r.method);
-    r.seed = json_field<uint64_t>(j, "seed", info_path, 0);
-    r.status = json_field<std::string>(j, "status", info_path, "");
-    r.experiment = json_field<std::string>(j, "experiment", info_path, "");
-    r.experiment_file = json_field<std::string>(j, "experiment_file", info_path, "");
-    r.total_steps = json_field<uint64_t>(j, "total_steps", info_path, 0);
-    return r;
+    read_run_info(info_path, r);
+  } else {
+    // A plain `aidrl train` folder: the seed and target from the resolved manifest.
+    try {
+      const ParamSet training = Manifest::load(r.manifest_path()).resolve("training", training_schema());
+      r.seed = static_cast<uint64_t>(training.integer("seed"));
+      r.total_steps = static_cast<uint64_t>(training.integer("total_steps"));
+    } catch (const Error &e) {
+      throw DataError(r.manifest_path() + ": cannot read [training] seed: " + e.what());
+    }
+    r.method = method_of_plain_run(dir);
+    r.label = r.method;
   }
-  // A plain `aidrl train` folder: the seed and target from the resolved manifest.
-  try {
-    const ParamSet training = Manifest::load(r.manifest_path()).resolve("training", training_schema());
-    r.seed = static_cast<uint64_t>(training.integer("seed"));
-    r.total_steps = static_cast<uint64_t>(training.integer("total_steps"));
-  } catch (const Error &e) {
-    throw DataError(r.manifest_path() + ": cannot read [training] seed: " + e.what());
-  }
-  r.method = method_of_plain_run(dir);
-  r.label = r.method;
+  if (r.outputs.empty())
+    for (const std::string &name : log.output_names) r.outputs.push_back({name, ""});
   return r;
 }
 
@@ -253,12 +328,16 @@ BaselineFolder read_baseline_folder(const std::string &dir_text) {
   b.id = json_field<std::string>(j, "name", path, dir.filename().string());
   b.label = json_field<std::string>(j, "label", path, b.id);
   b.episodes = json_field<std::size_t>(j, "episodes", path, 0);
-  if (!j.contains("mean_abs_error_cm") || !j.contains("mean_return"))
-    throw DataError(path + ": needs mean_return and mean_abs_error_cm");
+  // An older aidrl wrote the figures with the double tank's unit in the key.
+  const bool legacy = !j.contains(kMeanAbsError) && j.contains(kLegacyMeanAbsError);
+  const char *mean_key = legacy ? kLegacyMeanAbsError : kMeanAbsError;
+  const char *std_key = legacy ? kLegacyStdAbsError : kStdAbsError;
+  if (!j.contains(mean_key) || !j.contains("mean_return"))
+    throw DataError(path + ": needs mean_return and mean_abs_error (or an older aidrl's mean_abs_error_cm)");
   b.mean_return = json_field<double>(j, "mean_return", path, 0.0);
   b.std_return = json_field<double>(j, "std_return", path, 0.0);
-  b.mean_abs_error_cm = json_field<double>(j, "mean_abs_error_cm", path, 0.0);
-  b.std_abs_error_cm = json_field<double>(j, "std_abs_error_cm", path, 0.0);
+  b.mean_abs_error = json_field<double>(j, mean_key, path, 0.0);
+  b.std_abs_error = json_field<double>(j, std_key, path, 0.0);
   return b;
 }
 

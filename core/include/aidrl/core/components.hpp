@@ -100,6 +100,10 @@ struct PlantInfo {
   double sample_time_s = 0.0;
   std::vector<double> input_min, input_max, input_safe;
   std::vector<double> state_min, state_max, output_min, output_max;
+  /// The nominal start state of a simulator (n_state): the plant's declared
+  /// info.state_start (ABI 1.1), else the middle of each nominal state range.
+  std::vector<double> state_start;
+  bool state_start_declared = false;  ///< the plant declared state_start (else: the middle)
   std::vector<std::string> state_names, state_units, output_names, output_units, input_names, input_units;
   const aidrl_plant_info *raw = nullptr;  ///< the plugin's own struct
 };

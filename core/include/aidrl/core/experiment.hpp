@@ -7,6 +7,7 @@
 #pragma once
 
 #include <aidrl/core/logging.hpp>
+#include <aidrl/core/tracking.hpp>
 
 #include <cstdint>
 #include <functional>
@@ -33,20 +34,34 @@ struct ExperimentBaseline {
 
 /// A parsed experiment file.
 struct ExperimentSpec {
-  std::string path;                                       ///< the file
-  std::string name;                                       ///< [experiment] name
-  std::vector<uint64_t> seeds;                            ///< default 1..10
-  uint64_t total_steps = 50000;                           ///< per run
-  uint64_t eval_every = 5000;                             ///< evaluation schedule
-  std::vector<ExperimentMethod> methods;                  ///< grids expanded
-  std::vector<ExperimentBaseline> baselines;              ///< reference levels
-  std::vector<double> tracking_setpoints{2, 6, 9, 4, 1};  ///< tracking plot
-  int tracking_steps_each = 200;
+  std::string path;                           ///< the file
+  std::string name;                           ///< [experiment] name
+  std::vector<uint64_t> seeds;                ///< default 1..10
+  uint64_t total_steps = 50000;               ///< per run
+  uint64_t eval_every = 5000;                 ///< evaluation schedule
+  std::vector<ExperimentMethod> methods;      ///< grids expanded
+  std::vector<ExperimentBaseline> baselines;  ///< reference levels
+  /// The older form of the tracking run, for plants with one output:
+  /// [experiment] tracking_setpoints and tracking_steps_each replace the set
+  /// points and the samples each of every method's and baseline's
+  /// [tracking] (experiment_tracking_plan). Empty and 0: not given; the
+  /// manifests' [tracking] decide.
+  std::vector<double> tracking_setpoints;
+  int tracking_steps_each = 0;
+  int tracking_setpoints_line = 0, tracking_steps_each_line = 0;  ///< in the file, for messages
 
   /// Parses and validates the file (methods' manifests must exist). Throws
   /// ManifestError naming file, line and key.
   static ExperimentSpec load(const std::string &path);
 };
+
+/// The tracking run of a method or baseline of spec: manifest_plan (its
+/// manifest's [tracking], Session::tracking()) with the older [experiment]
+/// keys applied when given. Throws ManifestError naming the experiment
+/// file, line and key when they do not fit the plant (several outputs, a
+/// set point outside the admissible range).
+TrackingPlan experiment_tracking_plan(const ExperimentSpec &spec, const TrackingPlan &manifest_plan,
+                                      const PlantInfo &plant);
 
 /// One (method, seed) unit.
 struct ExperimentUnit {

@@ -25,6 +25,12 @@ struct ManifestRange {
   int line = 0;  ///< manifest line
 };
 
+/// One list of numbers from a manifest, with the line it is on.
+struct ManifestRow {
+  std::vector<double> values;
+  int line = 0;  ///< manifest line, 0 for a command-line override
+};
+
 /// A parsed manifest file.
 class Manifest {
  public:
@@ -64,6 +70,11 @@ class Manifest {
   /// The strings of the list section.key; empty when absent. Throws
   /// ManifestError (file:line) when it is not a list of strings.
   std::vector<std::string> strings(const std::string &section, const std::string &key) const;
+  /// The numbers of section.key as rows (e.g. [tracking] setpoints): one
+  /// number or a flat list is one row, a list of lists one row per inner
+  /// list. Empty when absent. Throws ManifestError (file:line) for anything
+  /// else: a string, a list mixing numbers and lists, a deeper nesting.
+  std::vector<ManifestRow> number_rows(const std::string &section, const std::string &key) const;
   /// "file:line" of section.key (or the file name), for messages.
   std::string location(const std::string &section, const std::string &key) const;
 

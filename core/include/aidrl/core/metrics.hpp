@@ -7,6 +7,10 @@
 /// A trajectory is cut into segments where the set point is constant. Each
 /// segment is one set-point step: from the previous set point (the first
 /// segment: from the initial output) to the new one.
+///
+/// A plant with several outputs and inputs is measured loop by loop
+/// (MultiTrajectory): output i against set point i, with input i for the
+/// input figures, and the plant's figures summed over the loops.
 #pragma once
 
 #include <cstddef>
@@ -27,7 +31,7 @@ struct Trajectory {
   std::vector<double> time_s;    ///< end of each period: (k+1)*Ts from the start
   std::vector<double> setpoint;  ///< set point in force over period k
   std::vector<double> output;    ///< output measured at time_s[k]
-  std::vector<double> input;     ///< input applied over period k
+  std::vector<double> input;     ///< input applied over period k; empty: no input (no input figures)
 
   /// Appends one period.
   void add(double r, double u, double y) {
@@ -92,6 +96,9 @@ struct SegmentMetrics {
 /// The figures of a whole trajectory.
 struct TrajectoryMetrics {
   std::vector<SegmentMetrics> segments;
+  /// Whether the trajectory had an input: without one, the input figures
+  /// (total variation, saturation) are zero and mean nothing.
+  bool has_input = true;
   double duration_s = 0.0;                     ///< periods * Ts
   double iae = 0.0;                            ///< Ts * sum |e| over the run
   double mean_abs_error = 0.0;                 ///< mean |e| per period over the run
@@ -113,7 +120,9 @@ struct TrajectoryMetrics {
 std::vector<SegmentMetrics> split_segments(const Trajectory &t);
 
 /// Every figure of a trajectory. Throws std::invalid_argument when the
-/// vectors differ in length, Ts <= 0, or the trajectory is empty.
+/// vectors differ in length (an empty input is allowed: no input figures),
+/// Ts <= 0, the trajectory is empty, or it has an input and bounds with
+/// max <= min.
 TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bounds,
                                      const MetricOptions &options = {});
 
@@ -122,6 +131,7 @@ TrajectoryMetrics trajectory_metrics(const Trajectory &t, const InputBounds &bou
 /// episodes where they are defined, and the counts say how many those were.
 struct EpisodeSetMetrics {
   std::size_t episodes = 0;
+  bool has_input = true;                       ///< the episodes had an input (input figures mean something)
   double iae = 0.0;                            ///< mean over episodes
   double mean_abs_error = 0.0;                 ///< mean over episodes
   std::size_t segments = 0;                    ///< segments over all episodes
@@ -139,5 +149,80 @@ struct EpisodeSetMetrics {
 /// Averages per-episode figures; relative figures are pooled over all the
 /// episodes' rated (settled) segments.
 EpisodeSetMetrics average_over_episodes(const std::vector<TrajectoryMetrics> &episodes);
+
+// ------------------------------------------------------------ several outputs
+
+/// A sampled closed-loop run of a plant with several outputs and inputs, in
+/// the convention of Trajectory. The figures pair output i with set point i
+/// and, for the input figures, with input i when i < n_input: the pairing of
+/// decentralised loops (input i drives output i), the only one the figures
+/// can assume without a model. An output without an input of that index
+/// gets no input figures; an input without an output of its index counts in
+/// the summed figures only.
+struct MultiTrajectory {
+  double sample_time_s = 0.0;
+  std::vector<double> initial_output;         ///< [output]: at time 0
+  std::vector<double> time_s;                 ///< end of each period: (k+1)*Ts
+  std::vector<std::vector<double>> setpoint;  ///< [output][period]
+  std::vector<std::vector<double>> output;    ///< [output][period]
+  std::vector<std::vector<double>> input;     ///< [input][period]: applied
+
+  MultiTrajectory() = default;
+  /// An empty run of a plant with these sizes.
+  MultiTrajectory(std::size_t n_output, std::size_t n_input, double ts)
+      : sample_time_s(ts),
+        initial_output(n_output, 0.0),
+        setpoint(n_output),
+        output(n_output),
+        input(n_input) {}
+
+  /// Appends one period: r and y have n_output() values, u n_input().
+  void add(const double *r, const double *u, const double *y) {
+    time_s.push_back(static_cast<double>(time_s.size() + 1) * sample_time_s);
+    for (std::size_t i = 0; i < output.size(); ++i) {
+      setpoint[i].push_back(r[i]);
+      output[i].push_back(y[i]);
+    }
+    for (std::size_t j = 0; j < input.size(); ++j) input[j].push_back(u[j]);
+  }
+  std::size_t n_output() const { return output.size(); }
+  std::size_t n_input() const { return input.size(); }
+  /// Number of periods.
+  std::size_t size() const { return time_s.size(); }
+  /// The single-loop view of output i: its set point and output, input i
+  /// when there is one (else no input). Throws std::out_of_range.
+  Trajectory loop(std::size_t i) const;
+};
+
+/// The figures of a run with several outputs.
+struct MultiTrajectoryMetrics {
+  /// [output]: the figures of loop(i), each with its output's options.
+  std::vector<TrajectoryMetrics> outputs;
+  /// The plant's figures. One output and one input: equal to outputs[0].
+  /// Otherwise IAE, mean |e| and steady-state error are sums over the
+  /// outputs (in the outputs' unit when they share one), input total
+  /// variation the sum over every input, saturation the time with any input
+  /// at a bound; the relative figures (overshoot, settling) exist per output
+  /// only, so summed has no segments, no rated segments and empty means.
+  TrajectoryMetrics summed;
+};
+
+/// Every figure of a run with several outputs: bounds has one entry per
+/// input, options one per output (e.g. min_step from each output's range).
+/// Throws std::invalid_argument as trajectory_metrics does, and when the
+/// sizes of bounds or options do not match the run's.
+MultiTrajectoryMetrics multi_trajectory_metrics(const MultiTrajectory &t,
+                                                const std::vector<InputBounds> &bounds,
+                                                const std::vector<MetricOptions> &options);
+
+/// The figures of an evaluation set with several outputs.
+struct MultiEpisodeSetMetrics {
+  std::vector<EpisodeSetMetrics> outputs;  ///< [output]: average_over_episodes of each output's figures
+  EpisodeSetMetrics summed;                ///< average_over_episodes of the summed figures
+};
+
+/// Averages per-episode figures output by output and summed. Throws
+/// std::invalid_argument when the episodes differ in their number of outputs.
+MultiEpisodeSetMetrics average_over_episodes_by_output(const std::vector<MultiTrajectoryMetrics> &episodes);
 
 }  // namespace aidrl

@@ -9,11 +9,16 @@
 ///
 /// Spreads across seeds are population standard deviations (n), as the
 /// evaluation's spreads across episodes are (docs/design-decisions.md).
+///
+/// Names and units come from the plant (run.json, or the plant of the
+/// closed-loop runs); with several outputs every error figure exists per
+/// output (paired as metrics.hpp says) and summed over the outputs.
 #pragma once
 
 #include <aidrl/core/evaluation.hpp>
 #include <aidrl/core/logging.hpp>
 #include <aidrl/core/metrics.hpp>
+#include <aidrl/core/tracking.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -23,6 +28,18 @@
 
 namespace aidrl {
 
+// ------------------------------------------------------------ plant signals
+
+/// A plant signal as the report labels it.
+struct SignalLabel {
+  std::string name;
+  std::string unit;
+};
+
+/// The unit of figures summed over signals: their common unit, "mixed" when
+/// they differ, "" when there are none (unknown).
+std::string common_unit(const std::vector<SignalLabel> &signals);
+
 // ------------------------------------------------------------ run folders
 
 /// One row of a run's evaluations.csv (one evaluation on the fixed set).
@@ -31,12 +48,25 @@ struct EvaluationRow {
   uint64_t updates = 0;      ///< learner updates before it
   double mean_return = 0.0;  ///< over the evaluation episodes
   double std_return = 0.0;
-  double mean_abs_error_cm = 0.0;  ///< mean |e| per step, over the episodes
-  double std_abs_error_cm = 0.0;
+  double mean_abs_error = 0.0;  ///< mean |e| per step (summed over the outputs), over the episodes
+  double std_abs_error = 0.0;
+  /// [output], with several outputs (columns mean_abs_error_<output>):
+  /// each output's mean |e| per step over the episodes; else empty.
+  std::vector<double> output_mean_abs_errors;
 };
 
-/// Reads an evaluations.csv written by the trainer. Throws DataError naming
-/// the file and line of any problem.
+/// An evaluations.csv: its rows and the outputs its per-output columns name.
+struct EvaluationLog {
+  std::vector<std::string> output_names;  ///< empty: one output (no per-output columns)
+  std::vector<EvaluationRow> rows;
+};
+
+/// Reads an evaluations.csv written by the trainer, also one of an older
+/// aidrl whose columns carried the unit (mean_abs_error_cm,
+/// std_abs_error_cm). Throws DataError naming the file and line of any
+/// problem.
+EvaluationLog read_evaluation_log(const std::string &path);
+/// The rows of read_evaluation_log.
 std::vector<EvaluationRow> read_evaluations_csv(const std::string &path);
 
 /// A training run folder (aidrl experiment or plain aidrl train).
@@ -49,6 +79,9 @@ struct RunFolder {
   std::string experiment;       ///< run.json's experiment name ("" without run.json)
   std::string experiment_file;  ///< run.json's experiment file ("" without run.json)
   uint64_t total_steps = 0;     ///< the run's target (run.json, else [training] total_steps)
+  /// The plant's signals (run.json; older folders: outputs named by the
+  /// per-output columns of evaluations.csv, units unknown "").
+  std::vector<SignalLabel> outputs, inputs;
   std::vector<EvaluationRow> evaluations;  ///< in file order (increasing steps)
   bool has_final_checkpoint = false;       ///< final.ckpt exists
 
@@ -65,7 +98,7 @@ struct BaselineFolder {
   std::string label;  ///< for tables and plots
   std::size_t episodes = 0;
   double mean_return = 0.0, std_return = 0.0;
-  double mean_abs_error_cm = 0.0, std_abs_error_cm = 0.0;
+  double mean_abs_error = 0.0, std_abs_error = 0.0;  ///< mean |e| per step, summed over the outputs
 
   std::string manifest_path() const;  ///< dir/manifest.toml
 };
@@ -73,7 +106,8 @@ struct BaselineFolder {
 /// Reads one run folder (evaluations.csv and manifest.toml, run.json if
 /// present). Throws DataError.
 RunFolder read_run_folder(const std::string &dir);
-/// Reads one baseline folder (baseline.json). Throws DataError.
+/// Reads one baseline folder (baseline.json; an older one's
+/// mean_abs_error_cm and std_abs_error_cm too). Throws DataError.
 BaselineFolder read_baseline_folder(const std::string &dir);
 
 /// Every run and baseline folder under some folders.
@@ -96,9 +130,12 @@ FoundFolders find_run_folders(const std::vector<std::string> &roots);
 /// The across-seed figures at one evaluation step.
 struct CurvePoint {
   uint64_t steps = 0;
-  std::size_t seeds = 0;     ///< runs that have an evaluation at this step
-  Spread mean_return;        ///< across seeds of each run's mean return
-  Spread mean_abs_error_cm;  ///< across seeds of each run's mean |e| per step
+  std::size_t seeds = 0;  ///< runs that have an evaluation at this step
+  Spread mean_return;     ///< across seeds of each run's mean return
+  Spread mean_abs_error;  ///< across seeds of each run's mean |e| per step (summed over the outputs)
+  /// [output], when every run at this step has per-output figures: across
+  /// seeds of each output's mean |e| per step; else empty.
+  std::vector<Spread> output_mean_abs_errors;
 };
 
 /// The runs of one method, merged.
@@ -120,8 +157,8 @@ std::vector<CurvePoint> across_seed_curve(const std::vector<RunFolder> &runs);
 
 /// Samples a method needs to reach a level of mean |e| per step.
 struct SamplesToLevel {
-  double level_cm = 0.0;  ///< the level (the prior's mean |e| per step)
-  bool strict = false;    ///< below (true) or at or below (false)
+  double level = 0.0;   ///< the level (the prior's mean |e| per step, output unit)
+  bool strict = false;  ///< below (true) or at or below (false)
   /// First step at which the across-seed mean reaches the level.
   std::optional<uint64_t> of_mean;
   /// Per seed, the first step at which that seed's own evaluation does.
@@ -130,45 +167,48 @@ struct SamplesToLevel {
   std::optional<double> mean_over_seeds;  ///< over the seeds that reached it
 };
 
-/// The samples to reach level_cm: strict=false asks for "at or below" (a
+/// The samples to reach level: strict=false asks for "at or below" (a
 /// residual learner whose policy starts as the prior is at the level at
 /// step 0), strict=true for "below" (the step it first beats the prior).
-SamplesToLevel samples_to_level(const MethodRuns &method, double level_cm, bool strict = false);
+SamplesToLevel samples_to_level(const MethodRuns &method, double level, bool strict = false);
 
 // ------------------------------------------------------------ closed-loop runs
 
-/// One controller's closed-loop figures: a tracking run and the evaluation set.
+/// One controller's closed-loop figures: a tracking run and the evaluation
+/// set, per output and summed (metrics.hpp).
 struct ControllerRuns {
   std::string label;
   std::optional<uint64_t> tracking_seed;  ///< which seed's policy (methods)
-  Trajectory tracking;                    ///< the tracking run
-  TrajectoryMetrics tracking_metrics;
+  TrackingPlan tracking_plan;             ///< what the tracking run ran
+  MultiTrajectory tracking;               ///< the tracking run
+  MultiTrajectoryMetrics tracking_metrics;
   /// Evaluation-set figures, one entry per seed (one entry for a baseline).
   std::vector<uint64_t> evaluation_seeds;
-  std::vector<EpisodeSetMetrics> evaluation;
+  std::vector<MultiEpisodeSetMetrics> evaluation;
   /// The evaluation's mean |e| per step recomputed from these runs, per
   /// entry: equal to the run's last evaluations.csv row (a check that the
   /// report ran the same policy on the same episodes).
-  std::vector<double> evaluation_mean_abs_error_cm;
+  std::vector<double> evaluation_mean_abs_error;
   // What the figures were measured with (from the plant and the task).
-  MetricOptions metrics;                ///< conventions used
-  InputBounds input_bounds;             ///< the plant's input limits
-  std::string output_name, input_name;  ///< the first output and input (metrics are SISO)
-  std::string output_unit, input_unit;
+  std::vector<MetricOptions> metrics;     ///< [output]: conventions used
+  std::vector<InputBounds> input_bounds;  ///< [input]: the plant's input limits
+  std::vector<SignalLabel> outputs, inputs;
   std::vector<std::string> notes;  ///< for the report's warnings
 };
 
-/// The tracking run of the paper's Fig. 3b: set points held in turn from
-/// empty tanks (an all-zero initial state).
-struct TrackingPlan {
-  std::vector<double> setpoints{2, 6, 9, 4, 1};
-  int steps_each = 200;
+/// Set points that replace those of the manifests' tracking plans (an
+/// experiment file's tracking_setpoints and tracking_steps_each).
+struct TrackingOverride {
+  std::vector<std::vector<double>> setpoints;  ///< [segment][output]
+  int steps_each = 0;
 };
 
 /// What the closed-loop runs share.
 struct ControllerRunOptions {
-  TrackingPlan tracking;
-  /// Empty: report_metric_options() for the task's set-point range.
+  /// Empty: the tracking plan of each controller's manifest ([tracking],
+  /// defaults from the plant, tracking.hpp).
+  std::optional<TrackingOverride> tracking;
+  /// Empty: report_metric_options() for each output's set-point range.
   std::optional<MetricOptions> metrics;
   Logger *logger = nullptr;  ///< nullptr: default_logger()
   const StopFlag *stop = nullptr;
@@ -190,8 +230,8 @@ struct PolicySource {
 ControllerRuns run_controller(const std::string &label, const std::vector<PolicySource> &sources,
                               std::size_t tracking_index, const ControllerRunOptions &options);
 
-/// The metric options of a report for a plant: relative figures only for
-/// steps of at least 10 % of the set-point range (1 cm for the double tank).
+/// The metric options of a report for one output: relative figures only for
+/// steps of at least 10 % of its set-point range.
 MetricOptions report_metric_options(double setpoint_range);
 
 // ------------------------------------------------------------ the report
@@ -233,12 +273,14 @@ struct ReportData {
   std::vector<MethodReport> methods;
   std::vector<BaselineReport> baselines;
   std::optional<std::size_t> reference;  ///< index into baselines: the prior level
+  /// The tracking run (of the first controller run; every controller runs
+  /// the same set points).
   TrackingPlan tracking;
-  MetricOptions metrics;
-  // From the plant, when closed-loop runs were made.
-  std::string output_name = "y", input_name = "u";
-  std::string output_unit = "cm", input_unit = "V";
-  InputBounds input_bounds;  ///< saturation limits
+  // From the plant: the closed-loop runs', else the run folders' run.json.
+  std::vector<MetricOptions> metrics;  ///< [output]; empty without closed-loop runs
+  std::vector<SignalLabel> outputs, inputs;
+  std::string output_unit, input_unit;    ///< common_unit() of each: of the summed figures
+  std::vector<InputBounds> input_bounds;  ///< [input]: saturation limits
   std::vector<std::string> warnings;
 };
 

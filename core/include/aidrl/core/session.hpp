@@ -11,6 +11,7 @@
 #include <aidrl/core/plugin_library.hpp>
 #include <aidrl/core/safety.hpp>
 #include <aidrl/core/task.hpp>
+#include <aidrl/core/tracking.hpp>
 
 #include <map>
 #include <memory>
@@ -57,6 +58,11 @@ class Session {
   const Task &task() const { return task_; }
   /// The closed loop of plant, prior and learner.
   ClosedLoop &loop() { return *loop_; }
+  /// The tracking run of [tracking] (defaults from the plant and the task).
+  const TrackingPlan &tracking() const { return tracking_; }
+  /// Replaces the tracking run (an experiment's older [experiment] keys);
+  /// the resolved manifest records the new one.
+  void set_tracking(TrackingPlan plan);
   /// Resolved [training] values.
   const ParamSet &training() const { return training_; }
   /// Resolved [evaluation] values.
@@ -81,7 +87,8 @@ class Session {
   /// The stop flag (may be null).
   const StopFlag *stop_flag() const { return stop_; }
 
-  /// The evaluation episodes (read on first use). Throws DataError.
+  /// The evaluation episodes: read from [evaluation] episodes, or drawn
+  /// from the task when it is empty (on first use). Throws DataError.
   const std::vector<EvalEpisode> &eval_episodes();
   /// Runs the fixed evaluation set with the deterministic policy. On a
   /// real-time plant a stop request ends it before the next sample with
@@ -90,8 +97,9 @@ class Session {
 
   /// The manifest with every default made explicit, as TOML text.
   std::string resolved_manifest() const;
-  /// The same with some of the prior's values replaced (tuned gains).
-  std::string resolved_manifest_with_prior(const std::map<std::string, double> &values) const;
+  /// The same with some of the prior's values replaced (tuned gains): one
+  /// value for a REAL parameter, the whole list for a list parameter.
+  std::string resolved_manifest_with_prior(const std::map<std::string, std::vector<double>> &values) const;
 
  private:
   struct Sections;  // every section validated, nothing created yet (session.cpp)
@@ -108,6 +116,7 @@ class Session {
   std::unique_ptr<Prior> prior_;
   std::unique_ptr<Learner> learner_;
   Task task_;
+  TrackingPlan tracking_;
   std::unique_ptr<ClosedLoop> loop_;
   std::optional<std::vector<EvalEpisode>> eval_episodes_;
 };

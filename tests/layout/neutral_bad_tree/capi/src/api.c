@@ -1,0 +1,2 @@
+/* Comments in capi/src may say cm: only the public headers are documentation. */
+const char *kUnit = "V";
