@@ -63,26 +63,55 @@ std::size_t remove_interrupted_writes(const std::string &folder) {
   return leftovers.size();
 }
 
+namespace {
+
+/// Writes all of data to fd; false with errno set on an error.
+bool write_all(int fd, const std::string &data) {
+  const char *p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+/// Writes data into an existing character device or FIFO (/dev/null,
+/// /dev/stdout, a pipe): renaming a file over it would replace the device
+/// itself, and with root's rights turn /dev/null into a regular file.
+void write_through(const std::string &path, const std::string &data) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
+  const bool written = write_all(fd, data);
+  const std::string why = std::strerror(errno);
+  ::close(fd);
+  if (!written) throw IoError("cannot write '" + path + "': " + why);
+}
+
+}  // namespace
+
 void write_file_atomic(const std::string &path, const std::string &data) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return write_through(path, data);
+    throw IoError("cannot write '" + path + "': it " +
+                  std::string(S_ISDIR(st.st_mode) ? "is a folder" : "is a special file") +
+                  "; name a file to write");
+  }
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::string tmpl =
       (dir / ("." + target.filename().string() + kTempInfix + std::string(kTempRandomLength, 'X'))).string();
   int fd = mkstemp(&tmpl[0]);
   if (fd < 0) throw IoError("cannot write '" + path + "': " + std::strerror(errno));
-  const char *p = data.data();
-  std::size_t left = data.size();
-  while (left > 0) {
-    ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmpl.c_str());
-      throw IoError("cannot write '" + path + "': " + why);
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
+  if (!write_all(fd, data)) {
+    const std::string why = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmpl.c_str());
+    throw IoError("cannot write '" + path + "': " + why);
   }
   // Permissions as for an ordinary new file (mkstemp makes it 0600).
   const mode_t mask = ::umask(0);

@@ -10,7 +10,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cfloat>
 #include <cmath>
@@ -175,6 +177,40 @@ TEST_CASE("write_file_atomic into a missing folder is an IoError naming the file
   REQUIRE_THROWS_WITH(write_file_atomic(path, "x"), Catch::Contains(path));
   REQUIRE_THROWS_AS(read_file(dir.file("absent")), IoError);
   REQUIRE_THROWS_WITH(read_file(dir.file("absent")), Catch::Contains("no such file"));
+}
+
+TEST_CASE("write_file_atomic writes into a FIFO or device instead of replacing it", "[io]") {
+  // Renaming a temporary over /dev/null as root turned it into a regular
+  // file; a FIFO stands in for the device here (same code path, no root).
+  TempDir dir;
+  const std::string fifo = dir.file("pipe");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  REQUIRE(reader >= 0);
+  write_file_atomic(fifo, "through the pipe\n");
+  char got[64] = {};
+  const ssize_t n = ::read(reader, got, sizeof got - 1);
+  ::close(reader);
+  CHECK(std::string(got, n > 0 ? static_cast<std::size_t>(n) : 0) == "through the pipe\n");
+  struct stat st {};
+  REQUIRE(::lstat(fifo.c_str(), &st) == 0);
+  CHECK(S_ISFIFO(st.st_mode));
+  std::vector<std::string> names;
+  for (const auto &e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
+  CHECK(names == std::vector<std::string>{"pipe"});  // no temporary left
+
+  write_file_atomic("/dev/null", "discarded\n");  // a character device: written, not replaced
+  REQUIRE(::stat("/dev/null", &st) == 0);
+  CHECK(S_ISCHR(st.st_mode));
+}
+
+TEST_CASE("write_file_atomic refuses a folder as its target and leaves it as it was", "[io]") {
+  TempDir dir;
+  make_dirs(dir.file("out.csv"));
+  REQUIRE_THROWS_AS(write_file_atomic(dir.file("out.csv"), "x"), IoError);
+  REQUIRE_THROWS_WITH(write_file_atomic(dir.file("out.csv"), "x"),
+                      Catch::Contains("'" + dir.file("out.csv") + "'") && Catch::Contains("is a folder"));
+  CHECK(fs::is_directory(dir.file("out.csv")));
 }
 
 TEST_CASE("make_dirs creates parents and fails as IoError on a file in the way", "[io]") {

@@ -10,7 +10,10 @@
 namespace aidrl {
 
 /// Writes data to path atomically: a temporary file in the same folder,
-/// flushed to disk, then renamed over path. Throws IoError.
+/// flushed to disk, then renamed over path. Throws IoError. An existing
+/// character device or FIFO (/dev/null, /dev/stdout, a pipe) is written
+/// into instead: renaming over it would replace the device; a folder or
+/// another special file is refused.
 /// The temporary file is named ".<file name>.tmp.XXXXXX" (six letters or
 /// digits); a process killed during the write leaves it behind.
 void write_file_atomic(const std::string &path, const std::string &data);
