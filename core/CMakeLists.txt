@@ -19,6 +19,7 @@ add_library(aidrl_core SHARED
   src/safety.cpp
   src/session.cpp src/training_schema.cpp src/tuning_schema.cpp
   src/task.cpp
+  src/units.cpp
   src/tracking.cpp
   src/tuning.cpp
   src/trainer.cpp src/training_log.cpp src/checkpoint_file.cpp src/checkpoint_setup.cpp)

@@ -1,5 +1,7 @@
 #include "handle.hpp"
 
+#include <aidrl/core/units.hpp>
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -47,14 +49,9 @@ void Handle::publish_evaluation(const EvalResult &e) {
 
 namespace {
 
-/// What follows a figure summed over the outputs, as the CLI prints it: " "
-/// and their unit when they share one, " (mixed units)" when they differ,
-/// nothing for dimensionless outputs.
+/// What follows a figure summed over the outputs, as the CLI prints it.
 std::string summed_unit_suffix(const std::vector<std::string> &units) {
-  if (units.empty() || units.front().empty()) return std::string();
-  for (const std::string &u : units)
-    if (u != units.front()) return " (mixed units)";
-  return " " + units.front();
+  return unit_suffix(common_unit(units));
 }
 
 }  // namespace

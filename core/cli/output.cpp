@@ -4,19 +4,6 @@
 
 namespace aidrl::cli {
 
-std::string common_unit(const std::vector<std::string> &units) {
-  if (units.empty()) return std::string();
-  for (const std::string &u : units)
-    if (u != units.front()) return "mixed";
-  return units.front();
-}
-
-std::string unit_suffix(const std::string &unit) {
-  if (unit.empty()) return std::string();
-  if (unit == "mixed") return " (mixed units)";
-  return " " + unit;
-}
-
 nlohmann::json unit_json(const PlantInfo &plant) {
   return {{"output_unit", common_unit(plant.output_units)}, {"input_unit", common_unit(plant.input_units)}};
 }

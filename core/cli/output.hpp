@@ -7,6 +7,8 @@
 #include <aidrl/core/components.hpp>
 #include <aidrl/core/evaluation.hpp>
 
+#include <aidrl/core/units.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -14,12 +16,8 @@
 
 namespace aidrl::cli {
 
-/// The unit of a figure summed over signals with these units: their common
-/// unit, "mixed" when they differ ("" when there are none).
-std::string common_unit(const std::vector<std::string> &units);
-/// " cm" for text after a number: a space and the unit, " (mixed units)",
-/// or "" for a dimensionless figure.
-std::string unit_suffix(const std::string &unit);
+using aidrl::common_unit;
+using aidrl::unit_suffix;
 
 /// {"output_unit": .., "input_unit": ..} of plant (common_unit of each).
 nlohmann::json unit_json(const PlantInfo &plant);

@@ -5,6 +5,7 @@
 #include <aidrl/core/experiment.hpp>
 #include <aidrl/core/io.hpp>
 #include <aidrl/core/report.hpp>
+#include <aidrl/core/units.hpp>
 
 #include "report/report_writers.hpp"
 
@@ -78,12 +79,6 @@ std::optional<std::size_t> reference_baseline(const std::vector<BaselineReport> 
     known += (known.empty() ? "'" : ", '") + baselines[i].folder.label + "'";
   }
   throw Error("--baseline '" + wanted + "': no such baseline; the folders hold " + known);
-}
-
-// " <unit>" after a figure, "" when the unit is unknown.
-std::string unit_suffix(const std::string &unit) {
-  if (unit.empty()) return "";
-  return unit == "mixed" ? " (mixed units)" : " " + unit;
 }
 
 // Whether two figures that should be the same computation are (up to the

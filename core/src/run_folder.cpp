@@ -1,5 +1,6 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/io.hpp>
+#include <aidrl/core/units.hpp>
 
 #include "run_folder.hpp"
 
@@ -15,13 +16,6 @@ namespace {
 
 std::string run_info_path(const ExperimentUnit &u) { return (fs::path(u.dir) / "run.json").string(); }
 
-// The common unit of some signals, "mixed" when they differ.
-std::string common_unit_of(const std::vector<std::string> &units) {
-  for (const std::string &u : units)
-    if (u != units.front()) return "mixed";
-  return units.empty() ? "" : units.front();
-}
-
 nlohmann::json signals_json(const std::vector<std::string> &names, const std::vector<std::string> &units) {
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -31,8 +25,8 @@ nlohmann::json signals_json(const std::vector<std::string> &names, const std::ve
 
 // The plant's signals as run.json and baseline.json record them.
 void add_plant_signals(const PlantInfo &plant, nlohmann::json &j) {
-  j["output_unit"] = common_unit_of(plant.output_units);
-  j["input_unit"] = common_unit_of(plant.input_units);
+  j["output_unit"] = common_unit(plant.output_units);
+  j["input_unit"] = common_unit(plant.input_units);
   j["outputs"] = signals_json(plant.output_names, plant.output_units);
   j["inputs"] = signals_json(plant.input_names, plant.input_units);
 }

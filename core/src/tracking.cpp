@@ -11,6 +11,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
 
 namespace aidrl {
 
@@ -52,6 +53,14 @@ constexpr const char *kSection = "tracking";
 // The value of a quantity with its unit, "x1 = 0 cm" (or "x1 = 0").
 std::string named_value(const std::string &name, double value, const std::string &unit) {
   return printable(name) + " = " + csv_number(value) + (unit.empty() ? "" : " " + printable(unit));
+}
+
+// The same to four significant digits: a description for titles and
+// report text (an equilibrium's 12.441864220183486 cm overflows a title).
+std::string short_named_value(const std::string &name, double value, const std::string &unit) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", value);
+  return printable(name) + " = " + text + (unit.empty() ? "" : " " + printable(unit));
 }
 
 std::string list_of_names(const std::vector<std::string> &names) {
@@ -164,8 +173,9 @@ std::string describe_start_state(const PlantInfo &plant, const std::vector<doubl
                                  const std::string &what) {
   std::string values;
   for (std::size_t i = 0; i < state.size(); ++i)
-    values += (i ? ", " : "") +
-              named_value(i < plant.state_names.size() ? plant.state_names[i] : "x" + std::to_string(i + 1),
+    values +=
+        (i ? ", " : "") +
+        short_named_value(i < plant.state_names.size() ? plant.state_names[i] : "x" + std::to_string(i + 1),
                           state[i], i < plant.state_units.size() ? plant.state_units[i] : "");
   return what + " (" + values + ")";
 }
@@ -190,8 +200,13 @@ TrackingPlan tracking_plan(const Manifest &m, const PlantInfo &plant, const Task
     require_total_fits(m, plan, "setpoints", rows.front().line);
   }
   if (values.has("start_state")) {
-    plan.start_state = start_state_of(m, values.at("start_state"), plant);
-    plan.start_description = describe_start_state(plant, plan.start_state, "the start state of [tracking]");
+    const std::vector<double> given = start_state_of(m, values.at("start_state"), plant);
+    // A resolved manifest (a run folder's) writes the plant's own start
+    // out; it is still the plant's start, and the report says so.
+    if (given != plan.start_state) {
+      plan.start_state = given;
+      plan.start_description = describe_start_state(plant, plan.start_state, "the start state of [tracking]");
+    }
   }
   return plan;
 }

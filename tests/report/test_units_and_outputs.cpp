@@ -119,7 +119,7 @@ TEST_CASE("a plant in °C: its report shows °C and %, and no cm or V anywhere",
   CHECK(plan["steps_each"] == 40);
   CHECK(plan["start_state"] == json::array({20.0}));
   const std::string start = plan["start_description"].get<std::string>();
-  CHECK(start.find("20 °C") != std::string::npos);
+  CHECK(start == "the plant's nominal start state (T1 = 20 °C)");
   REQUIRE(r.data.baselines[0].closed_loop);
   CHECK(r.data.baselines[0].closed_loop->tracking.initial_output == std::vector<double>{20.0});
 
@@ -135,7 +135,10 @@ TEST_CASE("a plant in °C: its report shows °C and %, and no cm or V anywhere",
   CHECK(script.find("'output T1 (°C)'") != std::string::npos);
   CHECK(script.find("'input P1 (%)'") != std::string::npos);
   CHECK(script.find("mean |e| per step (°C, log scale)") != std::string::npos);
-  CHECK(script.find("from " + start) != std::string::npos);
+  // In a gnuplot single-quoted title an apostrophe is doubled.
+  std::string quoted_start;
+  for (char c : start) quoted_start += c == '\'' ? std::string("''") : std::string(1, c);
+  CHECK(script.find("from " + quoted_start) != std::string::npos);
   CHECK(read_text(tmp.at("report/plot_data/tracking_baseline_P.csv"))
             .rfind("# time_s,setpoint_T1,T1,P1_applied:", 0) == 0);
 

@@ -1,6 +1,7 @@
 // Merging runs into methods: the across-seed learning curve and the samples
 // each method needs to reach a level (the prior's mean |e| per step).
 #include <aidrl/core/report.hpp>
+#include <aidrl/core/units.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -36,10 +37,9 @@ std::vector<MethodRuns> group_by_method(const std::vector<RunFolder> &runs,
 }
 
 std::string common_unit(const std::vector<SignalLabel> &signals) {
-  if (signals.empty()) return "";
-  for (const SignalLabel &s : signals)
-    if (s.unit != signals.front().unit) return "mixed";
-  return signals.front().unit;
+  std::vector<std::string> units;
+  for (const SignalLabel &s : signals) units.push_back(s.unit);
+  return common_unit(units);
 }
 
 namespace {
