@@ -181,7 +181,8 @@ TEST_CASE("write_file_atomic into a missing folder is an IoError naming the file
 
 TEST_CASE("write_file_atomic writes into a FIFO or device instead of replacing it", "[io]") {
   // Renaming a temporary over /dev/null as root turned it into a regular
-  // file; a FIFO stands in for the device here (same code path, no root).
+  // file. A FIFO takes the same path as a character device; the test never
+  // touches /dev/null itself, so a regression cannot break the machine.
   TempDir dir;
   const std::string fifo = dir.file("pipe");
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
@@ -198,10 +199,6 @@ TEST_CASE("write_file_atomic writes into a FIFO or device instead of replacing i
   std::vector<std::string> names;
   for (const auto &e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename().string());
   CHECK(names == std::vector<std::string>{"pipe"});  // no temporary left
-
-  write_file_atomic("/dev/null", "discarded\n");  // a character device: written, not replaced
-  REQUIRE(::stat("/dev/null", &st) == 0);
-  CHECK(S_ISCHR(st.st_mode));
 }
 
 TEST_CASE("write_file_atomic refuses a folder as its target and leaves it as it was", "[io]") {
