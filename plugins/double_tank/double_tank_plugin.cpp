@@ -115,11 +115,7 @@ Parameters read_parameters(const aidrl_host *host) {
  *  becomes AIDRL_E_INVALID_ARG (the SDK maps other exceptions to
  *  AIDRL_E_INTERNAL). */
 DoubleTankModel make_model(const Parameters &p) {
-  try {
-    return DoubleTankModel(p);
-  } catch (const std::invalid_argument &e) {
-    throw Error(AIDRL_E_INVALID_ARG, e.what());
-  }
+  return aidrl::sdk::model_or_invalid_arg([&] { return DoubleTankModel(p); });
 }
 
 /** One double-tank simulator: the model, the current levels and the

@@ -5,6 +5,7 @@
 #include "quadruple_tank_model.hpp"
 
 #include <aidrl/sdk/format.hpp>
+#include <aidrl/sdk/value_checks.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -15,29 +16,11 @@ namespace aidrl::quadruple_tank {
 namespace {
 
 using sdk::format_number;  // the shortest text that reads back to the same double
-
-/** The message names the manifest key, not the plugin: the host prefixes
- *  it with where it came from. */
-[[noreturn]] void reject(const std::string &message) { throw std::invalid_argument(message); }
-
-void require_finite(const std::string &name, double v, const char *unit) {
-  if (!std::isfinite(v)) reject(name + " must be finite, got " + format_number(v) + " " + unit);
-}
-
-void require_at_least(const std::string &name, double v, double lo, const char *unit) {
-  require_finite(name, v, unit);
-  if (v < lo) reject(name + " must be >= " + format_number(lo) + " " + unit + ", got " + format_number(v));
-}
-
-void require_positive(const std::string &name, double v, const char *unit) {
-  require_finite(name, v, unit);
-  if (!(v > 0.0)) reject(name + " must be > 0 " + unit + ", got " + format_number(v));
-}
-
-void require_fraction(const std::string &name, double v) {
-  require_finite(name, v, "");
-  if (v < 0.0 || v > 1.0) reject(name + " must be in [0, 1], got " + format_number(v));
-}
+using sdk::reject;
+using sdk::require_at_least;
+using sdk::require_finite;
+using sdk::require_fraction;
+using sdk::require_positive;
 
 /** "cross_section1".."cross_section4" or "a1".."a4": the manifest key of
  *  tank i's cross-section A_i or outlet hole a_i. */

@@ -200,14 +200,9 @@ Parameters read_parameters(const aidrl::sdk::Params &params, const OperatingPoin
   return p;
 }
 
-/** The model for p; its std::invalid_argument becomes AIDRL_E_INVALID_ARG
- *  (the SDK maps other exceptions to AIDRL_E_INTERNAL). */
+/** The model for p; its checks' std::invalid_argument becomes AIDRL_E_INVALID_ARG. */
 QuadrupleTankModel make_model(const Parameters &p) {
-  try {
-    return QuadrupleTankModel(p);
-  } catch (const std::invalid_argument &e) {
-    throw Error(AIDRL_E_INVALID_ARG, e.what());
-  }
+  return aidrl::sdk::model_or_invalid_arg([&] { return QuadrupleTankModel(p); });
 }
 
 using QuadrupleTankInfo = aidrl::sdk::PlantInfoStore<kTankCount, kOutputCount, kPumpCount>;

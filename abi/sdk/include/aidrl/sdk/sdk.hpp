@@ -27,5 +27,6 @@
 #include <aidrl/sdk/plugin_table.hpp>
 #include <aidrl/sdk/seeded_random.hpp>
 #include <aidrl/sdk/struct_size.hpp>
+#include <aidrl/sdk/value_checks.hpp>
 
 #endif  // AIDRL_SDK_SDK_HPP
