@@ -50,14 +50,9 @@ namespace {
 
 constexpr const char *kSection = "tracking";
 
-// The value of a quantity with its unit, "x1 = 0 cm" (or "x1 = 0").
+// A quantity with its unit, "x1 = 0 cm" (or "x1 = 0"), to four significant
+// digits for titles and report text (an equilibrium's 12.441864220183486 cm overflows a title).
 std::string named_value(const std::string &name, double value, const std::string &unit) {
-  return printable(name) + " = " + csv_number(value) + (unit.empty() ? "" : " " + printable(unit));
-}
-
-// The same to four significant digits: a description for titles and
-// report text (an equilibrium's 12.441864220183486 cm overflows a title).
-std::string short_named_value(const std::string &name, double value, const std::string &unit) {
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", value);
   return printable(name) + " = " + text + (unit.empty() ? "" : " " + printable(unit));
@@ -173,9 +168,8 @@ std::string describe_start_state(const PlantInfo &plant, const std::vector<doubl
                                  const std::string &what) {
   std::string values;
   for (std::size_t i = 0; i < state.size(); ++i)
-    values +=
-        (i ? ", " : "") +
-        short_named_value(i < plant.state_names.size() ? plant.state_names[i] : "x" + std::to_string(i + 1),
+    values += (i ? ", " : "") +
+              named_value(i < plant.state_names.size() ? plant.state_names[i] : "x" + std::to_string(i + 1),
                           state[i], i < plant.state_units.size() ? plant.state_units[i] : "");
   return what + " (" + values + ")";
 }
