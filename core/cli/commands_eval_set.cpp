@@ -9,10 +9,7 @@
 #include <aidrl/core/io.hpp>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-
-namespace fs = std::filesystem;
 
 namespace aidrl::cli {
 
@@ -24,20 +21,6 @@ struct EvalSetOptions : ManifestOptions {
   bool force = false;      ///< replace a file at the default --out
 };
 
-// Like simulate's --out: a file at the default path (one the user did not
-// name) is refused before the plant is opened, unless --force; a path given
-// on the command line is the user's choice and is replaced. Returns whether
-// a file was there.
-bool claim_out(const EvalSetOptions &o) {
-  std::error_code ec;
-  const bool existed = fs::symlink_status(o.out, ec).type() != fs::file_type::not_found;
-  if (existed && !o.out_given && !o.force)
-    throw Error("'" + o.out + "' already exists in " + fs::absolute(o.out).parent_path().string() +
-                " and would be replaced by the default --out; pass --force to replace it, or --out PATH to "
-                "write elsewhere");
-  return existed;
-}
-
 // Where the set comes from, for people and for --json.
 std::string source_of(Session &s) {
   const std::string &episodes = s.evaluation().text("episodes");
@@ -47,7 +30,8 @@ std::string source_of(Session &s) {
 }
 
 void run_eval_set(const EvalSetOptions &o) {
-  const bool existed = claim_out(o);
+  OutputFile out{o.out, o.out_given};
+  claim_output(out, o.force, "--out");
   install_stop_handlers();  // before the plant is opened
   auto session = open_session(load_manifest(o), o);
   const std::vector<EvalEpisode> &episodes = session->eval_episodes();
@@ -61,7 +45,7 @@ void run_eval_set(const EvalSetOptions &o) {
                 {"columns", eval_set_columns(session->plant().info())}});
   } else {
     std::printf("%s: %zu evaluation episodes (%s) written to %s%s\n", o.manifest.c_str(), episodes.size(),
-                source.c_str(), o.out.c_str(), existed ? " (replaced the file that was there)" : "");
+                source.c_str(), o.out.c_str(), replaced_note(out).c_str());
   }
 }
 

@@ -60,31 +60,6 @@ std::vector<double> parse_list(const std::string &text, const char *option) {
   return out;
 }
 
-// Default output files are never replaced silently. A file at a default
-// path (one the user did not name) is refused before anything runs, so a
-// rig is not driven for an hour only to fail at the end; --force replaces
-// it. A path given on the command line is the user's choice: it is
-// replaced, and the summary says so.
-struct OutputFile {
-  std::string path;
-  bool given = false;    ///< named on the command line
-  bool existed = false;  ///< a file was there when the command started
-};
-
-void claim_output(OutputFile &f, bool force, const char *option) {
-  if (f.path.empty()) return;
-  std::error_code ec;
-  f.existed = fs::symlink_status(f.path, ec).type() != fs::file_type::not_found;
-  if (f.existed && !f.given && !force)
-    throw Error("'" + f.path + "' already exists in " + fs::absolute(f.path).parent_path().string() +
-                " and would be replaced by the default " + option + "; pass --force to replace it, or " +
-                option + " PATH to write elsewhere");
-}
-
-std::string replaced_note(const OutputFile &f) {
-  return f.existed ? " (replaced the file that was there)" : "";
-}
-
 // A finished evaluation of the prior alone, to put the learner in context;
 // like any evaluation on a real-time plant it ends at a stop request.
 EvalResult evaluate_prior_alone(Session &s) {

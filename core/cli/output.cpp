@@ -1,6 +1,10 @@
 #include "output.hpp"
 
+#include <aidrl/core/errors.hpp>
+
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
 namespace aidrl::cli {
 
@@ -55,5 +59,20 @@ std::string eval_text(const EvalResult &e, const PlantInfo &plant) {
 }
 
 void print_json(const nlohmann::json &j) { std::printf("%s\n", j.dump(2).c_str()); }
+
+void claim_output(OutputFile &f, bool force, const char *option) {
+  namespace fs = std::filesystem;
+  if (f.path.empty()) return;
+  std::error_code ec;
+  f.existed = fs::symlink_status(f.path, ec).type() != fs::file_type::not_found;
+  if (f.existed && !f.given && !force)
+    throw Error("'" + f.path + "' already exists in " + fs::absolute(f.path).parent_path().string() +
+                " and would be replaced by the default " + option + "; pass --force to replace it, or " +
+                option + " PATH to write elsewhere");
+}
+
+std::string replaced_note(const OutputFile &f) {
+  return f.existed ? " (replaced the file that was there)" : "";
+}
 
 }  // namespace aidrl::cli

@@ -31,4 +31,20 @@ std::string eval_text(const EvalResult &e, const PlantInfo &plant);
 /// Prints a JSON object on stdout.
 void print_json(const nlohmann::json &j);
 
+/// An output file of a command. Default output files are never replaced
+/// silently: a file at a default path (one the user did not name) is
+/// refused before anything runs, so a rig is not driven for an hour only to
+/// fail at the end; --force replaces it. A path given on the command line
+/// is the user's choice: it is replaced, and the summary says so.
+struct OutputFile {
+  std::string path;
+  bool given = false;    ///< named on the command line
+  bool existed = false;  ///< a file was there when the command started
+};
+/// Records whether f exists, and throws Error for a file at the default
+/// path without --force (option: "--out", "--csv"). An empty path is no file.
+void claim_output(OutputFile &f, bool force, const char *option);
+/// " (replaced the file that was there)" when f existed, else "".
+std::string replaced_note(const OutputFile &f);
+
 }  // namespace aidrl::cli
