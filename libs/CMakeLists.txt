@@ -3,6 +3,8 @@
 #   double_tank_model  the double-tank ODE (plant plugin, rig emulator, tests)
 #   rig_protocol       the rig's serial framing (rig driver, emulator, tests)
 #   nn                 dense networks, GEMM kernels, Adam (learner plugins)
+#   learner_state      the learner plugins' state blob framing and reader
+#   offpolicy          replay buffer and target networks (SAC and TD3)
 #   prior_loops        per-loop gains and pairing of the P and PI priors
 # They are linked into MODULE plugins, so they take AIDRL_LIB_PROPERTIES
 # (top-level CMakeLists.txt).
@@ -10,4 +12,6 @@
 add_subdirectory(double_tank_model)
 add_subdirectory(rig_protocol)
 add_subdirectory(nn)
+add_subdirectory(learner_state)
+add_subdirectory(offpolicy)
 add_subdirectory(prior_loops)

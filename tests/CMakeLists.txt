@@ -4,7 +4,7 @@ include(Catch)
 # Tests of each plugin's internals live beside each other in tests/<plugin>/;
 # support/ holds the helpers they share (child processes, scratch folders);
 # layout/ checks the layering of the source tree itself.
-foreach(dir IN ITEMS layout support sdk double_tank pi_controller ppo serial_rig)
+foreach(dir IN ITEMS layout support sdk double_tank pi_controller ppo offpolicy serial_rig)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -8,8 +8,7 @@ set(AIDRL_PPO_CORE_SOURCES
   ppo_config.cpp
   ppo_loss.cpp
   ppo_state.cpp
-  rollout_buffer.cpp
-  state_blob.cpp)
+  rollout_buffer.cpp)
 list(TRANSFORM AIDRL_PPO_CORE_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
 # For tests/ppo, which builds benchmark variants of the core (Eigen's GEMM,
 # Eigen over OpenBLAS) from the same sources (with libs/nn's).
@@ -17,7 +16,7 @@ set(AIDRL_PPO_CORE_SOURCES "${AIDRL_PPO_CORE_SOURCES}" CACHE INTERNAL "Sources o
 
 add_library(aidrl_ppo_core STATIC ${AIDRL_PPO_CORE_SOURCES})
 target_include_directories(aidrl_ppo_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(aidrl_ppo_core PUBLIC aidrl::nn aidrl_sdk)
+target_link_libraries(aidrl_ppo_core PUBLIC aidrl::nn aidrl::learner_state aidrl_sdk)
 target_compile_options(aidrl_ppo_core PRIVATE ${AIDRL_EIGEN_WARNINGS})
 set_target_properties(aidrl_ppo_core PROPERTIES ${AIDRL_LIB_PROPERTIES})
 

@@ -26,9 +26,11 @@
 #include "ppo_loss.hpp"
 #include "rollout_buffer.hpp"
 
-namespace aidrl::ppo {
-
+namespace aidrl::learner_state {
 class BlobWriter;
+}  // namespace aidrl::learner_state
+
+namespace aidrl::ppo {
 
 /** What the host says about the learner besides its hyperparameters. */
 struct LearnerSetup {
@@ -114,7 +116,7 @@ class PpoLearner {
   void gather_minibatch(Index start, Index b);
   void gradient_step(Index b, bool train_policy, StepSums &sums);
   UpdateStats make_stats(const StepSums &sums, Index n, double explained_var, double ms) const;
-  void write_body(BlobWriter &w) const;
+  void write_body(learner_state::BlobWriter &w) const;
   void reserve_batch(Index max_batch);
 
   PpoConfig config_;

@@ -1,36 +1,26 @@
 // The learner's complete state: what save_state() writes and load_state()
-// checks and restores (blob layout in state_blob.hpp).
+// checks and restores (blob framing in learner_state/state_blob.hpp).
 #include <aidrl/sdk/error.hpp>
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
+#include "learner_state/state_blob.hpp"
 #include "ppo.hpp"
-#include "state_blob.hpp"
 
 namespace aidrl::ppo {
 namespace {
 
+using learner_state::BlobReader;
+using learner_state::BlobWriter;
+using learner_state::first_difference;
+using learner_state::kStateHeaderBytes;
+using learner_state::kStateTrailerBytes;
 using sdk::Error;
 
-/** The first "key=value" field where two canonical texts differ. */
-std::string first_difference(const std::string &saved, const std::string &ours) {
-  std::size_t a = 0, b = 0;
-  while (a < saved.size() || b < ours.size()) {
-    // Past the end of the shorter text its fields read as empty.
-    a = std::min(a, saved.size());
-    b = std::min(b, ours.size());
-    const std::size_t ea = std::min(saved.find(';', a), saved.size());
-    const std::size_t eb = std::min(ours.find(';', b), ours.size());
-    const std::string fa = saved.substr(a, ea - a), fb = ours.substr(b, eb - b);
-    if (fa != fb)
-      return "saved " + (fa.empty() ? "(nothing)" : fa) + ", this learner " + (fb.empty() ? "(nothing)" : fb);
-    a = ea + 1;
-    b = eb + 1;
-  }
-  return "";
-}
+/** The PPO state's magic and the format version this build reads. */
+constexpr learner_state::StateFormat kFormat = {{'A', 'I', 'D', 'R', 'L', 'P', 'P', 'O'}, 1, "PPO"};
 
 }  // namespace
 
@@ -74,13 +64,13 @@ std::size_t PpoLearner::state_size() const {
 
 void PpoLearner::save_state(uint8_t *out) const {
   BlobWriter w(out);
-  write_state_header(w, state_size());
+  write_state_header(w, kFormat, state_size());
   write_body(w);
   write_state_trailer(w, out);
 }
 
 void PpoLearner::load_state(const void *blob, std::size_t len) {
-  BlobReader r = open_state_blob(blob, len);
+  BlobReader r = open_state_blob(kFormat, blob, len);
   const auto malformed = [](const std::string &what) {
     return Error(AIDRL_E_FORMAT, "the state is malformed: " + what);
   };

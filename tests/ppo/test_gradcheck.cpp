@@ -116,6 +116,37 @@ TEST_CASE("MLP: every parameter of a 3-hidden-layer network", "[gradcheck]") {
   }
 }
 
+TEST_CASE("MLP: the input gradient, with and without the parameter gradients", "[gradcheck]") {
+  aidrl::nn::Rng rng(4);
+  for (const auto act : {aidrl::nn::Activation::kTanh, aidrl::nn::Activation::kRelu}) {
+    aidrl::nn::MlpSpec spec{5, {32, 16}, 1, act};
+    aidrl::nn::Mlp<double> net(spec, 0, 9);
+    Vector<double> params = Vector<double>::Zero(net.param_end());
+    aidrl::nn::init_mlp(net, params.data(), rng, aidrl::nn::MlpInit{});
+    Matrix<double> x = random_matrix(rng, 5, 9);
+    const Matrix<double> weight = random_matrix(rng, 1, 9);
+    const auto loss = [&] { return (weight.array() * net.forward(params.data(), x).array()).sum(); };
+    Vector<double> x_flat = Eigen::Map<Vector<double>>(x.data(), x.size());
+    const auto loss_of_input = [&] {
+      x = Eigen::Map<Matrix<double>>(x_flat.data(), 5, 9);
+      return loss();
+    };
+    const Vector<double> numeric = numeric_gradient(x_flat, loss_of_input);
+    loss_of_input();  // the forward pass at the unperturbed input
+    Vector<double> d_input = Vector<double>::Constant(x.size(), 99.0), grads_only = params * 0;
+    net.backward(params.data(), weight, nullptr, d_input.data());  // input only
+    INFO(aidrl::nn::activation_name(act));
+    CHECK(rel_error(d_input, numeric) < 1e-6);
+    // Both at once: the same input gradient and the parameter gradients of
+    // the three-argument pass.
+    Vector<double> d_input2 = d_input * 0, grads = params * 0;
+    net.backward(params.data(), weight, grads.data(), d_input2.data());
+    net.backward(params.data(), weight, grads_only.data());
+    CHECK(d_input2 == d_input);
+    CHECK(grads == grads_only);
+  }
+}
+
 TEST_CASE("PPO loss: gradient w.r.t. every parameter including log std", "[gradcheck]") {
   using namespace aidrl::ppo;
   aidrl::nn::Rng rng(4);

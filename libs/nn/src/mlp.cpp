@@ -79,6 +79,11 @@ ConstMatrixRef<S> Mlp<S>::forward(const S *params, const ConstMatrixRef<S> &x) {
 
 template <class S>
 void Mlp<S>::backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads) {
+  backward(params, d_out, grads, nullptr);
+}
+
+template <class S>
+void Mlp<S>::backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads, S *d_input) {
   const Index batch = batch_;
   eigen_assert(d_out.rows() == spec_.n_out && d_out.cols() == batch);
   Matrix<S> *dz = &grad_a_;  // dLoss/dZ of the current layer
@@ -88,11 +93,13 @@ void Mlp<S>::backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads)
     const DenseLayout &layer = layers_[l];
     const auto dz_l = dz->topLeftCorner(layer.out, batch);
     if (l == 0) {
-      dense_backward_params<S>(layer, dz_l, input_.leftCols(batch), grads);
+      if (grads != nullptr) dense_backward_params<S>(layer, dz_l, input_.leftCols(batch), grads);
+      if (d_input != nullptr)
+        dense_backward_input<S>(layer, params, dz_l, MatrixMap<S>(d_input, layer.in, batch), wt_);
       break;
     }
     const auto below = hidden_[l - 1].leftCols(batch);
-    dense_backward_params<S>(layer, dz_l, below, grads);
+    if (grads != nullptr) dense_backward_params<S>(layer, dz_l, below, grads);
     // dZ of the layer below in one product: (W^T dZ) * act'(below).
     auto dh = dx->topLeftCorner(layer.in, batch);
     dense_backward_input<S>(layer, params, dz_l, dh, wt_, backward_epilogue(spec_.activation), below.data(),

@@ -63,6 +63,12 @@ class Mlp {
    *  writes dLoss/dParameters into grads at this network's offsets
    *  (overwriting). */
   void backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads);
+  /** The same backward pass, also (or only) through to the input: with
+   *  grads NULL no parameter gradient is formed (an actor's loss through a
+   *  critic needs dQ/da, not the critic's own gradients, and skipping them
+   *  halves the pass); with d_input not NULL, dLoss/dInput (n_in x B,
+   *  contiguous column-major) is written there (overwriting). */
+  void backward(const S *params, const ConstMatrixRef<S> &d_out, S *grads, S *d_input);
 
  private:
   MlpSpec spec_;

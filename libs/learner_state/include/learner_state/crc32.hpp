@@ -3,14 +3,14 @@
  * CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), the checksum of
  * zlib and PNG: crc32("123456789") = 0xCBF43926.
  */
-#ifndef AIDRL_PPO_CRC32_HPP
-#define AIDRL_PPO_CRC32_HPP
+#ifndef AIDRL_LEARNER_STATE_CRC32_HPP
+#define AIDRL_LEARNER_STATE_CRC32_HPP
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 
-namespace aidrl::ppo {
+namespace aidrl::learner_state {
 
 namespace detail {
 constexpr std::array<uint32_t, 256> make_crc32_table() {
@@ -33,6 +33,6 @@ inline uint32_t crc32(const void *data, std::size_t n) {
   return c ^ 0xFFFFFFFFu;
 }
 
-}  // namespace aidrl::ppo
+}  // namespace aidrl::learner_state
 
-#endif  // AIDRL_PPO_CRC32_HPP
+#endif  // AIDRL_LEARNER_STATE_CRC32_HPP

@@ -1,14 +1,15 @@
 /**
  * @file state_blob.hpp
- * Byte-level writing and bounds-checked reading of the learner's state blob.
+ * Byte-level writing and bounds-checked reading of a learner plugin's state
+ * blob, shared by every learner so that each checks its blobs the same way.
  *
- * A blob is: 8-byte magic "AIDRLPPO", uint32 format version, uint32 zero,
- * uint64 total length, the body, and a CRC-32 of everything before it.
- * Numbers are in the machine's byte order (a blob moves between runs of
- * the same build, not between platforms).
+ * A blob is: the learner's 8-byte magic (e.g. "AIDRLPPO"), uint32 format
+ * version, uint32 zero, uint64 total length, the body, and a CRC-32 of
+ * everything before it. Numbers are in the machine's byte order (a blob
+ * moves between runs of the same build, not between platforms).
  */
-#ifndef AIDRL_PPO_STATE_BLOB_HPP
-#define AIDRL_PPO_STATE_BLOB_HPP
+#ifndef AIDRL_LEARNER_STATE_STATE_BLOB_HPP
+#define AIDRL_LEARNER_STATE_STATE_BLOB_HPP
 
 #include <cstddef>
 #include <cstdint>
@@ -16,12 +17,15 @@
 #include <string>
 #include <vector>
 
-namespace aidrl::ppo {
+namespace aidrl::learner_state {
 
-/** The blob's magic bytes. */
-constexpr char kStateMagic[8] = {'A', 'I', 'D', 'R', 'L', 'P', 'P', 'O'};
-/** The format version this build writes and reads. */
-constexpr uint32_t kStateFormatVersion = 1;
+/** Which learner's blob this is: its magic, the one format version this
+ *  build writes and reads, and its name in messages ("PPO"). */
+struct StateFormat {
+  char magic[8];        ///< first 8 bytes of every blob
+  uint32_t version;     ///< format version written and read
+  const char *learner;  ///< "not a <learner> learner state"
+};
 /** Bytes before the body: magic, version, reserved, total length. */
 constexpr std::size_t kStateHeaderBytes = 24;
 /** Bytes after the body: the CRC-32. */
@@ -97,14 +101,19 @@ class BlobReader {
 /** Checks magic, version, length and checksum of a whole blob and returns a
  *  reader over its body. Throws Error with AIDRL_E_FORMAT (malformed,
  *  truncated, corrupt) or AIDRL_E_VERSION (another format version). */
-BlobReader open_state_blob(const void *blob, std::size_t len);
+BlobReader open_state_blob(const StateFormat &format, const void *blob, std::size_t len);
 
 /** Writes the header for a blob of total_len bytes. */
-void write_state_header(BlobWriter &w, std::size_t total_len);
+void write_state_header(BlobWriter &w, const StateFormat &format, std::size_t total_len);
 
 /** Appends the CRC-32 of the first w.size() bytes of out. */
 void write_state_trailer(BlobWriter &w, const uint8_t *out);
 
-}  // namespace aidrl::ppo
+/** The first "key=value" field where two canonical config texts
+ *  ("key=value;key=value") differ, as "saved X, this learner Y"; "" when
+ *  they are equal. For the message of a state saved with other settings. */
+std::string first_difference(const std::string &saved, const std::string &ours);
 
-#endif  // AIDRL_PPO_STATE_BLOB_HPP
+}  // namespace aidrl::learner_state
+
+#endif  // AIDRL_LEARNER_STATE_STATE_BLOB_HPP
