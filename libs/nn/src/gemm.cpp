@@ -10,7 +10,10 @@
 namespace aidrl::nn {
 namespace {
 
-#if !defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_VECTORIZE) && EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32
+// The kernel needs fused multiply-adds and at least 16 vector registers:
+// AVX-512 (32 registers) or AVX2 with FMA (16).
+#if !defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_VECTORIZE) && \
+    (EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32 || defined(EIGEN_VECTORIZE_FMA))
 constexpr bool kHaveKernel = true;
 #else
 constexpr bool kHaveKernel = false;
@@ -18,12 +21,15 @@ constexpr bool kHaveKernel = false;
 
 namespace ei = Eigen::internal;
 
-/** Rows of C per register tile, in packets, and columns per tile. 4 x 6 =
- *  24 accumulators + 4 A packets fit the 32 registers, with B's elements
- *  broadcast from memory (embedded in the FMA). Measured on the target
- *  (128 x 128 x 256 floats): 4 x 4 gives 177 GFLOP/s, 4 x 5 and 4 x 6 230,
- *  4 x 7 228. */
-constexpr int kTilePackets = 4;
+/** Rows of C per register tile, in packets, and columns per tile.
+ *  AVX-512: 4 x 6 = 24 accumulators + 4 A packets fit the 32 registers, with
+ *  B's elements broadcast from memory (embedded in the FMA). Measured on an
+ *  AVX-512 EPYC (128 x 128 x 256 floats): 4 x 4 gives 177 GFLOP/s, 4 x 5 and
+ *  4 x 6 230, 4 x 7 228. AVX2: 2 x 6 = 12 accumulators + 2 A packets + the
+ *  broadcast fit the 16 registers. Measured on an AVX2 EPYC (256 x 256 x
+ *  256 floats): 2 x 6 86 GFLOP/s, 1 x 8 67, 3 x 4 62, 2 x 4 53; Eigen's
+ *  product 48. */
+constexpr int kTilePackets = EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32 ? 4 : 2;
 constexpr int kTileCols = 6;
 
 /** The store of one result packet: bias, accumulation, epilogue. h points

@@ -14,10 +14,12 @@
  *
  * The kernel is written with Eigen's packet primitives, so it is generic in
  * the scalar (float for training, double for the gradient tests). It is used
- * when the target has 32 vector registers (AVX-512), A's row count is a
- * multiple of the packet size and C has more than one column; everything
- * else, or a build with AIDRL_NN_EIGEN_GEMM defined, falls back to Eigen's
- * product (which honours EIGEN_USE_BLAS).
+ * when the target has fused multiply-adds and 32 vector registers (AVX-512:
+ * a 64 x 6 float tile) or 16 (AVX2 + FMA: a 16 x 6 tile, 86 against Eigen's
+ * 48 GFLOP/s at 256 x 256 x 256 floats on one AVX2 EPYC core), A's row count
+ * is a multiple of the packet size and C has more than one column;
+ * everything else, or a build with AIDRL_NN_EIGEN_GEMM defined, falls back
+ * to Eigen's product (which honours EIGEN_USE_BLAS).
  */
 #ifndef AIDRL_NN_GEMM_HPP
 #define AIDRL_NN_GEMM_HPP
