@@ -1,6 +1,7 @@
 # The `aidrl` command-line program.
 add_executable(aidrl
   main.cpp
+  arguments.cpp
   commands_check.cpp
   commands_eval_set.cpp
   commands_info.cpp

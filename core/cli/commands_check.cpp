@@ -1,11 +1,13 @@
 // `aidrl check PLUGIN`: the conformance checker for plugin authors
 // (core/src/check/checker.hpp; what each row means: docs/checking-a-plugin.md).
+#include "arguments.hpp"
 #include "cli.hpp"
 
 #include "../src/check/checker.hpp"
 
 #include <aidrl/core/errors.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
@@ -62,9 +64,10 @@ void add_check_command(CLI::App &app) {
       "Set a parameter of the plugin: name=value as in a manifest (strings need no quotes), repeatable");
   cmd->add_flag("--json", c->json, "Print one JSON document instead of the table");
   cmd->add_option("--seed", c->options.seed, "Seed of every random draw of the checks")
+      ->check(whole_number(0, UINT64_MAX, "NONNEGATIVE"))
       ->capture_default_str();
   cmd->add_option("--timeout", c->options.timeout_s, "Seconds one check may take before it counts as hung")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->capture_default_str();
   cmd->callback([c] { run_check(*c); });
 }

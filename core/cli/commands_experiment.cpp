@@ -1,5 +1,6 @@
 // `aidrl experiment`: every (method, seed) of an experiment file, in
 // parallel, resumable, shardable across machines.
+#include "arguments.hpp"
 #include "cli.hpp"
 #include "output.hpp"
 
@@ -7,6 +8,7 @@
 #include <aidrl/core/experiment.hpp>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 #include <unistd.h>
@@ -110,9 +112,10 @@ void add_experiment_command(CLI::App &app) {
       "experiment",
       "Train every (method, seed) of an experiment file in parallel; re-running skips finished runs "
       "and resumes interrupted ones");
-  cmd->add_option("file", o->file, "Experiment file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", o->file, "Experiment file (TOML)")->required()->check(input_file("experiment"));
   cmd->add_option("--out", o->out, "Output folder (default: runs/<experiment name>)");
-  cmd->add_option("-j,--jobs", o->jobs, "Parallel runs (default: the machine's cores)");
+  cmd->add_option("-j,--jobs", o->jobs, "Parallel runs (default: the machine's cores)")
+      ->check(whole_number(1, UINT_MAX, "POSITIVE"));
   cmd->add_option("--shard", o->shard, "Run only share I of N of the units (0 <= I < N), for job arrays");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
   cmd->add_flag("-v,--verbose", o->verbose, "Show informational log messages");

@@ -45,22 +45,23 @@ std::string range_text(const aidrl_param_info &p) {
   if (p.type == AIDRL_PARAM_BOOL) return "true|false";
   const bool lo = std::isfinite(p.min_value), hi = std::isfinite(p.max_value);
   if (!lo && !hi) return "";
-  auto num = [&](double v) {
-    ParamValue pv;
-    pv.type =
-        p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_INT_LIST ? AIDRL_PARAM_INT : AIDRL_PARAM_REAL;
-    pv.number = v;
-    return format_value(pv);
-  };
+  const bool integral = p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_INT_LIST;
+  auto num = [&](double v) { return display_number(v, integral); };
   return "[" + (lo ? num(p.min_value) : std::string("-inf")) + ", " +
          (hi ? num(p.max_value) : std::string("inf")) + "]";
 }
 
+// The default as a person writes it in a manifest ("150.0", not format_value's "1.5e+02").
 std::string default_text(const aidrl_param_info &p) {
   if (p.flags & AIDRL_PARAM_FLAG_OPTIONAL) return "(unset)";
   Schema s;
   s.params.push_back(&p);
-  return format_value(ParamSet::defaults(s).at(p.name));
+  const ParamValue v = ParamSet::defaults(s).at(p.name);
+  if (v.type == AIDRL_PARAM_REAL) return display_number(v.number, false);
+  if (v.type != AIDRL_PARAM_REAL_LIST) return format_value(v);
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.list.size(); ++i) out += (i ? ", " : "") + display_number(v.list[i], false);
+  return out + "]";
 }
 
 void describe_schema(const std::string &title, const std::string &subtitle, const Schema &schema,

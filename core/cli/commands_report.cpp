@@ -1,11 +1,13 @@
 // `aidrl report`: merges the run folders under some folders (the shards of
 // a job array, or several experiments' outputs) into one report: summary
 // CSV and JSON, gnuplot plots, report.md.
+#include "arguments.hpp"
 #include "cli.hpp"
 #include "output.hpp"
 
 #include <aidrl/core/report.hpp>
 
+#include <climits>
 #include <cstdio>
 
 namespace aidrl::cli {
@@ -112,11 +114,11 @@ void add_report_command(CLI::App &app) {
   cmd->add_option("dirs", o->sources,
                   "Folders holding run folders, searched recursively (e.g. the shards of a job array)")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(input_folder());
   cmd->add_option("--out", o->out, "Report folder (default: the first DIR/report)");
   cmd->add_option("--seed", o->seed,
                   "Seed whose policy the tracking plot shows (default: each method's first)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0, LLONG_MAX, "NONNEGATIVE"));
   cmd->add_option("--baseline", o->baseline,
                   "Baseline that sets the prior's level (label or id; default: the first)");
   cmd->add_option("--plugin-path", o->plugin_dirs, "Extra folder to search for plugins first, repeatable");

@@ -1,5 +1,6 @@
 // `aidrl evaluate`, `aidrl simulate` and `aidrl train`: the commands that
 // open a manifest and run its closed loop.
+#include "arguments.hpp"
 #include "cli.hpp"
 #include "output.hpp"
 #include "progress.hpp"
@@ -13,6 +14,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
@@ -420,7 +422,7 @@ void add_evaluate_command(CLI::App &app) {
       app.add_subcommand("evaluate", "Run the fixed evaluation set with the deterministic policy");
   add_manifest_options(*evaluate_cmd, *eo);
   evaluate_cmd->add_option("--checkpoint", eo->checkpoint, "Load the learner from this checkpoint")
-      ->check(CLI::ExistingFile);
+      ->check(input_file("checkpoint"));
   CLI::Option *csv_opt =
       evaluate_cmd
           ->add_option(
@@ -447,13 +449,13 @@ void add_simulate_command(CLI::App &app) {
   simulate_cmd
       ->add_option("--steps-each", so->steps_each,
                    "Samples per set point (default: [tracking] steps_each, else [task] episode_steps)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, INT_MAX, "POSITIVE"));
   simulate_cmd->add_option(
       "--initial,--x0", so->initial,
       "Start state, comma-separated, one value per state (default: [tracking] start_state, "
       "else the plant's nominal start state; a real-time plant starts where it is)");
   simulate_cmd->add_option("--checkpoint", so->checkpoint, "Load the learner from this checkpoint")
-      ->check(CLI::ExistingFile);
+      ->check(input_file("checkpoint"));
   CLI::Option *out_opt =
       simulate_cmd
           ->add_option(
@@ -462,7 +464,9 @@ void add_simulate_command(CLI::App &app) {
               "here is")
           ->capture_default_str();
   simulate_cmd->add_flag("--force", so->force, "Replace an existing file at the default --out path");
-  simulate_cmd->add_option("--seed", so->seed, "Seed of plant noise")->capture_default_str();
+  simulate_cmd->add_option("--seed", so->seed, "Seed of plant noise")
+      ->check(whole_number(0, UINT64_MAX, "NONNEGATIVE"))
+      ->capture_default_str();
   simulate_cmd->callback([so, out_opt] {
     so->out_given = out_opt->count() > 0;
     run_simulate(*so);
@@ -475,9 +479,9 @@ void add_train_command(CLI::App &app) {
       app.add_subcommand("train", "Train the learner (Algorithm 1) and evaluate it on a schedule");
   add_manifest_options(*train_cmd, *to);
   train_cmd->add_option("--seed", to->seed, "Training seed (overrides [training] seed)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0, LLONG_MAX, "NONNEGATIVE"));
   train_cmd->add_option("--steps", to->steps, "Environment steps (overrides [training] total_steps)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(0, LLONG_MAX, "NONNEGATIVE"));
   train_cmd->add_option("--out", to->out, "Run folder (default: runs/<manifest>-seed<N>)");
   train_cmd->add_flag("--resume", to->resume, "Continue the run in --out from its latest checkpoint");
   train_cmd->add_flag(

@@ -2,6 +2,7 @@
 // by default and one JSON object with --json; the exit status is 0 only on
 // success (1: the run failed, 2: the command line is wrong, 128 + N: stopped
 // by signal N, i.e. 130 for Ctrl-C, 143 for SIGTERM, 129 for SIGHUP).
+#include "arguments.hpp"
 #include "cli.hpp"
 
 #include <aidrl/core/errors.hpp>
@@ -80,7 +81,7 @@ void install_stop_handlers() {
 }
 
 void add_manifest_options(CLI::App &cmd, ManifestOptions &o) {
-  cmd.add_option("manifest", o.manifest, "Manifest file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd.add_option("manifest", o.manifest, "Manifest file (TOML)")->required()->check(input_file("manifest"));
   cmd.add_option("--set", o.overrides,
                  "Override a manifest value: section.key=value (TOML value; strings in quotes), repeatable");
   cmd.add_option("--plugin-path", o.plugin_dirs, "Extra folder to search for plugins first, repeatable");
@@ -135,7 +136,7 @@ int main(int argc, char **argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
-    return app.exit(e);
+    return aidrl::cli::report_parse_error(app, e, argc, argv);
   } catch (const aidrl::Error &e) {
     // An error after a stop request is most often that request's doing
     // (a report or a tuner that gave up): the stop is what the caller sees.

@@ -77,12 +77,22 @@ class ByteReader {
   std::size_t pos_ = 0;
 };
 
+// Why data too short or without the magic is no checkpoint, for the message.
+inline std::string not_a_checkpoint_reason(const std::string &data) {
+  if (data.empty()) return "the file is empty";
+  if (data.size() >= sizeof kCheckpointMagic &&
+      std::memcmp(data.data(), kCheckpointMagic, sizeof kCheckpointMagic) == 0)
+    return "it is truncated";
+  return "it does not begin with the checkpoint signature AIDRLCK";
+}
+
 // Checks magic, version and checksum; returns the payload after the version
 // without the checksum, and the version in *version_out.
 inline std::string checked_payload(const std::string &data, const std::string &path, uint32_t *version_out) {
   if (data.size() < sizeof kCheckpointMagic + 8 ||
       std::memcmp(data.data(), kCheckpointMagic, sizeof kCheckpointMagic) != 0)
-    throw DataError("'" + path + "' is not an aidrl checkpoint (bad magic)");
+    throw DataError("'" + path + "' is not an aidrl checkpoint (" + not_a_checkpoint_reason(data) +
+                    "); name a .ckpt file of a run folder (final.ckpt, checkpoints/latest.ckpt)");
   uint32_t version = 0;
   std::memcpy(&version, data.data() + sizeof kCheckpointMagic, sizeof version);
   if (version < kOldestCheckpointVersion || version > kCheckpointVersion)

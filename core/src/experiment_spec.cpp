@@ -3,7 +3,9 @@
 // tables. Every error names the file, the line and the key.
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/experiment.hpp>
+#include <aidrl/core/io.hpp>
 #include <aidrl/core/params.hpp>
+#include <aidrl/core/quote.hpp>
 #include <aidrl/core/task.hpp>
 
 #include "experiment_grid.hpp"
@@ -72,17 +74,24 @@ std::string manifest_path(const std::string &file, const toml::table &t, const s
   if (p.is_relative()) p = fs::absolute(fs::path(file)).parent_path() / p;
   p = p.lexically_normal();
   std::error_code ec;
+  if (fs::is_directory(p, ec))
+    throw ManifestError(at(file, *t.get("manifest")) + ": " + where + " manifest '" + rel +
+                        "' is a directory, not a manifest file (looked at " + p.string() + ")");
   if (!fs::is_regular_file(p, ec))
     throw ManifestError(at(file, *t.get("manifest")) + ": " + where + " manifest '" + rel +
                         "' does not exist (looked at " + p.string() + ")");
   return p.string();
 }
 
+// Read as every input is (read_regular_file: a folder or a FIFO is refused
+// by name before it is opened), then parsed.
 toml::table parse_experiment_file(const std::string &path) {
+  const FileContents file = read_regular_file(path, kMaxTextFileBytes);
+  if (!file.ok)
+    throw IoError("cannot read experiment " + quoted(path, kQuotePathMaxBytes) + ": " + file.problem);
   try {
-    return toml::parse_file(path);
+    return toml::parse(file.data, path);
   } catch (const toml::parse_error &e) {
-    if (!fs::exists(path)) throw IoError("cannot read experiment '" + path + "': no such file");
     throw ManifestError(path + ":" + std::to_string(e.source().begin.line) + ":" +
                         std::to_string(e.source().begin.column) +
                         ": TOML syntax error: " + std::string(e.description()));

@@ -98,7 +98,7 @@ void write_file_atomic(const std::string &path, const std::string &data) {
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return write_through(path, data);
     throw IoError("cannot write '" + path + "': it " +
-                  std::string(S_ISDIR(st.st_mode) ? "is a folder" : "is a special file") +
+                  std::string(S_ISDIR(st.st_mode) ? "is a directory" : "is a special file") +
                   "; name a file to write");
   }
   const fs::path target(path);
@@ -133,7 +133,7 @@ namespace {
 
 /// What a file that is not a regular file is, for a message.
 const char *file_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "is a folder";
+  if (S_ISDIR(mode)) return "is a directory";
   if (S_ISFIFO(mode)) return "is a FIFO";
   if (S_ISCHR(mode)) return "is a character device";
   if (S_ISBLK(mode)) return "is a block device";

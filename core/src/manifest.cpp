@@ -142,7 +142,7 @@ struct Converter {
       if (integral)
         fail(node, key,
              std::string("wrong type: expected an integer, got a real (") +
-                 std::to_string(node.as_floating_point()->get()) + ")");
+                 display_number(node.as_floating_point()->get(), false) + ")");
       v = node.as_floating_point()->get();
     } else {
       fail(node, key,
@@ -156,7 +156,7 @@ struct Converter {
       const int32_t type = p.type == AIDRL_PARAM_INT_LIST    ? AIDRL_PARAM_INT
                            : p.type == AIDRL_PARAM_REAL_LIST ? AIDRL_PARAM_REAL
                                                              : p.type;
-      msg << "value " << format_value(ParamValue{type, v, {}, {}, 0}) << " is out of range [" << p.min_value
+      msg << "value " << display_number(v, type == AIDRL_PARAM_INT) << " is out of range [" << p.min_value
           << ", " << p.max_value << "]" << (p.unit && *p.unit ? std::string(" ") + p.unit : "");
       fail(node, key, msg.str());
     }

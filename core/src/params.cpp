@@ -1,6 +1,7 @@
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/params.hpp>
 #include <aidrl/core/quote.hpp>
+#include <aidrl/sdk/format.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -90,6 +91,25 @@ static std::string format_number(double x, bool integral) {
   }
   std::string s(buf);
   if (s.find_first_of(".eE") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string display_number(double v, bool integral) {
+  // Below 2^63 every whole double converts to long long exactly.
+  if (integral && std::fabs(v) < 9223372036854775808.0) return std::to_string(static_cast<long long>(v));
+  std::string s = sdk::format_number(v);  // shortest round trip; "inf", "-inf", "nan"
+  const std::size_t e = s.find('e');
+  if (e != std::string::npos) {
+    // "1e+07" -> "1e7", "1e-06" -> "1e-6": the exponent as a person types it.
+    std::size_t digits = e + 1;
+    if (s[digits] == '+')
+      s.erase(digits, 1);
+    else if (s[digits] == '-')
+      ++digits;
+    while (digits + 1 < s.size() && s[digits] == '0') s.erase(digits, 1);
+  } else if (!integral && s.find_first_not_of("-0123456789") == std::string::npos) {
+    s += ".0";
+  }
   return s;
 }
 

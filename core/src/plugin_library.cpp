@@ -475,15 +475,23 @@ FoundPlugin PluginSearchPath::find(const std::string &name) const {
   }
   std::string msg =
       "plugin " + aidrl::quoted(name) + " not found: no " + printable(file) + " in the search path:";
-  for (const PluginFolder &folder : folders_)
-    msg += "\n  " + shown(folder.dir) + "  (" + origin_name(folder.origin) + ")";
+  for (const PluginFolder &folder : folders_) {
+    // A folder that is not there is the usual cause (a typo, an install elsewhere): say so.
+    std::error_code ec;
+    const fs::file_status st = fs::status(folder.dir, ec);
+    const char *state = fs::is_directory(st) ? "" : fs::exists(st) ? "; not a directory" : "; does not exist";
+    msg += "\n  " + shown(folder.dir) + "  (" + origin_name(folder.origin) + state + ")";
+  }
+  if (folders_.empty()) msg += "\n  (no folders)";
   std::vector<std::string> known;
   for (const FoundPlugin &f : list()) known.push_back(fs::path(f.path).stem().string().substr(6));
   const std::string hint = closest_match(name, known);
   if (!hint.empty()) msg += "\nDid you mean '" + hint + "'?";
   msg +=
-      "\nRun 'aidrl plugins' to list the plugins found. The manifest's folder is not searched: add a folder "
-      "with --plugin-path, AIDRL_PLUGIN_PATH or the manifest's [plugins] path = [\"folder\"].";
+      "\nThe manifest's folder is not searched: add a folder with --plugin-path DIR on the aidrl command line "
+      "(repeatable), AIDRL_PLUGIN_PATH=DIR1:DIR2 in the environment or the manifest's [plugins] path = "
+      "[\"DIR\"] (relative to the manifest), or install " +
+      printable(file) + " into one of the folders above. 'aidrl plugins' lists the plugins found.";
   throw PluginError(msg);
 }
 

@@ -1,4 +1,4 @@
-function e = aidrl_evaluate(h)
+function varargout = aidrl_evaluate(varargin)
 %AIDRL_EVALUATE Run the fixed evaluation set with the deterministic policy.
 %   E = AIDRL_EVALUATE(H) returns a struct with mean_return, std_return,
 %   mean_abs_error and std_abs_error (over episodes, population std; with
@@ -7,5 +7,5 @@ function e = aidrl_evaluate(h)
 %   output_mean_abs_error and output_std_abs_error (one row per output);
 %   the same figures as `aidrl evaluate --json` on the same manifest and
 %   checkpoint. Figures are in the plant's units (AIDRL_SIGNALS).
-  e = aidrl_mex('evaluate', h);
+  [varargout{1:max(nargout, 1)}] = aidrl_mex('evaluate', varargin{:});
 end

@@ -1,4 +1,4 @@
-function h = aidrl_open(manifest, base_dir)
+function varargout = aidrl_open(varargin)
 %AIDRL_OPEN Open an aidrl session from a manifest file or manifest text.
 %   H = AIDRL_OPEN(PATH) validates the manifest at PATH, loads its plugins
 %   and returns a uint64 session handle. Close it with AIDRL_CLOSE.
@@ -6,12 +6,10 @@ function h = aidrl_open(manifest, base_dir)
 %   relative paths (the evaluation episodes, plugins) against BASE_DIR.
 %
 %   Errors (a typo in the manifest, a missing plugin) are raised with
-%   identifier aidrl:open and the library's message naming file, line, key.
+%   identifier aidrl:open and the library's message naming file, line, key;
+%   arguments that are not non-empty character vectors with
+%   aidrl:badArgument, another number of them with aidrl:argumentCount.
 %
 %   See also AIDRL_TRAIN, AIDRL_EVALUATE, AIDRL_STEP, AIDRL_CLOSE.
-  if nargin == 1
-    h = aidrl_mex('open', manifest);
-  else
-    h = aidrl_mex('open_text', manifest, base_dir);
-  end
+  [varargout{1:max(nargout, 1)}] = aidrl_mex('open', varargin{:});
 end

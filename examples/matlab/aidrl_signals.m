@@ -1,4 +1,4 @@
-function g = aidrl_signals(h)
+function varargout = aidrl_signals(varargin)
 %AIDRL_SIGNALS Names and units of the session's plant signals.
 %   G = AIDRL_SIGNALS(H) returns a struct with the cell arrays state_names,
 %   state_units, output_names, output_units, input_names and input_units,
@@ -9,5 +9,5 @@ function g = aidrl_signals(h)
 %     g = aidrl_signals(h);
 %     e = aidrl_evaluate(h);
 %     fprintf('mean |e| %.4f %s per step\n', e.mean_abs_error, g.output_units{1});
-  g = aidrl_mex('signals', h);
+  [varargout{1:max(nargout, 1)}] = aidrl_mex('signals', varargin{:});
 end

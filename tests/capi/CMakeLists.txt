@@ -63,9 +63,11 @@ endif()
 if(AIDRL_SANITIZE)
   # Octave itself is not built with ASan: loading an instrumented libaidrl
   # into it would need libasan preloaded. The other tests cover the library.
-  add_test(NAME capi/octave_mex_demo
-    COMMAND sh -c "echo 'skipped: AIDRL_SANITIZE builds do not load into an uninstrumented Octave'; exit 77")
-  set_tests_properties(capi/octave_mex_demo PROPERTIES SKIP_RETURN_CODE 77)
+  foreach(name octave_mex_demo octave_mex_arguments)
+    add_test(NAME capi/${name}
+      COMMAND sh -c "echo 'skipped: AIDRL_SANITIZE builds do not load into an uninstrumented Octave'; exit 77")
+    set_tests_properties(capi/${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
 elseif(AIDRL_OCTAVE_CLI AND AIDRL_MKOCTFILE AND rc EQUAL 0 AND octave_includes)
   set(AIDRL_MEX_DIR "${CMAKE_BINARY_DIR}/matlab")
   add_library(aidrl_mex MODULE ${PROJECT_SOURCE_DIR}/examples/matlab/aidrl_mex.c)
@@ -79,7 +81,10 @@ else()
   message(STATUS "octave-cli/mkoctfile not found: the Octave MEX demo test is skipped (apt-get install octave-dev)")
   add_test(NAME capi/octave_mex_demo
     COMMAND sh -c "echo 'skipped: octave-cli and mkoctfile not found; install octave-dev (scripts/packages.txt) to run the MEX demo against the CLI'; exit 77")
-  set_tests_properties(capi/octave_mex_demo PROPERTIES SKIP_RETURN_CODE 77)
+  # The MEX argument checks (test_mex_arguments.cpp, one test per case) need Octave too.
+  add_test(NAME capi/octave_mex_arguments
+    COMMAND sh -c "echo 'skipped: octave-cli and mkoctfile not found; install octave-dev (scripts/packages.txt) to run the MEX argument checks'; exit 77")
+  set_tests_properties(capi/octave_mex_demo capi/octave_mex_arguments PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # --- A fixture plant with two outputs and two inputs in units other than the
@@ -97,6 +102,7 @@ add_executable(test_capi
   test_capi_signals.cpp
   test_capi_log.cpp
   test_examples.cpp
+  test_mex_arguments.cpp
   test_capi_trust.cpp
   # The queue is internal to libaidrl (hidden); its bound is tested directly.
   ${PROJECT_SOURCE_DIR}/capi/src/log_queue.cpp)

@@ -24,6 +24,7 @@ add_executable(test_core
   trainer_support.cpp
   test_reference_evaluation.cpp
   test_cli.cpp
+  test_cli_messages.cpp
   test_manifest_errors.cpp
   test_plugin_loading.cpp
   test_plugin_trust.cpp

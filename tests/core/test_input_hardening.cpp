@@ -220,7 +220,7 @@ TEST_CASE("read_file refuses a FIFO, a device and a folder at once, and a file o
   }
   SECTION("a folder") {
     CHECK_THAT(message_of<IoError>([&] { read_file(dir.path()); }),
-               Contains("is a folder, not a regular file"));
+               Contains("is a directory, not a regular file"));
   }
   SECTION("a missing file") {
     CHECK_THAT(message_of<IoError>([&] { read_file(dir.file("absent")); }), Contains("no such file"));
@@ -257,7 +257,7 @@ TEST_CASE("an evaluation set that is a FIFO, a device or a folder is a DataError
     CHECK_THAT(eval_set_error(dir, "/dev/null"), Contains("is a character device, not a regular file"));
   }
   SECTION("a folder") {
-    CHECK_THAT(eval_set_error(dir, dir.path()), Contains("is a folder, not a regular file"));
+    CHECK_THAT(eval_set_error(dir, dir.path()), Contains("is a directory, not a regular file"));
   }
 }
 
@@ -279,7 +279,7 @@ TEST_CASE("a manifest that is a FIFO, a device or a folder is an IoError, withou
   }
   SECTION("a folder") {
     CHECK_THAT(message_of<IoError>([&] { Manifest::load(dir.path()); }),
-               Contains("is a folder, not a regular file"));
+               Contains("is a directory, not a regular file"));
   }
 }
 

@@ -206,7 +206,7 @@ TEST_CASE("write_file_atomic refuses a folder as its target and leaves it as it 
   make_dirs(dir.file("out.csv"));
   REQUIRE_THROWS_AS(write_file_atomic(dir.file("out.csv"), "x"), IoError);
   REQUIRE_THROWS_WITH(write_file_atomic(dir.file("out.csv"), "x"),
-                      Catch::Contains("'" + dir.file("out.csv") + "'") && Catch::Contains("is a folder"));
+                      Catch::Contains("'" + dir.file("out.csv") + "'") && Catch::Contains("is a directory"));
   CHECK(fs::is_directory(dir.file("out.csv")));
 }
 

@@ -162,7 +162,7 @@ TEST_CASE("[tracking] for one output: a flat list, a scalar start state for ever
 }
 
 TEST_CASE("the resolved manifest records the tracking plan, which reads back the same", "[tracking]") {
-  for (const std::string text :
+  for (const std::string &text :
        {std::string(kDoubleTankP),
         std::string(kTwinLag) + "\n[tracking]\nsetpoints = [[1, 2.5], [10, 0.1]]\n"}) {
     aidrl::Session s = open(text);

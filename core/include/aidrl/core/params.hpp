@@ -61,6 +61,13 @@ class ParamSet {
 /// The manifest text of a value ("0.0019", "\"tanh\"", "[128, 128, 128]").
 std::string format_value(const ParamValue &value);
 
+/// A number as people write it, for messages and listings: the shortest
+/// text that reads back to the same double, with a plain exponent ("150.0",
+/// "1e-6", "1e7", "0.0003", "inf"; reals keep a ".0" so they read as reals,
+/// integral ones print as integers: "-5"). Unlike format_value's %g text,
+/// whose exponent forms ("1.5e+02") are kept where they are recorded.
+std::string display_number(double v, bool integral);
+
 /// Type name for people ("real", "integer", "list of integers").
 const char *param_type_name(int32_t type);
 
