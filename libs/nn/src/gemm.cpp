@@ -11,9 +11,10 @@ namespace aidrl::nn {
 namespace {
 
 // The kernel needs fused multiply-adds and at least 16 vector registers:
-// AVX-512 (32 registers) or AVX2 with FMA (16).
-#if !defined(AIDRL_NN_EIGEN_GEMM) && defined(EIGEN_VECTORIZE) && \
-    (EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS >= 32 || defined(EIGEN_VECTORIZE_FMA))
+// AVX-512 (32 registers) or AVX2 with FMA (16). (Not tested through
+// EIGEN_ARCH_DEFAULT_NUMBER_OF_REGISTERS, which is a sizeof() expression
+// that #if cannot evaluate on targets without AVX.)
+#if !defined(AIDRL_NN_EIGEN_GEMM) && (defined(EIGEN_VECTORIZE_AVX512) || defined(EIGEN_VECTORIZE_FMA))
 constexpr bool kHaveKernel = true;
 #else
 constexpr bool kHaveKernel = false;
