@@ -11,6 +11,8 @@ foreach(dir IN ITEMS layout support sdk double_tank pi_controller ppo offpolicy 
 endforeach()
 add_subdirectory(heater)
 add_subdirectory(quadruple_tank)
+add_subdirectory(td3)
+add_subdirectory(sac)
 
 if(AIDRL_BUILD_CORE)
   # Tests of the core, the CLI and the ABI; fixtures (plugins built only for

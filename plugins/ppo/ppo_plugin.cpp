@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "learner_state/learner_forwarding.hpp"
 #include "ppo.hpp"
 
 namespace {
@@ -135,10 +136,10 @@ LearnerSetup setup_of(const aidrl_learner_config &config) {
 }
 
 /** The learner class the SDK's table wraps (see plugin_table.hpp). */
-class PpoPlugin {
+class PpoPlugin : public aidrl::learner_state::LearnerForwarding<PpoLearner, UpdateStats> {
  public:
   PpoPlugin(const aidrl_host *host, const aidrl_learner_config &config)
-      : learner_(config_of(host), setup_of(config)) {
+      : LearnerForwarding(config_of(host), setup_of(config)) {
     Params(host).log(AIDRL_LOG_DEBUG,
                      std::to_string(learner_.net().n_trainable()) + " trainable parameters" +
                          (learner_.zero_mean_head() ? ", mean head initialised to zero" : ""));
@@ -146,37 +147,6 @@ class PpoPlugin {
 
   uint32_t n_obs() const { return static_cast<uint32_t>(learner_.net().spec().n_obs); }
   uint32_t n_action() const { return static_cast<uint32_t>(learner_.net().spec().n_action); }
-
-  void act(const double *obs, bool explore, double *action) { learner_.act(obs, explore, action); }
-
-  void observe(double reward, const double *next_obs, bool terminated, bool truncated) {
-    learner_.observe(reward, next_obs, terminated, truncated);
-  }
-
-  void update(aidrl_learner_stats *stats) {
-    stats_ = learner_.update();
-    // The host owns stats and its struct_size: fill what it has room for.
-    aidrl::sdk::fill_learner_stats(stats, static_cast<uint32_t>(UpdateStats::kCount),
-                                   UpdateStats::kNames.data(), stats_.values.data());
-  }
-
-  uint64_t state_size() const { return learner_.state_size(); }
-
-  uint64_t save_state(void *buf, uint64_t cap) const {
-    const std::size_t need = learner_.state_size();
-    if (cap < need)
-      throw Error(AIDRL_E_INVALID_ARG, "capacity " + std::to_string(cap) + " bytes, the state needs " +
-                                           std::to_string(need) + "; size the buffer with state_size");
-    learner_.save_state(static_cast<uint8_t *>(buf));
-    return need;
-  }
-
-  void load_state(const void *buf, uint64_t len) { learner_.load_state(buf, static_cast<std::size_t>(len)); }
-
- private:
-  PpoLearner learner_;
-  /** The values update() handed out; they stay valid until the next update. */
-  UpdateStats stats_;
 };
 
 constexpr aidrl_learner_api kApi = aidrl::sdk::learner_api<PpoPlugin>();

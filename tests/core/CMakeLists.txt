@@ -42,6 +42,7 @@ add_executable(test_core
   test_safety_and_options.cpp
   test_experiment.cpp
   test_experiment_processes.cpp
+  test_offpolicy_resume.cpp
   test_run_locks.cpp
   test_learning.cpp
   test_tracking.cpp)
@@ -52,5 +53,6 @@ target_compile_definitions(test_core PRIVATE
   AIDRL_TEST_FIXTURE_DIR="${AIDRL_TEST_PLUGIN_DIR}"
   AIDRL_TEST_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"
   AIDRL_TEST_CLI="$<TARGET_FILE:aidrl>")
-add_dependencies(test_core aidrl aidrl_test_fixtures aidrl_double_tank aidrl_p_controller aidrl_pi_controller aidrl_ppo)
+add_dependencies(test_core aidrl aidrl_test_fixtures aidrl_double_tank aidrl_p_controller aidrl_pi_controller aidrl_ppo
+                 aidrl_sac aidrl_td3)
 catch_discover_tests(test_core TEST_PREFIX "core/")

@@ -1,0 +1,184 @@
+// The plugin through its C table only: the built aidrl_sac.so loaded by the
+// one plugin host (aidrl::PluginHost, as the core loads it), its descriptor
+// and schema checked, and one learner driven with the schema's defaults
+// (plus overrides, validated by the host as a manifest's).
+#include <aidrl/core/errors.hpp>
+#include <aidrl/core/plugin_host.hpp>
+#include <aidrl/plugin.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using aidrl::PluginHost;
+
+aidrl_learner_config config(uint64_t seed = 3, int32_t residual = 1) {
+  aidrl_learner_config c{};
+  c.struct_size = sizeof c;
+  c.n_obs = 3;
+  c.n_action = 1;
+  c.residual = residual;
+  c.seed = seed;
+  c.steps_per_update = 200;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("plugin: descriptor and parameter schema with SB3's defaults", "[sac][plugin]") {
+  PluginHost host(AIDRL_SAC_PLUGIN_PATH);
+  const aidrl_plugin_descriptor *d = &host.descriptor();
+  CHECK(d->abi_major == 1);
+  CHECK(d->kind == AIDRL_KIND_LEARNER);
+  CHECK(std::string(d->name) == "sac");
+  const std::set<std::string> expected = {"learning_rate",
+                                          "adam_eps",
+                                          "hidden_sizes",
+                                          "activation",
+                                          "buffer_size",
+                                          "learning_starts",
+                                          "batch_size",
+                                          "tau",
+                                          "gamma",
+                                          "train_freq",
+                                          "gradient_steps",
+                                          "target_update_interval",
+                                          "ent_coef_mode",
+                                          "ent_coef",
+                                          "target_entropy_per_action",
+                                          "residual_init",
+                                          "initial_std",
+                                          "critic_warmup_steps"};
+  std::set<std::string> seen;
+  for (uint32_t i = 0; i < d->n_params; ++i) {
+    const aidrl_param_info &p = *d->params[i];
+    INFO("parameter " << p.name);
+    CHECK(seen.insert(p.name).second);
+    CHECK(std::string(p.doc).size() > 20);
+    if (p.type == AIDRL_PARAM_STRING) {
+      REQUIRE(p.choices != nullptr);
+      CHECK(("|" + std::string(p.choices) + "|").find("|" + std::string(p.default_text) + "|") !=
+            std::string::npos);
+    } else if (p.type != AIDRL_PARAM_INT_LIST) {
+      CHECK(p.min_value <= p.default_value);
+      CHECK(p.default_value <= p.max_value);
+    }
+  }
+  CHECK(seen == expected);
+  const aidrl::ParamSet &p = host.params();
+  CHECK(p.real("learning_rate") == 3e-4);
+  CHECK(p.real("adam_eps") == 1e-8);
+  CHECK(p.list("hidden_sizes") == std::vector<double>{256, 256});
+  CHECK(p.text("activation") == "relu");
+  CHECK(p.real("buffer_size") == 1e6);
+  CHECK(p.real("learning_starts") == 100);
+  CHECK(p.real("batch_size") == 256);
+  CHECK(p.real("tau") == 0.005);
+  CHECK(p.real("gamma") == 0.99);
+  CHECK(p.text("train_freq") == "step");
+  CHECK(p.real("gradient_steps") == 1);
+  CHECK(p.real("target_update_interval") == 1);
+  CHECK(p.text("ent_coef_mode") == "auto");
+  CHECK(p.real("ent_coef") == 1.0);
+  CHECK(p.real("target_entropy_per_action") == -1.0);
+  CHECK(p.text("residual_init") == "auto");
+  CHECK(p.real("initial_std") == 0.1);
+  CHECK(p.real("critic_warmup_steps") == 0);
+}
+
+TEST_CASE("plugin: create, act, observe, update, save and load through the table", "[sac][plugin]") {
+  PluginHost host(AIDRL_SAC_PLUGIN_PATH);
+  const aidrl_learner_api &a = host.learner_api();
+  host.set("hidden_sizes", "32, 32");  // keep the test fast
+  host.set("batch_size", 64.0);
+  const aidrl_learner_config cfg = config();
+  const aidrl::LearnerInstance first = host.create_learner(cfg);
+  REQUIRE(first.status() == AIDRL_OK);
+  aidrl_learner *const l = first.get();
+  aidrl_learner_stats stats{};
+  stats.struct_size = sizeof stats;
+  REQUIRE(a.update(l, &stats) == AIDRL_OK);  // nothing collected: not an error for SAC
+  REQUIRE(stats.count == 10);
+  CHECK(std::string(stats.names[7]) == "n_gradient_steps");
+  CHECK(stats.values[7] == 0.0);
+
+  double obs[3] = {0.2, -0.1, 0.5}, action = 1.0;
+  CHECK(a.act(l, obs, 3, 0, &action, 1) == AIDRL_OK);
+  CHECK(action == 0.0);                                         // residual: zero mean head
+  CHECK(a.observe(l, 0.0, obs, 3, 0, 0) == AIDRL_E_BAD_STATE);  // no open transition
+  for (int t = 0; t < 150; ++t) {
+    REQUIRE(a.act(l, obs, 3, 1, &action, 1) == AIDRL_OK);
+    obs[0] = 0.9 * obs[0] + 0.1 * action;
+    REQUIRE(a.observe(l, -std::fabs(obs[0] - obs[2]), obs, 3, 0, (t + 1) % 50 == 0) == AIDRL_OK);
+  }
+  REQUIRE(a.update(l, &stats) == AIDRL_OK);
+  CHECK(std::string(stats.names[0]) == "actor_loss");
+  CHECK(std::string(stats.names[2]) == "ent_coef");
+  CHECK(stats.values[7] == 50.0);  // 150 transitions, training from the 101st
+  CHECK(stats.values[8] == 150.0);
+  // 50 Adam steps of the entropy coefficient move log alpha by at most ~50 lr.
+  CHECK(stats.values[2] != 1.0);
+  CHECK(std::fabs(std::log(stats.values[2])) < 50 * 3e-4 * 1.01);
+
+  uint64_t size = 0, written = 0;
+  REQUIRE(a.state_size(l, &size) == AIDRL_OK);
+  std::vector<uint8_t> blob(size);
+  CHECK(a.save_state(l, blob.data(), size - 1, &written) == AIDRL_E_INVALID_ARG);
+  CHECK(std::string(a.last_error(l)).find("capacity") != std::string::npos);
+  REQUIRE(a.save_state(l, blob.data(), size, &written) == AIDRL_OK);
+  CHECK(written == size);
+  double before = 0, after = 0;
+  a.act(l, obs, 3, 0, &before, 1);
+  std::vector<uint8_t> bad = blob;
+  bad[bad.size() / 3] ^= 1;
+  CHECK(a.load_state(l, bad.data(), bad.size()) == AIDRL_E_FORMAT);
+  CHECK(std::string(a.last_error(l)).find("checksum") != std::string::npos);
+  a.act(l, obs, 3, 0, &after, 1);
+  CHECK(after == before);
+
+  const aidrl_learner_config cfg2 = config(77);
+  const aidrl::LearnerInstance second = host.create_learner(cfg2);
+  REQUIRE(second.status() == AIDRL_OK);
+  REQUIRE(a.load_state(second.get(), blob.data(), blob.size()) == AIDRL_OK);
+  double other = 0;
+  a.act(second.get(), obs, 3, 0, &other, 1);
+  CHECK(other == before);
+  CHECK(other != 0.0);  // 50 gradient steps moved the mean head off zero
+}
+
+TEST_CASE("plugin: bad parameters are refused by the host, bad sizes by create", "[sac][plugin]") {
+  PluginHost host(AIDRL_SAC_PLUGIN_PATH);
+  const auto refused = [&](const char *name, const char *text) {
+    INFO(name << " = " << text);
+    CHECK_THROWS_AS(host.set(name, text), aidrl::ManifestError);
+    CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(name));
+  };
+  refused("train_freq", "episode");
+  refused("gradient_steps", "-2");
+  refused("tau", "1.5");
+  refused("hidden_sizes", "256, 0");
+  refused("residual_init", "yes");
+  refused("initial_std", "0");
+  aidrl_learner_config zero = config();
+  zero.n_obs = 0;
+  const aidrl::LearnerInstance failed = host.create_learner(zero);
+  CHECK(failed.status() == AIDRL_E_INVALID_ARG);
+  CHECK(failed.error().find("observation size 0") != std::string::npos);
+}
+
+TEST_CASE("plugin: the debug log line counts the parameters", "[sac][plugin]") {
+  PluginHost host(AIDRL_SAC_PLUGIN_PATH);
+  host.set("hidden_sizes", "16");
+  const aidrl::LearnerInstance learner = host.create_learner(config());
+  REQUIRE(learner.status() == AIDRL_OK);
+  const std::vector<aidrl::LogLine> lines = host.log().lines();
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].level == AIDRL_LOG_DEBUG);
+  // Actor 3*16+16 + 16*2+2 = 98; each critic 4*16+16 + 16+1 = 97.
+  CHECK(lines[0].text == "98 actor and 194 critic parameters (and target critics), residual: mean head zero");
+}
