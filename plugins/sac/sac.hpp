@@ -19,6 +19,7 @@
 
 #include "nn/adam.hpp"
 #include "nn/random.hpp"
+#include "offpolicy/learner_setup.hpp"
 #include "offpolicy/replay_buffer.hpp"
 #include "sac_config.hpp"
 #include "sac_core.hpp"
@@ -29,13 +30,9 @@ class BlobWriter;
 
 namespace aidrl::sac {
 
-/** What the host says about the learner besides its hyperparameters. */
-struct LearnerSetup {
-  Index n_obs = 0;        ///< observation size
-  Index n_action = 0;     ///< action size
-  bool residual = false;  ///< the action is added to a prior controller's
-  uint64_t seed = 0;      ///< seed of every random draw
-};
+/** What the host says besides the hyperparameters (shared with the other
+ *  off-policy learner). */
+using LearnerSetup = offpolicy::LearnerSetup;
 
 /** Statistics since the previous update(), in the fixed order of kNames. */
 struct UpdateStats {

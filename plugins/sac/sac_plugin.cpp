@@ -121,22 +121,11 @@ SacConfig config_of(const aidrl_host *host) {
   }
 }
 
-/** What the host's learner config says besides the hyperparameters (1.0
- *  members only; steps_per_update does not size anything here). */
-LearnerSetup setup_of(const aidrl_learner_config &config) {
-  LearnerSetup s;
-  s.n_obs = config.n_obs;
-  s.n_action = config.n_action;
-  s.residual = config.residual != 0;
-  s.seed = config.seed;
-  return s;
-}
-
 /** The learner class the SDK's table wraps (see plugin_table.hpp). */
 class SacPlugin : public aidrl::learner_state::LearnerForwarding<SacLearner, UpdateStats> {
  public:
   SacPlugin(const aidrl_host *host, const aidrl_learner_config &config)
-      : LearnerForwarding(config_of(host), setup_of(config)) {
+      : LearnerForwarding(config_of(host), aidrl::offpolicy::setup_of(config)) {
     const auto &c = learner_.core();
     Params(host).log(AIDRL_LOG_DEBUG, std::to_string(c.actor().n_params()) + " actor and " +
                                           std::to_string(c.q1().n_params() + c.q2().n_params()) +

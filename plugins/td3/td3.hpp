@@ -22,6 +22,7 @@
 
 #include "nn/adam.hpp"
 #include "nn/random.hpp"
+#include "offpolicy/learner_setup.hpp"
 #include "offpolicy/replay_buffer.hpp"
 #include "td3_config.hpp"
 #include "td3_nets.hpp"
@@ -32,13 +33,9 @@ class BlobWriter;
 
 namespace aidrl::td3 {
 
-/** What the host says about the learner besides its hyperparameters. */
-struct LearnerSetup {
-  Index n_obs = 0;        ///< observation size
-  Index n_action = 0;     ///< action size
-  bool residual = false;  ///< the action is added to a prior controller's
-  uint64_t seed = 0;      ///< seed of every random draw
-};
+/** What the host says besides the hyperparameters (shared with the other
+ *  off-policy learner). */
+using LearnerSetup = offpolicy::LearnerSetup;
 
 /** Statistics of the gradient steps since the previous update(), in the
  *  fixed order of kNames. */

@@ -126,22 +126,11 @@ Td3Config config_of(const aidrl_host *host) {
   }
 }
 
-/** What the host's learner config says besides the hyperparameters (1.0
- *  members only, which the SDK has checked the config has). */
-LearnerSetup setup_of(const aidrl_learner_config &config) {
-  LearnerSetup s;
-  s.n_obs = config.n_obs;
-  s.n_action = config.n_action;
-  s.residual = config.residual != 0;
-  s.seed = config.seed;
-  return s;
-}
-
 /** The learner class the SDK's table wraps (see plugin_table.hpp). */
 class Td3Plugin : public aidrl::learner_state::LearnerForwarding<Td3Learner, UpdateStats> {
  public:
   Td3Plugin(const aidrl_host *host, const aidrl_learner_config &config)
-      : LearnerForwarding(config_of(host), setup_of(config)) {
+      : LearnerForwarding(config_of(host), aidrl::offpolicy::setup_of(config)) {
     Params(host).log(AIDRL_LOG_DEBUG,
                      std::to_string(learner_.nets().n_trainable()) + " trainable parameters" +
                          (learner_.residual_init() ? ", actor output initialised to zero" : ""));
