@@ -13,6 +13,7 @@
 #include <aidrl/sdk/params.hpp>
 #include <aidrl/sdk/plugin_table.hpp>
 #include <aidrl/sdk/struct_size.hpp>
+#include <aidrl/sdk/value_checks.hpp>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -115,11 +116,7 @@ PpoConfig read_config(const Params &p) {
 /** read_config(), with a text outside the schema's choices (a host that
  *  skipped its check) reported as the bad argument it is. */
 PpoConfig config_of(const aidrl_host *host) {
-  try {
-    return read_config(Params(host));
-  } catch (const std::invalid_argument &e) {
-    throw Error(AIDRL_E_INVALID_ARG, e.what());
-  }
+  return aidrl::sdk::model_or_invalid_arg([host] { return read_config(Params(host)); });
 }
 
 /** What the host's learner config says besides the hyperparameters. Every
