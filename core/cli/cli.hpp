@@ -20,7 +20,7 @@ struct ManifestOptions {
   std::vector<std::string> overrides;    ///< "section.key=value"
   std::vector<std::string> plugin_dirs;  ///< --plugin-path
   bool json = false;                     ///< one JSON object on stdout
-  bool verbose = false;                  ///< info-level log lines
+  int verbose = 0;                       ///< -v: info-level log lines, -vv: debug too
 };
 
 /// Adds MANIFEST, --set, --plugin-path, --json and --verbose to a command.

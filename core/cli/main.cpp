@@ -86,7 +86,7 @@ void add_manifest_options(CLI::App &cmd, ManifestOptions &o) {
                  "Override a manifest value: section.key=value (TOML value; strings in quotes), repeatable");
   cmd.add_option("--plugin-path", o.plugin_dirs, "Extra folder to search for plugins first, repeatable");
   cmd.add_flag("--json", o.json, "Print one JSON object instead of text");
-  cmd.add_flag("-v,--verbose", o.verbose, "Show informational log messages");
+  cmd.add_flag("-v,--verbose", o.verbose, "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
 }
 
 Manifest load_manifest(const ManifestOptions &o) {
@@ -102,7 +102,7 @@ Manifest load_manifest(const ManifestOptions &o) {
 }
 
 std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &o) {
-  if (o.verbose) default_logger().set_min_level(AIDRL_LOG_INFO);
+  if (o.verbose > 0) default_logger().set_min_level(o.verbose > 1 ? AIDRL_LOG_DEBUG : AIDRL_LOG_INFO);
   SessionOptions so;
   so.stop = &stop_flag();
   so.plugin_dirs = o.plugin_dirs;

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "nn/log_kernel_path.hpp"
 #include "ppo.hpp"
 
 namespace {
@@ -137,6 +138,7 @@ class PpoPlugin : public aidrl::learner_state::LearnerForwarding<PpoLearner, Upd
  public:
   PpoPlugin(const aidrl_host *host, const aidrl_learner_config &config)
       : LearnerForwarding(config_of(host), setup_of(config)) {
+    aidrl::nn::log_kernel_path(Params(host));
     Params(host).log(AIDRL_LOG_DEBUG,
                      std::to_string(learner_.net().n_trainable()) + " trainable parameters" +
                          (learner_.zero_mean_head() ? ", mean head initialised to zero" : ""));

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "nn/log_kernel_path.hpp"
 #include "sac.hpp"
 
 namespace {
@@ -123,6 +124,7 @@ class SacPlugin : public aidrl::learner_state::LearnerForwarding<SacLearner, Upd
  public:
   SacPlugin(const aidrl_host *host, const aidrl_learner_config &config)
       : LearnerForwarding(config_of(host), aidrl::offpolicy::setup_of(config)) {
+    aidrl::nn::log_kernel_path(Params(host));
     const auto &c = learner_.core();
     Params(host).log(AIDRL_LOG_DEBUG, std::to_string(c.actor().n_params()) + " actor and " +
                                           std::to_string(c.q1().n_params() + c.q2().n_params()) +

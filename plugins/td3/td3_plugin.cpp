@@ -20,6 +20,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "nn/log_kernel_path.hpp"
 #include "td3.hpp"
 
 namespace {
@@ -128,6 +129,7 @@ class Td3Plugin : public aidrl::learner_state::LearnerForwarding<Td3Learner, Upd
  public:
   Td3Plugin(const aidrl_host *host, const aidrl_learner_config &config)
       : LearnerForwarding(config_of(host), aidrl::offpolicy::setup_of(config)) {
+    aidrl::nn::log_kernel_path(Params(host));
     Params(host).log(AIDRL_LOG_DEBUG,
                      std::to_string(learner_.nets().n_trainable()) + " trainable parameters" +
                          (learner_.residual_init() ? ", actor output initialised to zero" : ""));

@@ -12,6 +12,7 @@
 #include <aidrl/core/session.hpp>
 #include <aidrl/core/trainer.hpp>
 
+#include "nn/kernel_path.hpp"
 #include "offpolicy_bench.hpp"
 
 #include <algorithm>
@@ -37,6 +38,9 @@ static void run_ppo_benchmarks(const std::string &manifest_path, bool quick) {
   const int repeats = quick ? 1 : 3;
   std::printf("aidrl benchmark (%s), manifest %s\n",
               quick ? "quick smoke run, figures not meaningful" : "full", manifest_path.c_str());
+  // The plugins choose their path the same way from the same CPU and
+  // environment (AIDRL_KERNEL); tests/ppo/ppo_bench times every path.
+  std::printf("GEMM kernel path %s\n", aidrl::nn::kernel_path_reason().c_str());
 
   // Training: the trainer as `aidrl train` runs it, without a run folder.
   double best_total = 0, best_train = 0, update_ms = 0;

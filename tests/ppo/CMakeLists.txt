@@ -2,6 +2,7 @@
 # and its benchmark (ppo_bench, not a test: run it by hand).
 add_executable(ppo_tests
   test_gemm.cpp
+  test_kernel_paths.cpp
   test_gradcheck.cpp
   test_nn_parts.cpp
   test_gae.cpp
@@ -48,4 +49,13 @@ if(AIDRL_BUILD_BENCHMARKS)
     add_executable(ppo_bench_openblas EXCLUDE_FROM_ALL ppo_bench.cpp)
     target_link_libraries(ppo_bench_openblas PRIVATE aidrl_ppo_core_openblas)
   endif()
+endif()
+
+# The same CLI binary and plugins on every kernel path (AIDRL_KERNEL).
+if(TARGET aidrl)
+  add_test(NAME ppo/kernel_paths_train
+    COMMAND ${CMAKE_COMMAND} -DAIDRL=$<TARGET_FILE:aidrl> -DMANIFEST=${PROJECT_SOURCE_DIR}/examples/residual_ppo.toml
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/kernel_paths -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_paths_train.cmake)
+  math(EXPR kernel_paths_timeout "120 * ${AIDRL_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(ppo/kernel_paths_train PROPERTIES TIMEOUT ${kernel_paths_timeout})
 endif()

@@ -8,18 +8,22 @@
  * forward+backward of both networks alone, so the update time can be read
  * against the arithmetic floor (6.2 GFLOP per update of 128-wide GEMMs).
  * Best-of-N figures are the ones to compare: the other core of the machine
- * may be busy. Usage: ppo_bench [updates=20]
+ * may be busy. Every figure is printed once per kernel path this CPU runs
+ * (generic, avx2, avx512; kernel_path.hpp), or for one path only.
+ * Usage: ppo_bench [updates=20 [generic|avx2|avx512]]
  */
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "actor_critic.hpp"
 #include "nn/gemm.hpp"
+#include "nn/kernel_path.hpp"
 #include "nn/random.hpp"
 #include "ppo.hpp"
 
@@ -27,6 +31,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using aidrl::nn::Index;
+using aidrl::nn::KernelPath;
 using aidrl::nn::Matrix;
 
 double seconds_since(Clock::time_point t0) {
@@ -61,8 +66,8 @@ const char *backend() {
 #elif defined(AIDRL_NN_EIGEN_GEMM)
   return "Eigen's own GEMM";
 #else
-  return aidrl::nn::gemm_uses_kernel<float>(128) ? "register-blocked packet kernel"
-                                                 : "Eigen's own GEMM (no AVX-512 kernel)";
+  return aidrl::nn::gemm_uses_kernel<float>(128) ? "register-blocked kernel"
+                                                 : "Eigen's own GEMM (baseline x86-64)";
 #endif
 }
 
@@ -132,21 +137,9 @@ void collect(aidrl::ppo::PpoLearner &learner, aidrl::nn::Rng &env) {
   }
 }
 
-}  // namespace
-
-int main(int argc, char **argv) {
-  const int updates = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
-  std::printf("ppo_bench: one thread, GEMM backend: %s\n", backend());
-#ifdef EIGEN_USE_BLAS
-  // OpenBLAS starts its own threads unless told otherwise.
-  const char *threads = std::getenv("OPENBLAS_NUM_THREADS");
-  std::printf("  OPENBLAS_NUM_THREADS=%s%s\n", threads ? threads : "(unset)",
-              threads && std::string(threads) == "1" ? "" : "  (set it to 1 for a one-thread figure)");
-#endif
-  std::printf("GEMMs of the hot path (float):\n");
-  bench_gemm();
-  bench_networks();
-
+/** The paper's update, timed over `updates` updates after two warm-ups;
+ *  returns the learner for the act() timings. */
+std::unique_ptr<aidrl::ppo::PpoLearner> bench_update(int updates) {
   aidrl::ppo::PpoConfig config;  // the paper's hyperparameters
   aidrl::ppo::LearnerSetup setup;
   setup.n_obs = 3;
@@ -154,14 +147,13 @@ int main(int argc, char **argv) {
   setup.residual = true;
   setup.seed = 7;
   setup.steps_per_update = 1000;
-  aidrl::ppo::PpoLearner learner(config, setup);
+  auto learner = std::make_unique<aidrl::ppo::PpoLearner>(config, setup);
   aidrl::nn::Rng env(11);
-
   std::vector<double> wall, internal;
   for (int u = 0; u < updates + 2; ++u) {
-    collect(learner, env);
+    collect(*learner, env);
     const auto t0 = Clock::now();
-    const aidrl::ppo::UpdateStats s = learner.update();
+    const aidrl::ppo::UpdateStats s = learner->update();
     const double ms = seconds_since(t0) * 1e3;
     if (u >= 2) {  // two warm-up updates
       wall.push_back(ms);
@@ -174,7 +166,10 @@ int main(int argc, char **argv) {
       "3x128 tanh):\n");
   std::printf("  %d updates: best %.2f ms  median %.2f ms  (update_ms stat: best %.2f ms)\n", updates, w.best,
               w.median, summarize(internal).best);
+  return learner;
+}
 
+void bench_act(aidrl::ppo::PpoLearner &learner) {
   const double obs[3] = {0.1, -0.4, 0.7};
   double action[1];
   const Summary a = time_calls([&] { learner.act(obs, false, action); }, 20000, 15);
@@ -186,5 +181,52 @@ int main(int argc, char **argv) {
       },
       1000, 15);
   std::printf("exploring act() + observe(): best %.3f us  median %.3f us\n", e.best * 1e6, e.median * 1e6);
+}
+
+/** The kernel paths to time: every one this CPU runs, widest last; a build
+ *  that always uses Eigen (AIDRL_NN_EIGEN_GEMM) has only its own. */
+std::vector<KernelPath> paths_to_time(const char *only) {
+#ifdef AIDRL_NN_EIGEN_GEMM
+  (void)only;
+  return {aidrl::nn::kernel_path()};
+#else
+  std::vector<KernelPath> out;
+  for (const KernelPath p : {KernelPath::kGeneric, KernelPath::kAvx2, KernelPath::kAvx512})
+    if (aidrl::nn::cpu_supports(p) &&
+        (only == nullptr || std::string(only) == aidrl::nn::kernel_path_name(p)))
+      out.push_back(p);
+  return out;
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  const int updates = argc > 1 ? std::max(1, std::atoi(argv[1])) : 20;
+  std::printf("ppo_bench: one thread; kernel path chosen at start: %s\n",
+              aidrl::nn::kernel_path_reason().c_str());
+#ifdef EIGEN_USE_BLAS
+  // OpenBLAS starts its own threads unless told otherwise.
+  const char *threads = std::getenv("OPENBLAS_NUM_THREADS");
+  std::printf("  OPENBLAS_NUM_THREADS=%s%s\n", threads ? threads : "(unset)",
+              threads && std::string(threads) == "1" ? "" : "  (set it to 1 for a one-thread figure)");
+#endif
+  const KernelPath chosen = aidrl::nn::kernel_path();
+  const std::vector<KernelPath> paths = paths_to_time(argc > 2 ? argv[2] : nullptr);
+  if (paths.empty()) {
+    std::fprintf(stderr, "ppo_bench: '%s' is not a kernel path this CPU runs (generic, avx2 or avx512)\n",
+                 argv[2]);
+    return 2;
+  }
+  for (const KernelPath path : paths) {
+    aidrl::nn::use_kernel_path(path);
+    std::printf("\n== kernel path %s, GEMM backend: %s\n", aidrl::nn::kernel_path_name(path), backend());
+    std::printf("GEMMs of the hot path (float):\n");
+    bench_gemm();
+    bench_networks();
+    const auto learner = bench_update(updates);
+    if (path == chosen) bench_act(*learner);
+  }
+  aidrl::nn::use_kernel_path(chosen);
   return 0;
 }

@@ -94,7 +94,9 @@ TEST_CASE("plugin messages: the debug log line has no plugin prefix", "[plugin]"
   const aidrl::LearnerInstance learner = h.host.create_learner(small_config());
   REQUIRE(learner.status() == AIDRL_OK);
   const std::vector<aidrl::LogLine> lines = h.host.log().lines();
-  REQUIRE(lines.size() == 1);
+  REQUIRE(lines.size() == 2);  // the kernel path, then the parameters
   CHECK(lines[0].level == AIDRL_LOG_DEBUG);
-  CHECK(lines[0].text == "163 trainable parameters, mean head initialised to zero");
+  CHECK(lines[0].text.rfind("GEMM kernel path ", 0) == 0);
+  CHECK(lines[1].level == AIDRL_LOG_DEBUG);
+  CHECK(lines[1].text == "163 trainable parameters, mean head initialised to zero");
 }

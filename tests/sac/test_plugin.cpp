@@ -177,8 +177,10 @@ TEST_CASE("plugin: the debug log line counts the parameters", "[sac][plugin]") {
   const aidrl::LearnerInstance learner = host.create_learner(config());
   REQUIRE(learner.status() == AIDRL_OK);
   const std::vector<aidrl::LogLine> lines = host.log().lines();
-  REQUIRE(lines.size() == 1);
+  REQUIRE(lines.size() == 2);  // the kernel path, then the parameters
   CHECK(lines[0].level == AIDRL_LOG_DEBUG);
+  CHECK(lines[0].text.rfind("GEMM kernel path ", 0) == 0);
+  CHECK(lines[1].level == AIDRL_LOG_DEBUG);
   // Actor 3*16+16 + 16*2+2 = 98; each critic 4*16+16 + 16+1 = 97.
-  CHECK(lines[0].text == "98 actor and 194 critic parameters (and target critics), residual: mean head zero");
+  CHECK(lines[1].text == "98 actor and 194 critic parameters (and target critics), residual: mean head zero");
 }

@@ -194,8 +194,9 @@ TEST_CASE("plugin: refused calls and parameters say what is wrong", "[td3][plugi
   CHECK(a.observe(l, -1.0, obs, 3, 0, 0) == AIDRL_OK);
 
   const std::vector<aidrl::LogLine> lines = host.log().lines();
-  REQUIRE(lines.size() == 1);
-  CHECK(lines[0].text == "275 trainable parameters, actor output initialised to zero");
+  REQUIRE(lines.size() == 2);  // the kernel path, then the parameters
+  CHECK(lines[0].text.rfind("GEMM kernel path ", 0) == 0);
+  CHECK(lines[1].text == "275 trainable parameters, actor output initialised to zero");
 
   const auto refused = [&](const char *name, const char *text) {
     INFO(name << " = " << text);

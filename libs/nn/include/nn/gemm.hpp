@@ -12,18 +12,19 @@
  * and broadcasts B's elements straight from memory runs at about 225 GFLOP/s
  * (the FMA peak measured on that core is 231). See tests/ppo/ppo_bench.cpp.
  *
- * The kernel is written with Eigen's packet primitives, so it is generic in
- * the scalar (float for training, double for the gradient tests). It is used
- * when the target has fused multiply-adds and 32 vector registers (AVX-512:
- * a 64 x 6 float tile) or 16 (AVX2 + FMA: a 16 x 6 tile, 86 against Eigen's
- * 48 GFLOP/s at 256 x 256 x 256 floats on one AVX2 EPYC core), A's row count
- * is a multiple of the packet size and C has more than one column;
- * everything else, or a build with AIDRL_NN_EIGEN_GEMM defined, falls back
- * to Eigen's product (which honours EIGEN_USE_BLAS).
+ * The kernel is written with intrinsics once per instruction set (AVX-512F:
+ * a 64 x 6 float tile; AVX2 + FMA: a 16 x 6 tile, 86 against Eigen's 48
+ * GFLOP/s at 256 x 256 x 256 floats on one AVX2 EPYC core) and the path is
+ * chosen at run time from the CPU (kernel_path.hpp; AIDRL_KERNEL forces
+ * one). The kernel serves products whose A has a row count that is a
+ * multiple of the path's packet (a single column of C, act()'s batch of
+ * one, in taller single-column tiles); everything else, the generic path, and a build with
+ * AIDRL_NN_EIGEN_GEMM defined go to Eigen's product (which honours EIGEN_USE_BLAS).
  */
 #ifndef AIDRL_NN_GEMM_HPP
 #define AIDRL_NN_GEMM_HPP
 
+#include "nn/epilogue.hpp"
 #include "nn/tensor.hpp"
 
 namespace aidrl::nn {
@@ -32,17 +33,6 @@ namespace aidrl::nn {
 enum class Op {
   kNormal,      ///< use B as given
   kTransposed,  ///< use B^T
-};
-
-/** What gemm() applies to each element of the result before storing it.
- *  Fusing it into the store saves a pass over C, which at these sizes costs
- *  as much as a tenth of the product. */
-enum class Epilogue {
-  kNone,      ///< store the value
-  kTanh,      ///< store tanh(value) (a hidden layer's forward pass)
-  kRelu,      ///< store max(0, value)
-  kTanhGrad,  ///< store value * (1 - H^2): dZ of a tanh layer with output H
-  kReluGrad,  ///< store value * [H > 0]: dZ of a ReLU layer with output H
 };
 
 /** Optional parts of a product: accumulation, bias, epilogue. */
@@ -68,10 +58,9 @@ void gemm(MatrixRef<S> c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b
 template <class S>
 void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S> &src);
 
-/** True when gemm() uses the register-blocked kernel for an A with m rows
- *  and a C of more than one column (a single column goes to Eigen's GEMV,
- *  as does everything when this is false). Exposed for tests and the
- *  benchmark. */
+/** True when gemm() uses the register-blocked kernel of the current path
+ *  (kernel_path()) for an A with m rows (everything goes to Eigen on the
+ *  generic path). Exposed for tests and the benchmark. */
 template <class S>
 bool gemm_uses_kernel(Index m);
 
