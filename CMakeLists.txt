@@ -17,7 +17,7 @@ option(AIDRL_BUILD_TESTS "Build the Catch2 tests" ON)
 option(AIDRL_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 find_package(Doxygen 1.9 QUIET COMPONENTS dot)
 option(AIDRL_BUILD_DOCS "Add the Doxygen 'docs' target and its tests" ${DOXYGEN_FOUND})
-option(AIDRL_NATIVE "Compile for this machine's CPU (-march=native): the PPO update relies on AVX2/AVX-512" ON)
+option(AIDRL_NATIVE "Compile the numeric code (libs/nn and the learners) for this machine's CPU (-march=native); the default build runs on any x86-64 and picks its GEMM kernels at run time" OFF)
 option(AIDRL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(AIDRL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies AIDRL_SANITIZE)" OFF)
 option(AIDRL_BUILD_CORE "Build the core, the CLI and the C API (OFF builds plugins and their tests only)" ON)
@@ -42,9 +42,6 @@ endif()
 # Static libraries linked into MODULE plugins: position independent, and
 # their symbols stay hidden there like the plugin's own.
 set(AIDRL_LIB_PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-if(AIDRL_NATIVE)
-  add_compile_options(-march=native)
-endif()
 if(AIDRL_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "AIDRL_FUZZ=ON needs clang for libFuzzer (this is ${CMAKE_CXX_COMPILER_ID}); configure a "
@@ -125,5 +122,12 @@ write_basic_package_version_file("${CMAKE_BINARY_DIR}/aidrlConfigVersion.cmake"
 install(FILES "${CMAKE_BINARY_DIR}/aidrlConfig.cmake" "${CMAKE_BINARY_DIR}/aidrlConfigVersion.cmake"
               cmake/AidrlPlugin.cmake cmake/aidrl_plugin.map
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
-install(EXPORT aidrlTargets NAMESPACE aidrl:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
+# Two export sets, so that a plugin author's find_package(aidrl COMPONENTS
+# plugin) loads the header-only targets alone: aidrlPluginTargets (abi, sdk)
+# and aidrlTargets (core, aidrl: the host, absent from a plugins-only build).
+install(EXPORT aidrlPluginTargets NAMESPACE aidrl:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
+if(AIDRL_BUILD_CORE)
+  install(EXPORT aidrlTargets NAMESPACE aidrl:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/aidrl")
+endif()
 install(DIRECTORY examples/ DESTINATION "${AIDRL_INSTALL_DATA_DIR}/examples")
+include(Packaging)

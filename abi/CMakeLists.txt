@@ -21,5 +21,8 @@ target_link_libraries(aidrl_sdk INTERFACE aidrl_abi)
 target_compile_features(aidrl_sdk INTERFACE cxx_std_17)
 set_target_properties(aidrl_sdk PROPERTIES EXPORT_NAME sdk)
 
-install(TARGETS aidrl_abi aidrl_sdk EXPORT aidrlTargets)
+# Their own export set (aidrlPluginTargets.cmake): find_package(aidrl
+# COMPONENTS plugin) loads only these, so a plugin author needs the headers
+# and nothing the host links (Eigen, toml++, Threads).
+install(TARGETS aidrl_abi aidrl_sdk EXPORT aidrlPluginTargets)
 install(DIRECTORY include/aidrl sdk/include/aidrl DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -31,7 +31,6 @@ target_link_libraries(aidrl_core PUBLIC aidrl_sdk PRIVATE tomlplusplus::tomlplus
 target_compile_options(aidrl_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(aidrl_core PRIVATE
   AIDRL_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"
-  AIDRL_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/aidrl/plugins"
   AIDRL_BUILD_CORE_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 set_target_properties(aidrl_core PROPERTIES EXPORT_NAME core OUTPUT_NAME aidrl_core
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}

@@ -26,9 +26,6 @@ namespace fs = std::filesystem;
 #ifndef AIDRL_BUILD_PLUGIN_DIR
 #define AIDRL_BUILD_PLUGIN_DIR ""
 #endif
-#ifndef AIDRL_INSTALL_PLUGIN_DIR
-#define AIDRL_INSTALL_PLUGIN_DIR ""
-#endif
 #ifndef AIDRL_BUILD_CORE_DIR
 #define AIDRL_BUILD_CORE_DIR ""
 #endif
@@ -445,9 +442,11 @@ PluginSearchPath PluginSearchPath::standard(const std::vector<std::string> &comm
   const bool in_build_tree =
       !lib_dir.empty() && *AIDRL_BUILD_CORE_DIR && fs::equivalent(lib_dir, AIDRL_BUILD_CORE_DIR, ec);
   if (in_build_tree && *AIDRL_BUILD_PLUGIN_DIR) p.append(AIDRL_BUILD_PLUGIN_DIR, PluginOrigin::build_tree);
+  // The install's own folder is found from where this library lies, never
+  // from a path compiled in: an install elsewhere (a scratch prefix, a
+  // moved tree) must not pick up /usr/local's plugins, nor /usr's its.
   if (!in_build_tree && !lib_dir.empty())
     p.append((fs::path(lib_dir) / "aidrl" / "plugins").string(), PluginOrigin::install_prefix);
-  if (*AIDRL_INSTALL_PLUGIN_DIR) p.append(AIDRL_INSTALL_PLUGIN_DIR, PluginOrigin::install_prefix);
   return p;
 }
 

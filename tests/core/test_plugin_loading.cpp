@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace aidrl;
@@ -190,6 +192,30 @@ TEST_CASE("AIDRL_PLUGIN_PATH: several folders in order, first match wins, list()
   for (const std::string &f : listed) CHECK(fs::path(f).filename().string().rfind("aidrl_", 0) == 0);
   // The real plugins of the build tree are on the path too.
   CHECK(std::count(listed.begin(), listed.end(), build_plugin_dir() + "/aidrl_double_tank.so") == 1);
+}
+
+TEST_CASE("the standard path holds only the folders named and this core's own, nothing compiled in",
+          "[plugins]") {
+  // This core runs from the build tree: its own folder is the build tree's,
+  // and no install folder (a compiled-in /usr/local/lib/aidrl/plugins was
+  // searched once, even by an install elsewhere) follows it.
+  auto folders_of = [](const PluginSearchPath &p) {
+    std::vector<std::string> out;
+    for (const PluginFolder &f : p.folders()) out.push_back(f.dir + " (" + origin_key(f.origin) + ")");
+    return out;
+  };
+  const std::string own = build_plugin_dir() + " (build_tree)";
+  {
+    EnvGuard none("AIDRL_PLUGIN_PATH", nullptr);
+    CHECK(folders_of(PluginSearchPath::standard()) == std::vector<std::string>{own});
+    CHECK(folders_of(PluginSearchPath::standard({"/cli/a", "/cli/b"}, {"/manifest/dir"})) ==
+          std::vector<std::string>{"/cli/a (command_line)", "/cli/b (command_line)",
+                                   "/manifest/dir (manifest)", own});
+  }
+  EnvGuard env("AIDRL_PLUGIN_PATH", "/env/a:/env/b");
+  CHECK(
+      folders_of(PluginSearchPath::standard({"/cli/a"})) ==
+      std::vector<std::string>{"/cli/a (command_line)", "/env/a (environment)", "/env/b (environment)", own});
 }
 
 TEST_CASE("AIDRL_PLUGIN_PATH is what a Session searches when no folder is given", "[plugins]") {

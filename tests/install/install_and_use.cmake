@@ -6,10 +6,12 @@
 #    needs are there;
 # 2. the installed `aidrl` finds its plugins in the prefix, not the build;
 # 3. examples/plant_plugin (as installed) builds against the package with
-#    find_package(aidrl) and aidrl_add_plugin(), `aidrl check` passes it,
+#    find_package(aidrl COMPONENTS plugin) and aidrl_add_plugin(), `aidrl
+#    check` passes it from its build folder (plugin_sdk_only.cmake installs it),
 #    and the installed `aidrl` trains ResidualPPO on it: the learner must
 #    match or beat the P prior;
-# 4. examples/c builds against aidrl::aidrl and runs with libaidrl.
+# 4. examples/c builds against aidrl::aidrl (find_package(aidrl), no
+#    COMPONENTS: everything) and runs with libaidrl.
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 
 foreach(v BUILD_DIR WORK_DIR CXX CC)
@@ -53,7 +55,8 @@ set(prefix "${WORK_DIR}/prefix")
 run(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 foreach(f bin/aidrl lib/libaidrl.so lib/libaidrl_core.so include/aidrl/aidrl.h include/aidrl/aidrl_callbacks.h
           include/aidrl/plugin.h include/aidrl/plugin_support.hpp lib/cmake/aidrl/aidrlConfig.cmake
-          lib/cmake/aidrl/AidrlPlugin.cmake lib/aidrl/plugins/aidrl_double_tank.so lib/aidrl/plugins/aidrl_ppo.so
+          lib/cmake/aidrl/AidrlPlugin.cmake lib/cmake/aidrl/aidrlPluginTargets.cmake lib/cmake/aidrl/aidrlTargets.cmake
+          lib/aidrl/plugins/aidrl_double_tank.so lib/aidrl/plugins/aidrl_ppo.so
           lib/aidrl/plugins/aidrl_p_controller.so share/aidrl/examples/plant_plugin/CMakeLists.txt
           share/aidrl/examples/c/aidrl_example.c share/aidrl/examples/residual_ppo.toml)
   if(NOT EXISTS "${prefix}/${f}")

@@ -149,7 +149,8 @@ class PluginHost {
   /// Throws PluginError saying what is wrong.
   explicit PluginHost(const std::string &path);
   /// Loads plugin name from the first of folders holding aidrl_<name>.so;
-  /// no other folder (no AIDRL_PLUGIN_PATH, no build tree) is searched.
+  /// no other folder (no AIDRL_PLUGIN_PATH, no build tree or install
+  /// folder) is searched.
   PluginHost(const std::string &name, const std::vector<std::string> &folders);
   PluginHost(const PluginHost &) = delete;
   PluginHost &operator=(const PluginHost &) = delete;

@@ -60,7 +60,7 @@ enum class PluginOrigin {
   manifest,       ///< the manifest's [plugins] path
   environment,    ///< AIDRL_PLUGIN_PATH
   build_tree,     ///< the plugins built next to this core
-  install_prefix  ///< the plugins installed with this core
+  install_prefix  ///< the plugins installed with this core: <libdir>/aidrl/plugins beside libaidrl_core.so
 };
 /// Text for an origin, as `aidrl plugins` shows it ("--plugin-path",
 /// "manifest [plugins] path", "AIDRL_PLUGIN_PATH", "build tree", "install prefix").
@@ -93,13 +93,18 @@ void check_plugin_name(const std::string &name, const std::string &context);
 
 /// Where plugins are looked for, in order: the --plugin-path folders, the
 /// manifest's [plugins] path, each folder of AIDRL_PLUGIN_PATH
-/// (':'-separated), the build tree, the install prefix. The first folder
-/// holding aidrl_<name>.so wins.
+/// (':'-separated), then the folder of this core's own plugins: the build
+/// tree's for a core that runs from the build tree, else the install's
+/// (<libdir>/aidrl/plugins, found from where libaidrl_core.so lies, so a
+/// moved install still finds its own). No other folder is compiled in: a
+/// plugin installed anywhere else must be named by one of the first three.
+/// The first folder holding aidrl_<name>.so wins.
 class PluginSearchPath {
  public:
   /// The path a command searches: command_line folders (relative to the
   /// current folder), then manifest folders (already absolute), then
-  /// AIDRL_PLUGIN_PATH, the build tree and the install prefix.
+  /// AIDRL_PLUGIN_PATH, then the build tree's or the install's own plugin
+  /// folder (one of the two, never both).
   static PluginSearchPath standard(const std::vector<std::string> &command_line = {},
                                    const std::vector<std::string> &manifest = {});
   /// The folders with their origins, in search order.
