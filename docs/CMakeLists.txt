@@ -1,5 +1,6 @@
 # The Doxygen target `docs`: the public C headers (plugin.h, aidrl.h,
-# aidrl_callbacks.h) and the guides in docs/, with warnings treated as errors
+# aidrl_callbacks.h), the SDK's umbrella plugin_support.hpp (the plugin
+# guide links to it) and the guides in docs/, with warnings treated as errors
 # so that an undocumented symbol or a broken reference fails the build.
 #
 #   cmake -B build -DAIDRL_BUILD_DOCS=ON && cmake --build build --target docs
@@ -8,6 +9,9 @@
 # The manifest reference is generated from the plugins' schemas by
 # generate-manifest-reference.sh on every docs build; the committed
 # docs/manifest-reference.md is checked against it by a test.
+#
+# `cmake --install` copies build/docs/html to share/doc/aidrl/html when it has
+# been built; the Debian package (cmake/Packaging.cmake) builds it first.
 find_package(Doxygen 1.9 COMPONENTS dot)
 if(NOT DOXYGEN_FOUND)
   message(STATUS "Doxygen not found: no 'docs' target (apt-get install doxygen graphviz)")
@@ -53,9 +57,8 @@ set(DOXYGEN_QUIET YES)
 set(DOXYGEN_HAVE_DOT YES)
 set(DOXYGEN_MARKDOWN_SUPPORT YES)
 set(DOXYGEN_AUTOLINK_SUPPORT YES)
-set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}/abi/include" "${PROJECT_SOURCE_DIR}/capi/include" "${CMAKE_CURRENT_SOURCE_DIR}" "${pages_dir}")
+set(DOXYGEN_STRIP_FROM_PATH "${PROJECT_SOURCE_DIR}/abi/include" "${PROJECT_SOURCE_DIR}/abi/sdk/include" "${PROJECT_SOURCE_DIR}/capi/include" "${CMAKE_CURRENT_SOURCE_DIR}" "${pages_dir}")
 set(DOXYGEN_FULL_PATH_NAMES YES)
-set(DOXYGEN_EXCLUDE_PATTERNS "*/plugin_support.hpp")
 # The headers use neither: keep the preprocessor from hiding a declaration.
 set(DOXYGEN_ENABLE_PREPROCESSING YES)
 set(DOXYGEN_MACRO_EXPANSION NO)
@@ -63,6 +66,7 @@ set(DOXYGEN_PREDEFINED "__cplusplus")
 
 doxygen_add_docs(docs
   "${PROJECT_SOURCE_DIR}/abi/include/aidrl/plugin.h"
+  "${PROJECT_SOURCE_DIR}/abi/sdk/include/aidrl/plugin_support.hpp"
   "${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl.h"
   "${PROJECT_SOURCE_DIR}/capi/include/aidrl/aidrl_callbacks.h"
   ${guides}
@@ -70,6 +74,15 @@ doxygen_add_docs(docs
 if(TARGET aidrl_manifest_reference)
   add_dependencies(docs aidrl_manifest_reference)
 endif()
+
+# The HTML pages go with an install only once built: the `docs` target runs
+# Doxygen on every build, too slow for `all`, so an install of a build
+# without them says how to add them instead of failing.
+set(html_dir "${CMAKE_CURRENT_BINARY_DIR}/html")
+install(CODE "if(NOT EXISTS \"${html_dir}/index.html\")
+  message(STATUS \"aidrl: no HTML documentation installed: ${html_dir} is not built (cmake --build ${CMAKE_BINARY_DIR} --target docs, then install again)\")
+endif()")
+install(DIRECTORY "${html_dir}/" DESTINATION "${CMAKE_INSTALL_DOCDIR}/html" OPTIONAL)
 
 if(AIDRL_BUILD_TESTS)
   # The docs build as a test, so CI fails on an undocumented symbol.

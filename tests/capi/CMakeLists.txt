@@ -77,6 +77,15 @@ elseif(AIDRL_OCTAVE_CLI AND AIDRL_MKOCTFILE AND rc EQUAL 0 AND octave_includes)
   set_target_properties(aidrl_mex PROPERTIES PREFIX "" SUFFIX ".mex" OUTPUT_NAME aidrl_mex
     C_STANDARD 99 C_EXTENSIONS OFF LIBRARY_OUTPUT_DIRECTORY "${AIDRL_MEX_DIR}")
   set(octave_defs AIDRL_TEST_OCTAVE="${AIDRL_OCTAVE_CLI}" AIDRL_TEST_MEX_DIR="${AIDRL_MEX_DIR}")
+  # Installed to LIBDIR/aidrl/matlab (a binary, so under lib) with the
+  # wrappers, so one addpath gives the API; the demos stay in
+  # share/aidrl/examples/matlab, beside the manifests they open. RUNPATH
+  # $ORIGIN/../.. is LIBDIR, where libaidrl.so is, for any prefix.
+  set_target_properties(aidrl_mex PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
+  install(TARGETS aidrl_mex LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}/aidrl/matlab")
+  file(GLOB mex_wrappers "${PROJECT_SOURCE_DIR}/examples/matlab/aidrl_*.m")
+  list(FILTER mex_wrappers EXCLUDE REGEX "_demo\\.m$")
+  install(FILES ${mex_wrappers} DESTINATION "${CMAKE_INSTALL_LIBDIR}/aidrl/matlab")
 else()
   message(STATUS "octave-cli/mkoctfile not found: the Octave MEX demo test is skipped (apt-get install octave-dev)")
   add_test(NAME capi/octave_mex_demo

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdlib>
 
+#include "nn/kernel_path.hpp"
 #include "td3.hpp"
 
 extern "C" void *__libc_malloc(std::size_t);
@@ -60,6 +61,14 @@ TEST_CASE("act, observe, update and the gradient step allocate nothing", "[td3][
   // GEMM kernel's 16 rows, so libs/nn hands those products to Eigen's GEMM,
   // which puts its packing blocks on the heap above 128 KB (about 8
   // allocations per step; docs/td3.md, "Performance").
+  // The guarantee is the kernels': the generic path (Eigen's product, also
+  // under AIDRL_KERNEL=generic) puts its packing blocks on the heap above
+  // 128 KB. So the widest path the CPU has is used whatever AIDRL_KERNEL says.
+  if (!aidrl::nn::use_kernel_path(aidrl::nn::best_kernel_path()) ||
+      aidrl::nn::kernel_path() == aidrl::nn::KernelPath::kGeneric) {
+    WARN("this CPU has only the generic kernel path, which allocates in Eigen's GEMM: not checked");
+    return;
+  }
   aidrl::td3::Td3Config c;
   c.hidden_sizes = {256, 256};
   c.batch_size = 256;
