@@ -88,11 +88,11 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # CLI, libaidrl and the MEX find libaidrl_core.so, which no Debian package provides.
 string(REGEX REPLACE "^/" "" _aidrl_staged_libdir "${CPACK_PACKAGING_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS "${_aidrl_staged_libdir}")
-# What dpkg-shlibdeps cannot see: find_package(aidrl) needs Eigen and toml++
-# for the host targets (aidrl::core, aidrl::aidrl), building against it
-# needs CMake and a compiler, `aidrl report` plots with gnuplot, the MEX
-# runs in Octave. None of it is needed to run the CLI, so they are only suggested.
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, g++, libeigen3-dev (>= 3.4), libtomlplusplus-dev (>= 3), gnuplot-nox, octave")
+# What dpkg-shlibdeps cannot see: building against the CMake package needs
+# CMake and a compiler (no other library: Eigen and toml++ are private to
+# the shared libraries), `aidrl report` plots with gnuplot, the MEX runs in
+# Octave. None of it is needed to run the CLI, so they are only suggested.
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "cmake, g++, gnuplot-nox, octave")
 
 # cpack builds the HTML documentation first (the Doxygen `docs` target runs
 # on every build, so no build of `all` makes it); see docs/CMakeLists.txt.

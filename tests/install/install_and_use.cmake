@@ -1,5 +1,5 @@
 # Installs aidrl into a fresh prefix and uses it as a user would:
-#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DCXX=<c++> -DCC=<cc>
+#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DLIBDIR=<libdir> -DCXX=<c++> -DCC=<cc>
 #         [-DSANITIZER_COMPILE_FLAGS="..." -DSANITIZER_LINK_FLAGS="..."] -P install_and_use.cmake
 #
 # 1. cmake --install <build> --prefix <scratch>/prefix, and the files a user
@@ -14,11 +14,18 @@
 #    COMPONENTS: everything) and runs with libaidrl.
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 
-foreach(v BUILD_DIR WORK_DIR CXX CC)
+foreach(v BUILD_DIR WORK_DIR CXX CC LIBDIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "install_and_use.cmake: -D${v}=... is required")
   endif()
 endforeach()
+
+# LIBDIR is the build's CMAKE_INSTALL_LIBDIR; an absolute one would install
+# outside the scratch prefix whatever --prefix says.
+if(IS_ABSOLUTE "${LIBDIR}")
+  message(FATAL_ERROR "install_and_use.cmake: LIBDIR=${LIBDIR} is absolute; configure with a relative CMAKE_INSTALL_LIBDIR "
+                      "(lib, lib/x86_64-linux-gnu): `cmake --install --prefix` ignores an absolute one")
+endif()
 
 function(run)
   cmake_parse_arguments(R "" "OUTPUT;WORKING_DIRECTORY" "COMMAND" ${ARGN})
@@ -53,11 +60,11 @@ set(prefix "${WORK_DIR}/prefix")
 
 # 1. Install.
 run(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
-foreach(f bin/aidrl lib/libaidrl.so lib/libaidrl_core.so include/aidrl/aidrl.h include/aidrl/aidrl_callbacks.h
-          include/aidrl/plugin.h include/aidrl/plugin_support.hpp lib/cmake/aidrl/aidrlConfig.cmake
-          lib/cmake/aidrl/AidrlPlugin.cmake lib/cmake/aidrl/aidrlPluginTargets.cmake lib/cmake/aidrl/aidrlTargets.cmake
-          lib/aidrl/plugins/aidrl_double_tank.so lib/aidrl/plugins/aidrl_ppo.so
-          lib/aidrl/plugins/aidrl_p_controller.so share/aidrl/examples/plant_plugin/CMakeLists.txt
+foreach(f bin/aidrl ${LIBDIR}/libaidrl.so ${LIBDIR}/libaidrl_core.so include/aidrl/aidrl.h include/aidrl/aidrl_callbacks.h
+          include/aidrl/plugin.h include/aidrl/plugin_support.hpp ${LIBDIR}/cmake/aidrl/aidrlConfig.cmake
+          ${LIBDIR}/cmake/aidrl/AidrlPlugin.cmake ${LIBDIR}/cmake/aidrl/aidrlPluginTargets.cmake ${LIBDIR}/cmake/aidrl/aidrlTargets.cmake
+          ${LIBDIR}/aidrl/plugins/aidrl_double_tank.so ${LIBDIR}/aidrl/plugins/aidrl_ppo.so
+          ${LIBDIR}/aidrl/plugins/aidrl_p_controller.so share/aidrl/examples/plant_plugin/CMakeLists.txt
           share/aidrl/examples/c/aidrl_example.c share/aidrl/examples/residual_ppo.toml)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the install lacks ${f}")

@@ -1,5 +1,5 @@
 # A plugin author's path through an installed aidrl, with the headers alone:
-#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DCXX=<c++>
+#   cmake -DBUILD_DIR=<build> -DWORK_DIR=<scratch> -DLIBDIR=<libdir> -DCXX=<c++>
 #         [-DSANITIZER_COMPILE_FLAGS="..." -DSANITIZER_LINK_FLAGS="..."] -P plugin_sdk_only.cmake
 #
 # 1. cmake --install <build> --prefix <scratch>/prefix;
@@ -10,18 +10,25 @@
 # 3. with the host's CMake targets deleted from the prefix and Eigen3,
 #    tomlplusplus and Threads made unfindable, examples/plant_plugin (as
 #    installed) configures, builds and installs with its INSTALL rule into
-#    <prefix>/lib/aidrl/plugins, and the installed `aidrl` lists it from
+#    <prefix>/<libdir>/aidrl/plugins, and the installed `aidrl` lists it from
 #    there and checks it with no --plugin-path; its search path is that
 #    folder alone;
 # 4. INSTALL DESTINATION elsewhere installs there, and aidrl finds that copy
 #    only once the folder is named (AIDRL_PLUGIN_PATH).
 cmake_minimum_required(VERSION 3.19)  # string(JSON), file(REAL_PATH)
 
-foreach(v BUILD_DIR WORK_DIR CXX)
+foreach(v BUILD_DIR WORK_DIR CXX LIBDIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "plugin_sdk_only.cmake: -D${v}=... is required")
   endif()
 endforeach()
+
+# LIBDIR is the build's CMAKE_INSTALL_LIBDIR; an absolute one would install
+# outside the scratch prefix whatever --prefix says.
+if(IS_ABSOLUTE "${LIBDIR}")
+  message(FATAL_ERROR "plugin_sdk_only.cmake: LIBDIR=${LIBDIR} is absolute; configure with a relative CMAKE_INSTALL_LIBDIR "
+                      "(lib, lib/x86_64-linux-gnu): `cmake --install --prefix` ignores an absolute one")
+endif()
 
 # run(COMMAND ... [OUTPUT var] [FAILS] [ENV NAME=value...]): runs a command
 # with no AIDRL_PLUGIN_PATH (a user's shell has none into our build) unless
@@ -60,10 +67,13 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 run(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}")
 file(REAL_PATH "${prefix}" real_prefix)  # the core finds its plugins from its own canonical path
-set(plugin_dir "${real_prefix}/lib/aidrl/plugins")
+set(plugin_dir "${real_prefix}/${LIBDIR}/aidrl/plugins")
 
 # configure(name body [FAILS] OUTPUT var): configures a one-file project
-# (no language: nothing is compiled) whose CMakeLists.txt is body.
+# (no language: nothing is compiled) whose CMakeLists.txt is body. With no
+# language CMake knows no library architecture, so find_package() would not
+# search lib/x86_64-linux-gnu: aidrl_DIR names the package's folder (the
+# plugin below, a CXX project, finds it through CMAKE_PREFIX_PATH alone).
 function(configure name body)
   cmake_parse_arguments(C "FAILS" "OUTPUT" "" ${ARGN})
   set(dir "${WORK_DIR}/probe/${name}")
@@ -72,7 +82,8 @@ function(configure name body)
   if(C_FAILS)
     set(fails FAILS)
   endif()
-  run(COMMAND ${CMAKE_COMMAND} -S "${dir}" -B "${dir}/build" "-DCMAKE_PREFIX_PATH=${prefix}" ${fails} OUTPUT out)
+  run(COMMAND ${CMAKE_COMMAND} -S "${dir}" -B "${dir}/build" "-DCMAKE_PREFIX_PATH=${prefix}"
+              "-Daidrl_DIR=${prefix}/${LIBDIR}/cmake/aidrl" ${fails} OUTPUT out)
   set(${C_OUTPUT} "${out}" PARENT_SCOPE)
 endfunction()
 
@@ -88,7 +99,7 @@ endforeach()
 message(STATUS "AIDRL_PLUGIN_DIR=${AIDRL_PLUGIN_DIR}")]])
 configure(plugin_only "find_package(aidrl REQUIRED COMPONENTS plugin)\n${report}" OUTPUT out)
 expect("${out}" "aidrl::abi: yes -- aidrl::sdk: yes -- aidrl::core: no -- aidrl::aidrl: no " "COMPONENTS plugin")
-expect("${out}" "AIDRL_PLUGIN_DIR=(${prefix}|${real_prefix})/lib/aidrl/plugins " "COMPONENTS plugin's AIDRL_PLUGIN_DIR")
+expect("${out}" "AIDRL_PLUGIN_DIR=(${prefix}|${real_prefix})/${LIBDIR}/aidrl/plugins " "COMPONENTS plugin's AIDRL_PLUGIN_DIR")
 configure(host "find_package(aidrl REQUIRED COMPONENTS core capi)\n${report}" OUTPUT out)
 expect("${out}" "aidrl::abi: yes -- aidrl::sdk: yes -- aidrl::core: yes -- aidrl::aidrl: yes " "COMPONENTS core capi")
 configure(unknown "find_package(aidrl REQUIRED COMPONENTS plugin sdk)" FAILS OUTPUT out)
@@ -111,15 +122,15 @@ expect("${out}" "aidrl_add_plugin\\(x\\): DESTINATION needs INSTALL" "DESTINATIO
 configure(dest_empty "${find}\naidrl_add_plugin(x SOURCES x.cpp INSTALL DESTINATION)" FAILS OUTPUT out)
 expect("${out}" "aidrl_add_plugin\\(x\\): DESTINATION has no folder" "an empty DESTINATION")
 configure(no_package "add_library(aidrl::sdk INTERFACE IMPORTED)
-include(\"${prefix}/lib/cmake/aidrl/AidrlPlugin.cmake\")\naidrl_add_plugin(x SOURCES x.cpp INSTALL)" FAILS OUTPUT out)
+include(\"${prefix}/${LIBDIR}/cmake/aidrl/AidrlPlugin.cmake\")\naidrl_add_plugin(x SOURCES x.cpp INSTALL)" FAILS OUTPUT out)
 expect("${out}" "aidrl_add_plugin\\(x\\): INSTALL without DESTINATION installs into AIDRL_PLUGIN_DIR" "INSTALL without the package")
 message(STATUS "aidrl_add_plugin() refuses each misuse with its message")
 
 # 3. The headers alone: without the host's CMake targets a host component is
 # refused, and the plugin still builds.
-file(GLOB host_targets "${prefix}/lib/cmake/aidrl/aidrlTargets*.cmake")
+file(GLOB host_targets "${prefix}/${LIBDIR}/cmake/aidrl/aidrlTargets*.cmake")
 if(NOT host_targets)
-  message(FATAL_ERROR "the install has no aidrlTargets*.cmake in ${prefix}/lib/cmake/aidrl")
+  message(FATAL_ERROR "the install has no aidrlTargets*.cmake in ${prefix}/${LIBDIR}/cmake/aidrl")
 endif()
 file(REMOVE ${host_targets})
 configure(host_missing "find_package(aidrl REQUIRED COMPONENTS core)" FAILS OUTPUT out)
