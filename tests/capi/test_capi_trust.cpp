@@ -37,7 +37,7 @@ struct PlantedFolder {
 
 }  // namespace
 
-TEST_CASE("aidrl_open_text does not load a plugin planted in base_dir; it uses the built-in one",
+TEST_CASE("aidrl_open_text does not load a plugin planted in base_dir, it uses the built-in one",
           "[capi][trust]") {
   PlantedFolder w;
   uint64_t h = 0;
