@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "nn/activation.hpp"
+#include "nn/adam.hpp"
 #include "nn/gemm.hpp"
 #include "nn/kernel_path.hpp"
 #include "ppo.hpp"
@@ -156,5 +157,51 @@ TEST_CASE("kernel paths: each path's PPO update equals the generic path's", "[ke
     INFO(aidrl::nn::kernel_path_name(p) << ": largest parameter difference " << moved);
     CHECK(moved < 1e-5);
     CHECK(moved > 0);  // the paths really differ (fused multiply-adds)
+  }
+}
+
+namespace {
+
+/** Row sums of a 131 x 37 block and three Adam steps over 1,003
+ *  parameters (odd sizes: every packet width leaves a scalar tail). */
+template <class S>
+std::pair<aidrl::nn::Vector<S>, aidrl::nn::Vector<S>> bias_grad_and_adam() {
+  std::srand(3);
+  const Matrix<S> dz = Matrix<S>::Random(140, 37);
+  aidrl::nn::Vector<S> sums(131);
+  aidrl::nn::row_sums_into<S>(sums.data(), dz.topRows(131));
+  aidrl::nn::Vector<S> p = aidrl::nn::Vector<S>::Random(1003);
+  aidrl::nn::Adam<S> adam(aidrl::nn::AdamConfig{}, p.size(), {aidrl::nn::AdamGroup{0, p.size(), 0}});
+  for (int step = 0; step < 3; ++step) {
+    const aidrl::nn::Vector<S> g = aidrl::nn::Vector<S>::Random(p.size());
+    adam.step(0, p.data(), g.data());
+  }
+  return {sums, p};
+}
+
+}  // namespace
+
+TEST_CASE("kernel paths: bias gradients and Adam steps equal the generic path's", "[kernel_path]") {
+  PathGuard guard;
+  REQUIRE(aidrl::nn::use_kernel_path(KernelPath::kGeneric));
+  const auto want_f = bias_grad_and_adam<float>();
+  const auto want_d = bias_grad_and_adam<double>();
+  for (const KernelPath p : kernel_paths()) {
+    REQUIRE(aidrl::nn::use_kernel_path(p));
+    INFO(aidrl::nn::kernel_path_name(p));
+    const auto got_f = bias_grad_and_adam<float>();
+    const auto got_d = bias_grad_and_adam<double>();
+    // Rounding only: sums in another order, and the compiler may contract
+    // the kernels' multiply-adds.
+    const auto close = [](const auto &got, const auto &want, double tol) {
+      const double err = static_cast<double>((got - want).cwiseAbs().maxCoeff() / want.cwiseAbs().maxCoeff());
+      INFO("largest relative difference " << err);
+      CHECK(err < tol);
+      CHECK(got.size() == want.size());
+    };
+    close(got_f.first, want_f.first, 1e-6);
+    close(got_f.second, want_f.second, 1e-6);
+    close(got_d.first, want_d.first, 1e-14);
+    close(got_d.second, want_d.second, 1e-14);
   }
 }

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
+
+#include "kernel_dispatch.hpp"
 
 namespace aidrl::nn {
 
@@ -29,6 +32,25 @@ void Adam<S>::step(std::size_t g, S *params, const S *grads) {
   const S c1 = static_cast<S>(1.0 - config_.beta1), c2 = static_cast<S>(1.0 - config_.beta2);
   const S eps = static_cast<S>(config_.eps);
 
+  if (const kernels::KernelTable *t = active_kernels()) {
+    const kernels::AdamArgs<S> args{params + group.begin,
+                                    m_.data() + group.begin,
+                                    v_.data() + group.begin,
+                                    grads + group.begin,
+                                    n,
+                                    b1,
+                                    c1,
+                                    b2,
+                                    c2,
+                                    step_size,
+                                    inv_sqrt_bias2,
+                                    eps};
+    if constexpr (std::is_same_v<S, float>)
+      t->adam_f32(args);
+    else
+      t->adam_f64(args);
+    return;
+  }
   using Array = Eigen::Array<S, Eigen::Dynamic, 1>;
   Eigen::Map<Array> p(params + group.begin, n), m(m_.data() + group.begin, n), v(v_.data() + group.begin, n);
   const Eigen::Map<const Array> gr(grads + group.begin, n);

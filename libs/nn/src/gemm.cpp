@@ -120,12 +120,26 @@ void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S> &src) {
   dst.noalias() = src.transpose();
 }
 
+template <class S>
+void row_sums_into(S *out, const ConstMatrixRef<S> &a) {
+  if (const kernels::KernelTable *t = kernels_in_use()) {
+    if constexpr (std::is_same_v<S, float>)
+      t->row_sums_f32(a.data(), a.rows(), a.cols(), a.outerStride(), out);
+    else
+      t->row_sums_f64(a.data(), a.rows(), a.cols(), a.outerStride(), out);
+    return;
+  }
+  VectorMap<S>(out, a.rows()).noalias() = a.rowwise().sum();
+}
+
 template void gemm<float>(MatrixRef<float>, const ConstMatrixRef<float> &, const ConstMatrixRef<float> &, Op,
                           const GemmOptions<float> &);
 template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double> &, const ConstMatrixRef<double> &,
                            Op, const GemmOptions<double> &);
 template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float> &);
 template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double> &);
+template void row_sums_into<float>(float *, const ConstMatrixRef<float> &);
+template void row_sums_into<double>(double *, const ConstMatrixRef<double> &);
 template bool gemm_uses_kernel<float>(Index);
 template bool gemm_uses_kernel<double>(Index);
 

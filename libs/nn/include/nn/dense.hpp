@@ -48,7 +48,7 @@ void dense_backward_params(const DenseLayout &l, const ConstMatrixRef<S> &dz, co
   gemm<S>(MatrixMap<S>(grads + l.w_offset, l.out, l.in), dz, x, Op::kTransposed);
   // A separate pass (1.2 us for 128 x 256 floats): fusing it into the dW
   // product would need a row of ones appended to X.
-  VectorMap<S>(grads + l.b_offset, l.out).noalias() = dz.rowwise().sum();
+  row_sums_into<S>(grads + l.b_offset, dz);
 }
 
 /** Input gradient dX = W^T dZ (in x B). wt_scratch (at least in x out) receives

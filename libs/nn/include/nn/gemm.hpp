@@ -58,6 +58,11 @@ void gemm(MatrixRef<S> c, const ConstMatrixRef<S> &a, const ConstMatrixRef<S> &b
 template <class S>
 void transpose_into(MatrixRef<S> dst, const ConstMatrixRef<S> &src);
 
+/** out = the row sums of A (out has A.rows() entries): the bias gradient
+ *  db = dZ 1, on the current kernel path. */
+template <class S>
+void row_sums_into(S *out, const ConstMatrixRef<S> &a);
+
 /** True when gemm() uses the register-blocked kernel of the current path
  *  (kernel_path()) for an A with m rows (everything goes to Eigen on the
  *  generic path). Exposed for tests and the benchmark. */
@@ -70,6 +75,8 @@ extern template void gemm<double>(MatrixRef<double>, const ConstMatrixRef<double
                                   const ConstMatrixRef<double> &, Op, const GemmOptions<double> &);
 extern template void transpose_into<float>(MatrixRef<float>, const ConstMatrixRef<float> &);
 extern template void transpose_into<double>(MatrixRef<double>, const ConstMatrixRef<double> &);
+extern template void row_sums_into<float>(float *, const ConstMatrixRef<float> &);
+extern template void row_sums_into<double>(double *, const ConstMatrixRef<double> &);
 extern template bool gemm_uses_kernel<float>(Index);
 extern template bool gemm_uses_kernel<double>(Index);
 

@@ -22,6 +22,8 @@ struct Avx2Float {
   static Packet sub(Packet a, Packet b) { return _mm256_sub_ps(a, b); }
   static Packet mul(Packet a, Packet b) { return _mm256_mul_ps(a, b); }
   static Packet fmadd(Packet a, Packet b, Packet c) { return _mm256_fmadd_ps(a, b, c); }
+  static Packet div(Packet a, Packet b) { return _mm256_div_ps(a, b); }
+  static Packet sqrt(Packet a) { return _mm256_sqrt_ps(a); }
   // Operand order as Eigen's pmax/pmin, so NaNs propagate the same way.
   static Packet max(Packet a, Packet b) { return _mm256_max_ps(b, a); }
   static Packet min(Packet a, Packet b) { return _mm256_min_ps(b, a); }
@@ -63,6 +65,8 @@ struct Avx2Double {
   static Packet sub(Packet a, Packet b) { return _mm256_sub_pd(a, b); }
   static Packet mul(Packet a, Packet b) { return _mm256_mul_pd(a, b); }
   static Packet fmadd(Packet a, Packet b, Packet c) { return _mm256_fmadd_pd(a, b, c); }
+  static Packet div(Packet a, Packet b) { return _mm256_div_pd(a, b); }
+  static Packet sqrt(Packet a) { return _mm256_sqrt_pd(a); }
   static Packet max(Packet a, Packet b) { return _mm256_max_pd(b, a); }
   static Packet keep_where_positive(Packet v, Packet h) {
     return _mm256_and_pd(_mm256_cmp_pd(_mm256_setzero_pd(), h, _CMP_LT_OQ), v);

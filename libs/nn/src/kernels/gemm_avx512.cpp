@@ -10,6 +10,7 @@ namespace aidrl::nn::kernels {
 namespace avx512 {
 
 #include "kernels/avx2_vectors.hpp"
+#include "kernels/elementwise.hpp"
 #include "kernels/register_tile.hpp"
 
 namespace {
@@ -27,6 +28,8 @@ struct Avx512Float {
   static Packet sub(Packet a, Packet b) { return _mm512_sub_ps(a, b); }
   static Packet mul(Packet a, Packet b) { return _mm512_mul_ps(a, b); }
   static Packet fmadd(Packet a, Packet b, Packet c) { return _mm512_fmadd_ps(a, b, c); }
+  static Packet div(Packet a, Packet b) { return _mm512_div_ps(a, b); }
+  static Packet sqrt(Packet a) { return _mm512_sqrt_ps(a); }
   static Packet max(Packet a, Packet b) { return _mm512_max_ps(b, a); }  // Eigen's operand order
   static Packet min(Packet a, Packet b) { return _mm512_min_ps(b, a); }
   static Packet keep_where_positive(Packet v, Packet h) {
@@ -64,6 +67,8 @@ struct Avx512Double {
   static Packet sub(Packet a, Packet b) { return _mm512_sub_pd(a, b); }
   static Packet mul(Packet a, Packet b) { return _mm512_mul_pd(a, b); }
   static Packet fmadd(Packet a, Packet b, Packet c) { return _mm512_fmadd_pd(a, b, c); }
+  static Packet div(Packet a, Packet b) { return _mm512_div_pd(a, b); }
+  static Packet sqrt(Packet a) { return _mm512_sqrt_pd(a); }
   static Packet max(Packet a, Packet b) { return _mm512_max_pd(b, a); }
   static Packet keep_where_positive(Packet v, Packet h) {
     return _mm512_maskz_mov_pd(_mm512_cmp_pd_mask(_mm512_setzero_pd(), h, _CMP_LT_OQ), v);
@@ -78,9 +83,18 @@ void gemm_f64(const GemmArgs<double> &g) { register_blocked_gemm<Avx512Double, 4
 }  // namespace avx512
 
 const KernelTable &avx512_table() {
-  static const KernelTable table{
-      avx512::Avx512Float::kSize,   avx512::Avx512Double::kSize,  8, 4, &avx512::gemm_f32, &avx512::gemm_f64,
-      &avx512::transpose_float_8x8, &avx512::transpose_double_4x4};
+  static const KernelTable table{avx512::Avx512Float::kSize,
+                                 avx512::Avx512Double::kSize,
+                                 8,
+                                 4,
+                                 &avx512::gemm_f32,
+                                 &avx512::gemm_f64,
+                                 &avx512::transpose_float_8x8,
+                                 &avx512::transpose_double_4x4,
+                                 &avx512::row_sums<avx512::Avx512Float>,
+                                 &avx512::row_sums<avx512::Avx512Double>,
+                                 &avx512::adam_step<avx512::Avx512Float>,
+                                 &avx512::adam_step<avx512::Avx512Double>};
   return table;
 }
 

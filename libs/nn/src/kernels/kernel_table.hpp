@@ -43,6 +43,19 @@ template <class S>
 using TransposeFn = void (*)(const S *src, Index rows, Index cols, Index src_stride, S *dst,
                              Index dst_stride);
 
+/** One Adam step over n parameters (adam.cpp computes the scalars). */
+template <class S>
+struct AdamArgs {
+  S *p, *m, *v;
+  const S *g;
+  Index n;
+  S b1, c1, b2, c2, step_size, inv_sqrt_bias2, eps;
+};
+
+/** out = the row sums of a rows x cols column-major A (any sizes). */
+template <class S>
+using RowSumsFn = void (*)(const S *a, Index rows, Index cols, Index lda, S *out);
+
 /** One instruction set's kernels. */
 struct KernelTable {
   int float_packet;   ///< gemm_f32 needs m % float_packet == 0
@@ -53,6 +66,10 @@ struct KernelTable {
   void (*gemm_f64)(const GemmArgs<double> &);
   TransposeFn<float> transpose_f32;
   TransposeFn<double> transpose_f64;
+  RowSumsFn<float> row_sums_f32;
+  RowSumsFn<double> row_sums_f64;
+  void (*adam_f32)(const AdamArgs<float> &);
+  void (*adam_f64)(const AdamArgs<double> &);
 };
 
 /** Defined in gemm_avx2.cpp (built with -mavx2 -mfma): call its functions
