@@ -59,3 +59,8 @@ if(TARGET aidrl)
   math(EXPR kernel_paths_timeout "120 * ${AIDRL_TEST_TIMEOUT_SCALE}")
   set_tests_properties(ppo/kernel_paths_train PROPERTIES TIMEOUT ${kernel_paths_timeout})
 endif()
+
+# The kernel objects export their table and nothing the linker could merge.
+add_test(NAME ppo/kernel_objects_export_only_their_table
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:aidrl_nn_avx2>;$<TARGET_OBJECTS:aidrl_nn_avx512>,$<SEMICOLON>>"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_objects_export.cmake)
