@@ -118,7 +118,8 @@ void add_experiment_command(CLI::App &app) {
       ->check(whole_number(1, UINT_MAX, "POSITIVE"));
   cmd->add_option("--shard", o->shard, "Run only share I of N of the units (0 <= I < N), for job arrays");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
-  cmd->add_flag("-v,--verbose", o->verbose, "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  cmd->add_flag("-v,--verbose", o->verbose,
+                "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
   cmd->callback([o] { run(*o); });
 }
 

@@ -126,7 +126,8 @@ void add_report_command(CLI::App &app) {
   cmd->add_flag("--no-closed-loop", o->no_closed_loop,
                 "Only read the logs: no tracking run, no control metrics (no plugins needed)");
   cmd->add_flag("--json", o->json, "Print one JSON object (summary.json) instead of text");
-  cmd->add_flag("-v,--verbose", o->verbose, "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  cmd->add_flag("-v,--verbose", o->verbose,
+                "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
   cmd->callback([o] { run(*o); });
 }
 

@@ -86,7 +86,8 @@ void add_manifest_options(CLI::App &cmd, ManifestOptions &o) {
                  "Override a manifest value: section.key=value (TOML value; strings in quotes), repeatable");
   cmd.add_option("--plugin-path", o.plugin_dirs, "Extra folder to search for plugins first, repeatable");
   cmd.add_flag("--json", o.json, "Print one JSON object instead of text");
-  cmd.add_flag("-v,--verbose", o.verbose, "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  cmd.add_flag("-v,--verbose", o.verbose,
+               "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
 }
 
 Manifest load_manifest(const ManifestOptions &o) {
