@@ -38,6 +38,9 @@ std::ptrdiff_t entries(const std::string &dir) {
 
 // A file this process's user cannot read. Root reads everything, so as root
 // the command runs as nobody (setpriv), in a folder nobody may enter.
+/** Runs the rest of a command line as nobody (the tests run as root in CI). */
+constexpr const char *kDropRoot = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+
 struct UnreadableFile {
   std::string path;
   std::string runner;  ///< prefix of the command line
@@ -48,11 +51,20 @@ UnreadableFile unreadable_file(const TempDir &dir, const std::string &name, cons
   write_text(f.path, text);
   REQUIRE(::chmod(f.path.c_str(), 0) == 0);
   REQUIRE(::chmod(dir.path().c_str(), 0755) == 0);
-  if (::geteuid() == 0) f.runner = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  if (::geteuid() == 0) f.runner = kDropRoot;
   return f;
 }
 
-bool can_drop_root() { return ::geteuid() != 0 || std::system("setpriv --help > /dev/null 2>&1") == 0; }
+/** True when an unreadable file can be tested: not root, or root with
+ *  setpriv and a build the unprivileged user (nobody) can run and whose
+ *  examples it can read (not so in a clone under a private home or /root). */
+bool can_drop_root() {
+  if (::geteuid() != 0) return true;
+  const std::string as_nobody = std::string(kDropRoot);
+  return std::system("setpriv --help > /dev/null 2>&1") == 0 &&
+         std::system((as_nobody + shell_quote(cli_path()) + " plugins > /dev/null 2>&1").c_str()) == 0 &&
+         std::system((as_nobody + "test -r " + example("residual_ppo.toml")).c_str()) == 0;
+}
 
 }  // namespace
 
@@ -238,7 +250,7 @@ TEST_CASE("a manifest that is a directory says so, and names a run folder's mani
 
 TEST_CASE("an unreadable manifest says permission denied", "[cli][messages][files]") {
   if (!can_drop_root()) {
-    WARN("running as root without setpriv: cannot make a file unreadable");
+    WARN("running as root, and nobody cannot run this build (no setpriv, or a private folder): not tested");
     return;
   }
   TempDir dir;
@@ -291,7 +303,7 @@ TEST_CASE("a missing, empty or foreign checkpoint says which", "[cli][messages][
 
 TEST_CASE("an unreadable checkpoint says permission denied", "[cli][messages][files]") {
   if (!can_drop_root()) {
-    WARN("running as root without setpriv: cannot make a file unreadable");
+    WARN("running as root, and nobody cannot run this build (no setpriv, or a private folder): not tested");
     return;
   }
   TempDir dir;
