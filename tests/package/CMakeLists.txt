@@ -20,7 +20,14 @@ endforeach()
 if(NOT CMAKE_CPACK_COMMAND)
   list(APPEND missing cpack)
 endif()
-if(missing)
+if(AIDRL_SANITIZE)
+  # A sanitized build is not a package anyone installs (its binaries need
+  # libasan and abort on a leak); the Release build of CI's first stage
+  # packs and checks the real one.
+  add_test(NAME ${name} COMMAND sh -c "echo 'skipped: AIDRL_SANITIZE=ON builds are not packaged'; exit 77")
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 LABELS package)
+  return()
+elseif(missing)
   list(JOIN missing ", " missing)
   add_test(NAME ${name} COMMAND sh -c
     "echo 'skipped: the Debian package test needs cpack, dpkg-deb, dpkg-shlibdeps and file; missing: ${missing} (apt-get install dpkg-dev file)'; exit 77")
