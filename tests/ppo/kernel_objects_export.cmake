@@ -1,5 +1,5 @@
-# The instruction-set kernel objects define exactly one external symbol
-# each, their table (avx2_table(), avx512_table()): anything else with
+# The instruction-set kernel objects define exactly one external function
+# each, their table (avx2_table(), avx512_table()): any other code with
 # external linkage (an Eigen or standard-library inline function, a
 # template instance) could be merged by the linker with the baseline copy
 # of the same name, and an AVX-512 copy chosen for every caller would crash
@@ -11,7 +11,8 @@ foreach(object IN LISTS OBJECTS)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${NM} failed on ${object}")
   endif()
-  string(REGEX MATCHALL "[^\n]+" lines "${out}")
+  # Code only (T, W): clang's UBSan adds weak typeinfo data (V), no code.
+  string(REGEX MATCHALL "[^\n]* [TW] [^\n]*" lines "${out}")
   list(LENGTH lines n)
   get_filename_component(name "${object}" NAME)
   string(REGEX REPLACE "^gemm_([a-z0-9]+)\\.cpp\\.o$" "\\1" isa "${name}")
