@@ -7,6 +7,7 @@
 
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/io.hpp>
+#include <aidrl/core/logging.hpp>
 #include <aidrl/core/quote.hpp>
 #include <aidrl/core/stop_request.hpp>
 #include <aidrl/core/tracking.hpp>
@@ -380,6 +381,10 @@ void run_train(TrainOptions o) {
   Trainer trainer(*session, o.out);
   if (o.resume && !previous.empty())
     trainer.resume(previous, o.force ? ResumeMode::Force : ResumeMode::Strict);
+  else if (o.resume)  // not an error: a job array's first attempt resumes nothing
+    default_logger().log(
+        AIDRL_LOG_WARNING, "train",
+        "--resume: run folder '" + o.out + "' holds no checkpoint yet, so training starts at step 0");
   ProgressDisplay progress(o.no_progress, session->plant().info());
   TrainOutcome outcome = trainer.run(&progress);
   progress.finish();

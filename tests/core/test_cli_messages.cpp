@@ -374,3 +374,15 @@ TEST_CASE("report names a missing folder and a file given as one", "[cli][messag
       Contains("dirs: cannot read 'a.toml': is a file, not a directory; name the folders that hold the "
                "run folders"));
 }
+
+TEST_CASE("train --resume on a folder with no checkpoint warns and starts at step 0",
+          "[cli][messages][files]") {
+  TempDir dir;
+  const CommandResult r = aidrl_in(dir.path(), "train " + example("residual_ppo.toml") +
+                                                   " --steps 200 --out fresh --resume --no-progress");
+  CHECK(r.exit_status == 0);
+  CHECK_THAT(r.output,
+             Contains("aidrl: warning: train: --resume: run folder 'fresh' holds no checkpoint yet, so "
+                      "training starts at step 0"));
+  CHECK(fs::exists(dir.file("fresh/final.ckpt")));
+}
