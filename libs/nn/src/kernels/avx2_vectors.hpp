@@ -1,6 +1,6 @@
 /**
  * @file avx2_vectors.hpp
- * AVX2 + FMA vector traits for register_tile.hpp, Eigen's float tanh, and
+ * AVX2 + FMA vector traits for register_tile.hpp and elementwise.hpp, and
  * the in-register block transposes. Included by gemm_avx2.cpp and (for the
  * transposes) gemm_avx512.cpp, each inside its own namespace; needs
  * <immintrin.h> and kernel_table.hpp first.
@@ -13,7 +13,6 @@ struct Avx2Float {
   using Scalar = float;
   using Packet = __m256;
   static constexpr int kSize = 8;
-  static constexpr bool kHasTanh = true;
   static Packet load(const float *p) { return _mm256_loadu_ps(p); }
   static void store(float *p, Packet v) { _mm256_storeu_ps(p, v); }
   static Packet set1(float x) { return _mm256_set1_ps(x); }
@@ -27,28 +26,10 @@ struct Avx2Float {
   // Operand order as Eigen's pmax/pmin, so NaNs propagate the same way.
   static Packet max(Packet a, Packet b) { return _mm256_max_ps(b, a); }
   static Packet min(Packet a, Packet b) { return _mm256_min_ps(b, a); }
-  static Packet keep_where_positive(Packet v, Packet h) {
-    return _mm256_and_ps(_mm256_cmp_ps(_mm256_setzero_ps(), h, _CMP_LT_OQ), v);
-  }
-  /** Eigen 3.4's generic_fast_tanh_float as it compiles with FMA: the same
-   *  rational approximation and clamp, so the fused epilogue and Eigen's
-   *  array().tanh() built with FMA agree bit for bit. */
-  static Packet tanh(Packet a) {
-    const Packet x = max(min(a, set1(7.99881172180175781f)), set1(-7.99881172180175781f));
-    const Packet abs_a = _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)));
-    const Packet tiny = _mm256_cmp_ps(abs_a, set1(0.0004f), _CMP_LT_OQ);
-    const Packet x2 = mul(x, x);
-    Packet p = fmadd(x2, set1(-2.76076847742355e-16f), set1(2.00018790482477e-13f));
-    p = fmadd(x2, p, set1(-8.60467152213735e-11f));
-    p = fmadd(x2, p, set1(5.12229709037114e-08f));
-    p = fmadd(x2, p, set1(1.48572235717979e-05f));
-    p = fmadd(x2, p, set1(6.37261928875436e-04f));
-    p = fmadd(x2, p, set1(4.89352455891786e-03f));
-    p = mul(x, p);
-    Packet q = fmadd(x2, set1(1.19825839466702e-06f), set1(1.18534705686654e-04f));
-    q = fmadd(x2, q, set1(2.26843463243900e-03f));
-    q = fmadd(x2, q, set1(4.89352518554385e-03f));
-    return _mm256_blendv_ps(_mm256_div_ps(p, q), x, tiny);
+  static Packet abs(Packet a) { return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff))); }
+  /** a < b ? if_less : otherwise, lane by lane (ordered: false for NaN). */
+  static Packet select_less(Packet a, Packet b, Packet if_less, Packet otherwise) {
+    return _mm256_blendv_ps(otherwise, if_less, _mm256_cmp_ps(a, b, _CMP_LT_OQ));
   }
 };
 
@@ -56,7 +37,6 @@ struct Avx2Double {
   using Scalar = double;
   using Packet = __m256d;
   static constexpr int kSize = 4;
-  static constexpr bool kHasTanh = false;  // Eigen 3.4 has no packet tanh for double either
   static Packet load(const double *p) { return _mm256_loadu_pd(p); }
   static void store(double *p, Packet v) { _mm256_storeu_pd(p, v); }
   static Packet set1(double x) { return _mm256_set1_pd(x); }
@@ -68,10 +48,9 @@ struct Avx2Double {
   static Packet div(Packet a, Packet b) { return _mm256_div_pd(a, b); }
   static Packet sqrt(Packet a) { return _mm256_sqrt_pd(a); }
   static Packet max(Packet a, Packet b) { return _mm256_max_pd(b, a); }
-  static Packet keep_where_positive(Packet v, Packet h) {
-    return _mm256_and_pd(_mm256_cmp_pd(_mm256_setzero_pd(), h, _CMP_LT_OQ), v);
+  static Packet select_less(Packet a, Packet b, Packet if_less, Packet otherwise) {
+    return _mm256_blendv_pd(otherwise, if_less, _mm256_cmp_pd(a, b, _CMP_LT_OQ));
   }
-  static Packet tanh(Packet a) { return a; }  // never called: kHasTanh is false
 };
 
 /** dst = src^T, 8 x 8 float blocks transposed in registers (Eigen's generic

@@ -11,27 +11,14 @@ namespace avx2 {
 #include "kernels/elementwise.hpp"
 #include "kernels/register_tile.hpp"
 
-namespace {
+// After the kernels it takes the addresses of.
+#include "kernels/make_table.hpp"
 
-void gemm_f32(const GemmArgs<float> &g) { register_blocked_gemm<Avx2Float, 2, 8>(g); }
-void gemm_f64(const GemmArgs<double> &g) { register_blocked_gemm<Avx2Double, 2, 8>(g); }
-
-}  // namespace
 }  // namespace avx2
 
 const KernelTable &avx2_table() {
-  static const KernelTable table{avx2::Avx2Float::kSize,
-                                 avx2::Avx2Double::kSize,
-                                 8,
-                                 4,
-                                 &avx2::gemm_f32,
-                                 &avx2::gemm_f64,
-                                 &avx2::transpose_float_8x8,
-                                 &avx2::transpose_double_4x4,
-                                 &avx2::row_sums<avx2::Avx2Float>,
-                                 &avx2::row_sums<avx2::Avx2Double>,
-                                 &avx2::adam_step<avx2::Avx2Float>,
-                                 &avx2::adam_step<avx2::Avx2Double>};
+  // 2 x 6 tiles: 12 accumulators, 2 A packets and the broadcast in the 16 registers.
+  static constexpr KernelTable table = avx2::make_table<avx2::Avx2Float, avx2::Avx2Double, 2>();
   return table;
 }
 

@@ -6,10 +6,10 @@
  * copy), after <immintrin.h> and kernel_table.hpp, and instantiates it with
  * its vector traits V:
  *
- *   V::Scalar, V::Packet, V::kSize (elements per packet), V::kHasTanh;
- *   load, store (unaligned), set1, zero, add, sub, mul, fmadd(a, b, c) =
- *   a * b + c, max, keep_where_positive(v, h) = h > 0 ? v : 0, and tanh
- *   when kHasTanh.
+ *   V::Scalar, V::Packet, V::kSize (elements per packet); load, store
+ *   (unaligned), set1, zero, add, sub, mul, div, fmadd(a, b, c) = a * b + c,
+ *   max, select_less(a, b, x, y) = a < b ? x : y, and for float also min
+ *   and abs (for the tanh).
  *
  * The tile: MP packets of rows times kTileCols columns of C held in
  * registers while k runs, A's column packets streamed, B's elements
@@ -26,6 +26,28 @@ namespace {
 
 constexpr int kTileCols = 6;
 
+/** Eigen 3.4's generic_fast_tanh_float as it compiles with FMA: its clamp,
+ *  its rational approximation coefficient for coefficient, and x itself
+ *  below 0.0004. Float only (Eigen 3.4 has no packet tanh for double
+ *  either: gemm.cpp applies Eigen's afterwards). */
+template <class V>
+__attribute__((always_inline)) inline typename V::Packet fast_tanh(typename V::Packet a) {
+  using Packet = typename V::Packet;
+  const Packet x = V::max(V::min(a, V::set1(7.99881172180175781f)), V::set1(-7.99881172180175781f));
+  const Packet x2 = V::mul(x, x);
+  Packet p = V::fmadd(x2, V::set1(-2.76076847742355e-16f), V::set1(2.00018790482477e-13f));
+  p = V::fmadd(x2, p, V::set1(-8.60467152213735e-11f));
+  p = V::fmadd(x2, p, V::set1(5.12229709037114e-08f));
+  p = V::fmadd(x2, p, V::set1(1.48572235717979e-05f));
+  p = V::fmadd(x2, p, V::set1(6.37261928875436e-04f));
+  p = V::fmadd(x2, p, V::set1(4.89352455891786e-03f));
+  p = V::mul(x, p);
+  Packet q = V::fmadd(x2, V::set1(1.19825839466702e-06f), V::set1(1.18534705686654e-04f));
+  q = V::fmadd(x2, q, V::set1(2.26843463243900e-03f));
+  q = V::fmadd(x2, q, V::set1(4.89352518554385e-03f));
+  return V::select_less(V::abs(a), V::set1(0.0004f), x, V::div(p, q));
+}
+
 /** The store of one result packet: bias, accumulation, epilogue. h points
  *  at the same element of H as out does of C. */
 template <class V>
@@ -39,7 +61,7 @@ __attribute__((always_inline)) inline void store_result(typename V::Scalar *out,
   switch (g.epilogue) {
     case Epilogue::kNone: break;
     case Epilogue::kTanh:
-      if constexpr (V::kHasTanh) v = V::tanh(v);
+      if constexpr (sizeof(S) == sizeof(float)) v = fast_tanh<V>(v);
       break;
     case Epilogue::kRelu: v = V::max(v, V::zero()); break;
     case Epilogue::kTanhGrad: {
@@ -47,7 +69,7 @@ __attribute__((always_inline)) inline void store_result(typename V::Scalar *out,
       v = V::mul(v, V::sub(V::set1(S(1)), V::mul(hv, hv)));
       break;
     }
-    case Epilogue::kReluGrad: v = V::keep_where_positive(v, V::load(h)); break;
+    case Epilogue::kReluGrad: v = V::select_less(V::zero(), V::load(h), v, V::zero()); break;
   }
   V::store(out, v);
 }
