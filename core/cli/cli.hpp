@@ -23,6 +23,11 @@ struct ManifestOptions {
   int verbose = 0;                       ///< -v: info-level log lines, -vv: debug too
 };
 
+/// Adds -v/--verbose to a command, counted: -v info-level log lines, -vv debug too.
+void add_verbose_flag(CLI::App &cmd, int &verbose);
+/// Lowers the logger's level as add_verbose_flag()'s count asks (0: warnings only).
+void apply_verbosity(int verbose);
+
 /// Adds MANIFEST, --set, --plugin-path, --json and --verbose to a command.
 void add_manifest_options(CLI::App &cmd, ManifestOptions &o);
 /// Reads the manifest and applies the overrides.

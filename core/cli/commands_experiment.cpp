@@ -45,7 +45,7 @@ void parse_shard(const std::string &text, unsigned &index, unsigned &count) {
 
 void run(ExperimentCliOptions o) {
   install_stop_handlers();  // before any plant is opened
-  if (o.verbose > 0) default_logger().set_min_level(o.verbose > 1 ? AIDRL_LOG_DEBUG : AIDRL_LOG_INFO);
+  apply_verbosity(o.verbose);
   const ExperimentSpec spec = ExperimentSpec::load(o.file);
   if (o.out.empty()) o.out = (fs::path("runs") / folder_safe(spec.name)).string();
   ExperimentOptions eo;
@@ -118,8 +118,7 @@ void add_experiment_command(CLI::App &app) {
       ->check(whole_number(1, UINT_MAX, "POSITIVE"));
   cmd->add_option("--shard", o->shard, "Run only share I of N of the units (0 <= I < N), for job arrays");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
-  cmd->add_flag("-v,--verbose", o->verbose,
-                "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  add_verbose_flag(*cmd, o->verbose);
   cmd->callback([o] { run(*o); });
 }
 

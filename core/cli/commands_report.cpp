@@ -85,7 +85,7 @@ void print_text(const ReportResult &r) {
 
 void run(const ReportCliOptions &o) {
   install_stop_handlers();  // before the closed-loop runs open their plants
-  if (o.verbose > 0) default_logger().set_min_level(o.verbose > 1 ? AIDRL_LOG_DEBUG : AIDRL_LOG_INFO);
+  apply_verbosity(o.verbose);
   ReportOptions ro;
   ro.sources = o.sources;
   ro.out_dir = o.out;
@@ -126,8 +126,7 @@ void add_report_command(CLI::App &app) {
   cmd->add_flag("--no-closed-loop", o->no_closed_loop,
                 "Only read the logs: no tracking run, no control metrics (no plugins needed)");
   cmd->add_flag("--json", o->json, "Print one JSON object (summary.json) instead of text");
-  cmd->add_flag("-v,--verbose", o->verbose,
-                "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  add_verbose_flag(*cmd, o->verbose);
   cmd->callback([o] { run(*o); });
 }
 

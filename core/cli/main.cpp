@@ -80,14 +80,22 @@ void install_stop_handlers() {
   for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &sa, nullptr);
 }
 
+void add_verbose_flag(CLI::App &cmd, int &verbose) {
+  cmd.add_flag("-v,--verbose", verbose,
+               "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+}
+
+void apply_verbosity(int verbose) {
+  if (verbose > 0) default_logger().set_min_level(verbose > 1 ? AIDRL_LOG_DEBUG : AIDRL_LOG_INFO);
+}
+
 void add_manifest_options(CLI::App &cmd, ManifestOptions &o) {
   cmd.add_option("manifest", o.manifest, "Manifest file (TOML)")->required()->check(input_file("manifest"));
   cmd.add_option("--set", o.overrides,
                  "Override a manifest value: section.key=value (TOML value; strings in quotes), repeatable");
   cmd.add_option("--plugin-path", o.plugin_dirs, "Extra folder to search for plugins first, repeatable");
   cmd.add_flag("--json", o.json, "Print one JSON object instead of text");
-  cmd.add_flag("-v,--verbose", o.verbose,
-               "Show informational log messages (-vv: debug messages too, such as the GEMM kernel path)");
+  add_verbose_flag(cmd, o.verbose);
 }
 
 Manifest load_manifest(const ManifestOptions &o) {
@@ -103,7 +111,7 @@ Manifest load_manifest(const ManifestOptions &o) {
 }
 
 std::unique_ptr<Session> open_session(Manifest manifest, const ManifestOptions &o) {
-  if (o.verbose > 0) default_logger().set_min_level(o.verbose > 1 ? AIDRL_LOG_DEBUG : AIDRL_LOG_INFO);
+  apply_verbosity(o.verbose);
   SessionOptions so;
   so.stop = &stop_flag();
   so.plugin_dirs = o.plugin_dirs;

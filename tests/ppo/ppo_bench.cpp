@@ -191,7 +191,7 @@ std::vector<KernelPath> paths_to_time(const char *only) {
   return {aidrl::nn::kernel_path()};
 #else
   std::vector<KernelPath> out;
-  for (const KernelPath p : {KernelPath::kGeneric, KernelPath::kAvx2, KernelPath::kAvx512})
+  for (const KernelPath p : aidrl::nn::kKernelPaths)
     if (aidrl::nn::cpu_supports(p) &&
         (only == nullptr || std::string(only) == aidrl::nn::kernel_path_name(p)))
       out.push_back(p);

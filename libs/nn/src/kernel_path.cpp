@@ -20,7 +20,7 @@ struct Choice {
 
 /** The path AIDRL_KERNEL asks for, if it names one. */
 bool parse_path(const char *text, KernelPath &out) {
-  for (const KernelPath p : {KernelPath::kGeneric, KernelPath::kAvx2, KernelPath::kAvx512})
+  for (const KernelPath p : kKernelPaths)
     if (std::strcmp(text, kernel_path_name(p)) == 0) {
       out = p;
       return true;

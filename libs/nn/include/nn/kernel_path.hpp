@@ -26,6 +26,9 @@ enum class KernelPath {
   kAvx512,   ///< the register-blocked kernel on AVX-512F (32 registers)
 };
 
+/** Every path, narrowest first. */
+inline constexpr KernelPath kKernelPaths[] = {KernelPath::kGeneric, KernelPath::kAvx2, KernelPath::kAvx512};
+
 /** "generic", "avx2" or "avx512": the names AIDRL_KERNEL takes. */
 const char *kernel_path_name(KernelPath path);
 
