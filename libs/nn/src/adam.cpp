@@ -32,7 +32,7 @@ void Adam<S>::step(std::size_t g, S *params, const S *grads) {
   const S c1 = static_cast<S>(1.0 - config_.beta1), c2 = static_cast<S>(1.0 - config_.beta2);
   const S eps = static_cast<S>(config_.eps);
 
-  if (const kernels::KernelTable *t = active_kernels()) {
+  if (const kernels::KernelTable *t = kernels_in_use()) {
     const kernels::AdamArgs<S> args{params + group.begin,
                                     m_.data() + group.begin,
                                     v_.data() + group.begin,

@@ -45,16 +45,6 @@ void eigen_gemm(MatrixRef<S> &c, const ConstMatrixRef<S> &a, const ConstMatrixRe
   epilogue_pass(c, o);
 }
 
-/** The chosen path's kernels, or null when products go to Eigen: always
- *  in a build with AIDRL_NN_EIGEN_GEMM (the benchmark's comparison). */
-const kernels::KernelTable *kernels_in_use() {
-#ifdef AIDRL_NN_EIGEN_GEMM
-  return nullptr;
-#else
-  return active_kernels();
-#endif
-}
-
 template <class S>
 int packet_of(const kernels::KernelTable &t) {
   return std::is_same_v<S, float> ? t.float_packet : t.double_packet;
