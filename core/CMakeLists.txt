@@ -4,6 +4,7 @@ add_library(aidrl_core SHARED
   src/components.cpp
   src/closed_loop.cpp
   src/evaluation.cpp
+  src/export/controller_model.cpp src/export/controller_runner.cpp src/export/export_verification.cpp src/export/export_check.cpp src/export/export_name.cpp src/export/c_export.cpp src/export/c_build.cpp src/export/matlab_export.cpp src/export/octave_controller.cpp src/export/onnx_export.cpp src/export/onnx_check.cpp src/export/protobuf_writer.cpp
   src/experiment.cpp src/experiment_grid.cpp src/experiment_spec.cpp src/run_folder.cpp src/worker_pool.cpp
   src/io.cpp
   src/logging.cpp
@@ -27,7 +28,7 @@ add_library(aidrl::core ALIAS aidrl_core)
 target_include_directories(aidrl_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(aidrl_core PUBLIC aidrl_sdk PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
+target_link_libraries(aidrl_core PUBLIC aidrl_sdk PRIVATE aidrl_compiled_controller tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 target_compile_options(aidrl_core PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(aidrl_core PRIVATE
   AIDRL_BUILD_PLUGIN_DIR="${AIDRL_BUILD_PLUGIN_DIR}"

@@ -6,6 +6,7 @@
 #   learner_state      the learner plugins' state blob framing and reader
 #   offpolicy          replay buffer and target networks (SAC and TD3)
 #   prior_loops        per-loop gains and pairing of the P and PI priors
+#   compiled_controller  a compiled C export loaded and stepped (exported_c, tests)
 # They are linked into MODULE plugins, so they take AIDRL_LIB_PROPERTIES
 # (top-level CMakeLists.txt).
 
@@ -15,3 +16,4 @@ add_subdirectory(nn)
 add_subdirectory(learner_state)
 add_subdirectory(offpolicy)
 add_subdirectory(prior_loops)
+add_subdirectory(compiled_controller)

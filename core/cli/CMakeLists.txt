@@ -6,6 +6,7 @@ add_executable(aidrl
   commands_eval_set.cpp
   commands_info.cpp
   commands_experiment.cpp
+  commands_export.cpp
   commands_report.cpp
   commands_run.cpp
   commands_tune.cpp

@@ -61,5 +61,7 @@ void add_report_command(CLI::App &app);
 void add_check_command(CLI::App &app);
 /// Registers `eval-set`.
 void add_eval_set_command(CLI::App &app);
+/// Registers `export`.
+void add_export_command(CLI::App &app);
 
 }  // namespace aidrl::cli

@@ -140,6 +140,7 @@ int main(int argc, char **argv) {
   aidrl::cli::add_report_command(app);
   aidrl::cli::add_check_command(app);
   aidrl::cli::add_eval_set_command(app);
+  aidrl::cli::add_export_command(app);
   // Every exception ends here, after the stack (and with it the session and
   // its plant, whose destructor calls safe_stop) has unwound.
   try {

@@ -13,12 +13,6 @@ namespace aidrl {
 
 namespace detail {
 
-uint64_t fnv1a64(const std::string &text) {
-  uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ull;
-  return h;
-}
-
 namespace {
 
 void write_setup_record(ByteWriter &w, const SetupRecord &r) {

@@ -3,6 +3,7 @@
 // decides what goes in; checkpoint_setup.cpp what a learner state means.
 #pragma once
 
+#include <aidrl/core/io.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,8 +37,8 @@ struct CheckpointContents {
   std::optional<SetupRecord> setup;  ///< from version 2 on; required to write
 };
 
-/// FNV-1a, 64 bits: the checksum of a setup record's meaning.
-uint64_t fnv1a64(const std::string &text);
+/// FNV-1a, 64 bits (io.hpp): the checksum of a setup record's meaning.
+using ::aidrl::fnv1a64;
 
 /// Writes contents to path atomically, in the newest format version.
 void write_checkpoint_file(const std::string &path, const CheckpointContents &contents);

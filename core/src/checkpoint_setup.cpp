@@ -203,7 +203,7 @@ Learner &learner_of(Session &session) {
 
 }  // namespace detail
 
-void load_learner_from_checkpoint(Session &session, const std::string &path) {
+uint64_t load_learner_from_checkpoint(Session &session, const std::string &path) {
   Learner &learner = detail::learner_of(session);
   const detail::CheckpointContents c = detail::read_checkpoint_file(path);
   const detail::SetupCheck check = detail::check_checkpoint_setup(session, c, path);
@@ -212,6 +212,7 @@ void load_learner_from_checkpoint(Session &session, const std::string &path) {
                     "; use the manifest it was trained with (its run folder's manifest.toml)");
   detail::load_blob(learner, c.learner_blob, path);
   for (const auto &[level, note] : check.notes) session.logger()->log(level, "checkpoint", note);
+  return c.steps;
 }
 
 }  // namespace aidrl

@@ -306,6 +306,23 @@ double Prior::get_param(const std::string &name) {
   return v;
 }
 
+bool Prior::can_describe_law() const {
+  return AIDRL_STRUCT_HAS(api_, aidrl_prior_api, describe_law) && api_->describe_law != nullptr;
+}
+
+void Prior::describe_law(aidrl_prior_law &law) {
+  if (!can_describe_law())
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "prior '" + lib_->name() +
+                                                   "' cannot describe its law for export (it has no "
+                                                   "describe_law, which came with plugin ABI 1.2; its "
+                                                   "plugin implements ABI 1." +
+                                                   std::to_string(lib_->descriptor().abi_minor) + ")");
+  law = aidrl_prior_law{};
+  law.struct_size = sizeof law;
+  const aidrl_status s = api_->describe_law(inst_.get(), &law);
+  if (failed(s)) fail("describe_law", s);
+}
+
 // ---------------------------------------------------------------- learner
 
 Learner::Learner(std::shared_ptr<PluginLibrary> lib, ParamSet params, const aidrl_learner_config &config,
@@ -367,6 +384,23 @@ std::vector<uint8_t> Learner::save() const {
   if (failed(s)) fail("save_state", s);
   blob.resize(written);
   return blob;
+}
+
+bool Learner::can_describe_policy() const {
+  return AIDRL_STRUCT_HAS(api_, aidrl_learner_api, describe_policy) && api_->describe_policy != nullptr;
+}
+
+void Learner::describe_policy(aidrl_policy_network &policy) {
+  if (!can_describe_policy())
+    throw PluginCallError(AIDRL_E_UNSUPPORTED, "learner '" + lib_->name() +
+                                                   "' cannot describe its policy for export (it has no "
+                                                   "describe_policy, which came with plugin ABI 1.2; its "
+                                                   "plugin implements ABI 1." +
+                                                   std::to_string(lib_->descriptor().abi_minor) + ")");
+  policy = aidrl_policy_network{};
+  policy.struct_size = sizeof policy;
+  const aidrl_status s = api_->describe_policy(inst_.get(), &policy);
+  if (failed(s)) fail("describe_policy", s);
 }
 
 void Learner::load(const std::vector<uint8_t> &blob) {

@@ -224,6 +224,12 @@ std::string read_file(const std::string &path, std::size_t max_bytes) {
   return std::move(file.data);
 }
 
+uint64_t fnv1a64(const std::string &text) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char ch : text) h = (h ^ ch) * 0x100000001b3ull;
+  return h;
+}
+
 uint32_t crc32(const void *data, std::size_t size, uint32_t crc) {
   static const std::array<uint32_t, 256> table = [] {
     std::array<uint32_t, 256> t{};

@@ -10,7 +10,8 @@
  * unit for u0). The paper prints a minus sign in front of kp; with the
  * double tank that drives the level away from the set point (more pump
  * voltage raises the level), so it is a typo and is not reproduced. The
- * prior needs a plant with as many outputs as inputs.
+ * prior needs a plant with as many outputs as inputs. For export,
+ * describe_law() gives the law in plugin.h's PI-loop form with ki = 0.
  */
 #include <aidrl/sdk/sdk.hpp>
 
@@ -65,7 +66,8 @@ std::vector<double> read_finite_per_loop(const aidrl::sdk::Params &params, const
 /** One P prior: its loops and, when clamping, a copy of the input bounds. */
 class PController {
  public:
-  PController(const aidrl_host *host, const aidrl_plant_info &plant) : loops_(plant.n_input) {
+  PController(const aidrl_host *host, const aidrl_plant_info &plant)
+      : loops_(plant.n_input), sample_time_s_(plant.sample_time_s) {
     if (plant.n_output != plant.n_input || plant.n_input == 0)
       throw Error(AIDRL_E_INVALID_ARG,
                   "needs a plant with as many outputs as inputs (one P loop per input), got n_output = " +
@@ -91,6 +93,25 @@ class PController {
       const double uk = kp_[k] * (r[j] - y[j]) + u0_[k];
       u[k] = u_min_.empty() ? uk : std::min(std::max(uk, u_min_[k]), u_max_[k]);
     }
+  }
+
+  /** The P law as a PI law without integral action: ki = 0, no
+   *  anti-windup, bounds only when clamping. */
+  void describe_law(aidrl_prior_law &law) {
+    if (!(sample_time_s_ > 0.0) || !std::isfinite(sample_time_s_))
+      throw Error(AIDRL_E_UNSUPPORTED, "the plant's sample_time_s is " + format_number(sample_time_s_) +
+                                           "; a law description needs a finite sample time > 0 (the P law "
+                                           "runs without one, but an export cannot)");
+    description_.pairing.assign(pairing_.begin(), pairing_.end());
+    description_.kp = kp_;
+    description_.ki.assign(loops_, 0.0);
+    description_.u0 = u0_;
+    description_.u_min = u_min_.empty() ? std::vector<double>(loops_, -HUGE_VAL) : u_min_;
+    description_.u_max = u_max_.empty() ? std::vector<double>(loops_, HUGE_VAL) : u_max_;
+    description_.anti_windup = AIDRL_ANTI_WINDUP_NONE;
+    description_.sample_time_s = sample_time_s_;
+    description_.clamp = !u_min_.empty();
+    description_.fill(law);
   }
 
   /** "kp", "u0" (loop 0) or "kp[k]", "u0[k]" (loop k). */
@@ -120,6 +141,10 @@ class PController {
   std::vector<uint32_t> pairing_;
   /** Input bounds per input when clamping; empty otherwise. */
   std::vector<double> u_min_, u_max_;
+  /** The plant's sample period (s): unused by the law, part of its description. */
+  double sample_time_s_;
+  /** What the last describe_law() pointed the host at. */
+  aidrl::sdk::LawDescription description_;
 };
 
 constexpr aidrl_prior_api kApi = aidrl::sdk::prior_api<PController>();

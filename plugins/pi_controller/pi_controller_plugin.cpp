@@ -20,6 +20,7 @@
 #include <aidrl/plugin.h>
 #include <aidrl/sdk/error.hpp>
 #include <aidrl/sdk/format.hpp>
+#include <aidrl/sdk/law_description.hpp>
 #include <aidrl/sdk/plugin_table.hpp>
 
 #include <prior_loops.hpp>
@@ -100,6 +101,38 @@ const double *gain_named(const Gains &g, const std::string &name) {
   return nullptr;
 }
 
+/** plugin.h's AIDRL_ANTI_WINDUP_* code of scheme. */
+int32_t anti_windup_code(AntiWindup scheme) {
+  switch (scheme) {
+    case AntiWindup::conditional: return AIDRL_ANTI_WINDUP_CONDITIONAL;
+    case AntiWindup::back_calculation: return AIDRL_ANTI_WINDUP_BACK_CALCULATION;
+    case AntiWindup::none: return AIDRL_ANTI_WINDUP_NONE;
+  }
+  return AIDRL_ANTI_WINDUP_NONE;
+}
+
+/** Sets d to the law compute() runs: its gains in use (tuned ones after
+ *  tune()), settings, bounds and sample period. */
+void describe(const PiLaw &law, aidrl::sdk::LawDescription &d) {
+  d.pairing.assign(law.pairing().begin(), law.pairing().end());
+  d.kp.clear();
+  d.ki.clear();
+  d.u0.clear();
+  for (const Gains &g : law.gains()) {
+    d.kp.push_back(g.kp);
+    d.ki.push_back(g.ki);
+    d.u0.push_back(g.u0);
+  }
+  d.u_min = law.u_min();
+  d.u_max = law.u_max();
+  const LawSettings &s = law.settings();
+  d.start_input = s.start_input.value_or(std::vector<double>{});
+  d.anti_windup = anti_windup_code(s.anti_windup);
+  d.tracking_gain = s.tracking_gain;
+  d.sample_time_s = law.sample_time_s();
+  d.clamp = s.clamp_output;
+}
+
 /** One PI prior: the host it logs to, its settings and the running law. */
 class PiPrior {
  public:
@@ -139,6 +172,12 @@ class PiPrior {
     config_.gains = report.after;
   }
 
+  /** The law in use, for export. */
+  void describe_law(aidrl_prior_law &law) {
+    describe(law_, description_);
+    description_.fill(law);
+  }
+
   /** The gains in use, "kp[k]" (loop k; "kp" is loop 0), "ki[k]",
    *  "u0[k]", and tracking_gain. */
   double get_param(const char *name) const {
@@ -164,6 +203,8 @@ class PiPrior {
   PiLaw law_;
   /** The plant info create() got (its arrays are not used after create). */
   aidrl_plant_info plant_;
+  /** What the last describe_law() pointed the host at. */
+  aidrl::sdk::LawDescription description_;
 };
 
 constexpr aidrl_prior_api kApi = aidrl::sdk::prior_api<PiPrior>();

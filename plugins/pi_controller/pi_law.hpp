@@ -108,6 +108,12 @@ class PiLaw {
   const std::vector<uint32_t> &pairing() const noexcept { return pairing_; }
   /** Number of loops (= inputs = outputs). */
   std::size_t channels() const noexcept { return q_.size(); }
+  /** The bounds anti-windup and clamping compare with, one per loop. */
+  const std::vector<double> &u_min() const noexcept { return u_min_; }
+  /** Upper bounds, as u_min(). */
+  const std::vector<double> &u_max() const noexcept { return u_max_; }
+  /** The sample period Ts the integrator uses (s). */
+  double sample_time_s() const noexcept { return ts_; }
 
   /** Starts an episode: integrators to zero; with a start input set, the
    *  next compute() starts bumplessly from it. */

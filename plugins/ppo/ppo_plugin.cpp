@@ -19,6 +19,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "learner_state/mlp_description.hpp"
 #include "nn/log_kernel_path.hpp"
 #include "ppo.hpp"
 
@@ -146,6 +147,15 @@ class PpoPlugin : public aidrl::learner_state::LearnerForwarding<PpoLearner, Upd
 
   uint32_t n_obs() const { return static_cast<uint32_t>(learner_.net().spec().n_obs); }
   uint32_t n_action() const { return static_cast<uint32_t>(learner_.net().spec().n_action); }
+
+  /** The deterministic action is the actor's mean, its linear head as it
+   *  comes: act() neither normalises the observation nor clips the action,
+   *  so every configuration has a description. */
+  void describe_policy(aidrl_policy_network &policy) {
+    aidrl::learner_state::describe_mlp(description_, learner_.net().actor(), learner_.net().params().data(),
+                                       AIDRL_ACTIVATION_IDENTITY);
+    description_.fill(policy, AIDRL_PRECISION_FLOAT32);
+  }
 };
 
 constexpr aidrl_learner_api kApi = aidrl::sdk::learner_api<PpoPlugin>();

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "learner_state/mlp_description.hpp"
 #include "nn/log_kernel_path.hpp"
 #include "sac.hpp"
 
@@ -134,6 +135,15 @@ class SacPlugin : public aidrl::learner_state::LearnerForwarding<SacLearner, Upd
 
   uint32_t n_obs() const { return static_cast<uint32_t>(learner_.core().spec().n_obs); }
   uint32_t n_action() const { return static_cast<uint32_t>(learner_.core().spec().n_action); }
+
+  /** The deterministic action tanh(mean): the actor's output layer stacks
+   *  the mean head over the log-std head, and only the mean rows count. */
+  void describe_policy(aidrl_policy_network &policy) {
+    const auto &core = learner_.core();
+    aidrl::learner_state::describe_mlp(description_, core.actor(), core.actor_params().data(),
+                                       AIDRL_ACTIVATION_TANH, core.spec().n_action);
+    description_.fill(policy, AIDRL_PRECISION_FLOAT32);
+  }
 };
 
 constexpr aidrl_learner_api kApi = aidrl::sdk::learner_api<SacPlugin>();

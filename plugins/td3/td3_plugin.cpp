@@ -20,6 +20,7 @@
 #include <string>
 
 #include "learner_state/learner_forwarding.hpp"
+#include "learner_state/mlp_description.hpp"
 #include "nn/log_kernel_path.hpp"
 #include "td3.hpp"
 
@@ -137,6 +138,13 @@ class Td3Plugin : public aidrl::learner_state::LearnerForwarding<Td3Learner, Upd
 
   uint32_t n_obs() const { return static_cast<uint32_t>(learner_.buffer().n_obs()); }
   uint32_t n_action() const { return static_cast<uint32_t>(learner_.buffer().n_action()); }
+
+  /** The deterministic action tanh(actor(obs)), without exploration noise. */
+  void describe_policy(aidrl_policy_network &policy) {
+    aidrl::learner_state::describe_mlp(description_, learner_.nets().actor(), learner_.params().data(),
+                                       AIDRL_ACTIVATION_TANH);
+    description_.fill(policy, AIDRL_PRECISION_FLOAT32);
+  }
 };
 
 constexpr aidrl_learner_api kApi = aidrl::sdk::learner_api<Td3Plugin>();

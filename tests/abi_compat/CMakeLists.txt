@@ -1,7 +1,7 @@
 # ABI compatibility: a plugin built against the frozen ABI 1.0 header
 # (frozen/aidrl/plugin_v1_0.h, never edited) must load and run in the current
 # host, and the current plugin.h must keep every 1.0 member and constant.
-# Below: plugins built against a future 1.2 header in today's (1.1) host, and
+# Below: plugins built against a future 1.3 header in today's (1.2) host, and
 # today's plugins in a host built against the frozen 1.0 header.
 # Registered as "abi_compat/...".
 
@@ -19,6 +19,16 @@ set_target_properties(aidrl_frozen_lag PROPERTIES PREFIX "" OUTPUT_NAME aidrl_fr
 target_link_options(aidrl_frozen_lag PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/aidrl_plugin.map"
                                              "LINKER:--no-undefined")
 
+# A prior built the same way: its 1.0 table has no describe_law (ABI 1.2).
+add_library(aidrl_frozen_gain MODULE frozen_gain_prior.c)
+target_include_directories(aidrl_frozen_gain PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/frozen")
+target_compile_options(aidrl_frozen_gain PRIVATE ${AIDRL_WARNINGS} -Werror)
+set_target_properties(aidrl_frozen_gain PROPERTIES PREFIX "" OUTPUT_NAME aidrl_frozen_gain
+  C_STANDARD 99 C_EXTENSIONS OFF C_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY "${AIDRL_FROZEN_PLUGIN_DIR}")
+target_link_options(aidrl_frozen_gain PRIVATE "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/aidrl_plugin.map"
+                                              "LINKER:--no-undefined")
+
 # The two layouts, each compiled against one header.
 add_library(aidrl_abi_compat_layouts STATIC frozen_layout.c current_layout.c)
 set_source_files_properties(frozen_layout.c PROPERTIES
@@ -35,15 +45,15 @@ target_compile_options(test_abi_compat PRIVATE ${AIDRL_WARNINGS})
 target_compile_definitions(test_abi_compat PRIVATE
   AIDRL_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AIDRL_TEST_FROZEN_PLUGIN_DIR="${AIDRL_FROZEN_PLUGIN_DIR}")
-add_dependencies(test_abi_compat aidrl_frozen_lag aidrl_p_controller)
+add_dependencies(test_abi_compat aidrl_frozen_lag aidrl_frozen_gain aidrl_p_controller)
 catch_discover_tests(test_abi_compat TEST_PREFIX "abi_compat/" PROPERTIES TIMEOUT 60)
 
 # ---------------------------------------------------------------------------
 # Both directions of the minor-version promise, with the real plugins.
 
-# (a) Plugins built against a future 1.2 header (plugin.h with a member
+# (a) Plugins built against a future 1.3 header (plugin.h with a member
 # appended to aidrl_host, aidrl_learner_config, aidrl_tuning_plant and
-# aidrl_plant_info, a function appended to aidrl_plant_api, and minor 2) in
+# aidrl_plant_info, a function appended to aidrl_plant_api, and minor 3) in
 # today's host: the shipped ppo and pi_controller rebuilt against it from
 # their own targets' sources, and a probe plant that reads the host's
 # appended member only under AIDRL_STRUCT_HAS() and hands the host a larger

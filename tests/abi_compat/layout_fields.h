@@ -65,20 +65,25 @@
 /* clang-format on */
 
 /* The last member of every struct of the current plugin.h, with the
- * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant: expanded against the current
- * header only (the frozen one has neither reserved members nor the
- * constants). When a minor appends a member, it becomes the last one here
- * (1.1: aidrl_plant_info's state_start). */
+ * struct's AIDRL_<STRUCT>_SIZE_V1_0 constant (0 for a struct added after
+ * 1.0): expanded against the current header only (the frozen one has
+ * neither reserved members nor the constants). When a minor appends a
+ * member, it becomes the last one here (1.1: aidrl_plant_info's
+ * state_start; 1.2: the tables' describe_law and describe_policy, and the
+ * three description structs). */
 #define AIDRL_CURRENT_STRUCT_ENDS(END)                                 \
   END(aidrl_param_info, reserved0, AIDRL_PARAM_INFO_SIZE_V1_0)         \
   END(aidrl_host, stop_requested, AIDRL_HOST_SIZE_V1_0)                \
   END(aidrl_plant_info, state_start, AIDRL_PLANT_INFO_SIZE_V1_0)       \
   END(aidrl_plant_api, set_param, AIDRL_PLANT_API_SIZE_V1_0)           \
   END(aidrl_tuning_plant, seed, AIDRL_TUNING_PLANT_SIZE_V1_0)          \
-  END(aidrl_prior_api, get_param, AIDRL_PRIOR_API_SIZE_V1_0)           \
+  END(aidrl_prior_law, reserved0, 0)                                   \
+  END(aidrl_dense_layer, bias, 0)                                      \
+  END(aidrl_policy_network, reserved0, 0)                              \
+  END(aidrl_prior_api, describe_law, AIDRL_PRIOR_API_SIZE_V1_0)        \
   END(aidrl_learner_config, reserved0, AIDRL_LEARNER_CONFIG_SIZE_V1_0) \
   END(aidrl_learner_stats, values, AIDRL_LEARNER_STATS_SIZE_V1_0)      \
-  END(aidrl_learner_api, load_state, AIDRL_LEARNER_API_SIZE_V1_0)      \
+  END(aidrl_learner_api, describe_policy, AIDRL_LEARNER_API_SIZE_V1_0) \
   END(aidrl_plugin_descriptor, api, AIDRL_PLUGIN_DESCRIPTOR_SIZE_V1_0)
 
 /* One row per struct of the current header: its last member, where that

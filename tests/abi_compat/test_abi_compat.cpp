@@ -4,11 +4,12 @@
 // frozen header must load and run in today's host (PluginLibrary, Session)
 // exactly as it computes, with the host supplying what 1.1 added (the
 // start state: the middle of each state range); and plugins built against
-// a future 1.2 header must run in today's 1.1 host, which hands them the
+// a future 1.3 header must run in today's 1.2 host, which hands them the
 // structs of its own size. The other direction, today's plugins in a 1.0
 // host, is frozen_host.c (a ctest).
 #include "layout_fields.h"
 
+#include <aidrl/core/controller_model.hpp>
 #include <aidrl/core/errors.hpp>
 #include <aidrl/core/plugin_library.hpp>
 #include <aidrl/core/session.hpp>
@@ -20,6 +21,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <iterator>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -90,7 +93,12 @@ TEST_CASE("every struct of the current plugin.h ends without tail padding", "[ab
     listed.insert(ends[i].type);
     CHECK(ends[i].type_size == ends[i].last_member_end);
   }
-  CHECK(listed == frozen_types);  // every boundary struct is checked
+  // Every boundary struct is checked: the 1.0 ones and those added since.
+  std::set<std::string> added;
+  std::set_difference(listed.begin(), listed.end(), frozen_types.begin(), frozen_types.end(),
+                      std::inserter(added, added.end()));
+  CHECK(std::includes(listed.begin(), listed.end(), frozen_types.begin(), frozen_types.end()));
+  CHECK(added == std::set<std::string>{"aidrl_dense_layer", "aidrl_policy_network", "aidrl_prior_law"});
 }
 
 TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0 structs", "[abi_compat]") {
@@ -98,6 +106,7 @@ TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0
   const aidrl_struct_end_row *ends = aidrl_current_struct_ends(&n);
   const aidrl_layout_row *frozen = aidrl_frozen_layout(&nf);
   for (size_t i = 0; i < n; ++i) {
+    if (ends[i].size_v1_0 == 0) continue;  // added after 1.0 (ABI 1.2's description structs)
     size_t frozen_end = 0, frozen_size = 0;
     for (size_t j = 0; j < nf; ++j)
       if (std::strcmp(frozen[j].type, ends[i].type) == 0) {
@@ -119,7 +128,7 @@ TEST_CASE("the AIDRL_<STRUCT>_SIZE_V1_0 constants are the ends of the frozen 1.0
 
 TEST_CASE("ABI 1.1 appends state_start to aidrl_plant_info and nothing else", "[abi_compat]") {
   CHECK(AIDRL_ABI_MAJOR == 1);
-  CHECK(AIDRL_ABI_MINOR == 1);
+  CHECK(AIDRL_ABI_MINOR >= 1);
   CHECK(offsetof(aidrl_plant_info, state_start) == AIDRL_PLANT_INFO_SIZE_V1_0);
   CHECK(AIDRL_PLANT_INFO_SIZE_V1_1 == AIDRL_PLANT_INFO_SIZE_V1_0 + sizeof(const double *));
   CHECK(sizeof(aidrl_plant_info) == AIDRL_PLANT_INFO_SIZE_V1_1);
@@ -149,7 +158,7 @@ TEST_CASE("a plugin built against the frozen v1.0 header loads in the current ho
   CHECK(lib->kind() == AIDRL_KIND_PLANT);
   CHECK(lib->descriptor().abi_major == 1);
   CHECK(lib->descriptor().abi_minor == 0);
-  CHECK(lib->abi_minor() == 0);  // the lower of plugin (0) and host (1)
+  CHECK(lib->abi_minor() == 0);  // the lower of plugin (0) and host (2)
   REQUIRE(lib->schema().params.size() == 3);
   CHECK(std::string(lib->schema().params[0]->name) == "tau");
 }
@@ -203,11 +212,61 @@ TEST_CASE("a session runs the frozen plugin's plant exactly as it computes", "[a
   CHECK_THROWS_AS(session.plant().set_param("tau", 3.0), aidrl::Error);
 }
 
+TEST_CASE("ABI 1.2 appends describe_law and describe_policy to the tables and nothing else", "[abi_compat]") {
+  CHECK(AIDRL_ABI_MINOR == 2);
+  CHECK(offsetof(aidrl_prior_api, describe_law) == AIDRL_PRIOR_API_SIZE_V1_0);
+  CHECK(sizeof(aidrl_prior_api) == AIDRL_PRIOR_API_SIZE_V1_2);
+  CHECK(offsetof(aidrl_learner_api, describe_policy) == AIDRL_LEARNER_API_SIZE_V1_0);
+  CHECK(sizeof(aidrl_learner_api) == AIDRL_LEARNER_API_SIZE_V1_2);
+  aidrl_prior_api old_table{};
+  old_table.struct_size = AIDRL_PRIOR_API_SIZE_V1_0;
+  CHECK_FALSE(AIDRL_STRUCT_HAS(&old_table, aidrl_prior_api, describe_law));
+}
+
+// A 1.0 prior next to today's: both run, only today's can be exported, and
+// the old one's refusal says which ABI it lacks.
+TEST_CASE("a prior built against the frozen v1.0 header runs but is refused by export", "[abi_compat]") {
+  const std::string plant =
+      "[plant]\nplugin = \"frozen_lag\"\ntau = 8.0\ngain = 1.5\nsample_time = 0.5\n\n"
+      "[task]\nepisode_steps = 60\n\n"
+      "[evaluation]\nepisodes = \"" AIDRL_TEST_SOURCE_DIR "/tests/abi_compat/eval_episodes.csv\"\n";
+  aidrl::SessionOptions options;
+  options.plugin_dirs = {AIDRL_TEST_FROZEN_PLUGIN_DIR};
+  const auto session_with = [&](const std::string &prior) {
+    return std::make_unique<aidrl::Session>(
+        aidrl::Manifest::parse(plant + "\n[prior]\nplugin = \"" + prior + "\"\nkp = 0.8\nu0 = 1.0\n",
+                               "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
+        options);
+  };
+  auto old_prior = session_with("frozen_gain");
+  auto new_prior = session_with("p_controller");
+  CHECK(old_prior->prior()->library().descriptor().abi_minor == 0);
+  CHECK(old_prior->evaluate().return_spread.mean ==
+        Approx(new_prior->evaluate().return_spread.mean).epsilon(1e-12));
+
+  CHECK_FALSE(old_prior->prior()->can_describe_law());
+  try {
+    aidrl::describe_controller(old_prior->plant(), old_prior->prior(), nullptr, old_prior->task(), {});
+    FAIL("describe_controller accepted a 1.0 prior");
+  } catch (const aidrl::PluginCallError &e) {
+    CHECK(e.status() == AIDRL_E_UNSUPPORTED);
+    CHECK_THAT(e.what(), Catch::Contains("prior 'frozen_gain' cannot describe its law for export") &&
+                             Catch::Contains("came with plugin ABI 1.2; its plugin implements ABI 1.0"));
+  }
+  REQUIRE(new_prior->prior()->can_describe_law());
+  const aidrl::ControllerModel m =
+      aidrl::describe_controller(new_prior->plant(), new_prior->prior(), nullptr, new_prior->task(), {});
+  REQUIRE(m.prior.has_value());
+  CHECK(m.prior->kp == std::vector<double>{0.8});
+  CHECK(m.prior->u0 == std::vector<double>{1.0});
+  CHECK(m.prior->ki == std::vector<double>{0.0});
+}
+
 // ---------------------------------------------------------------------------
-// A plugin built against a future 1.2 header (tests/abi_compat/future: the
+// A plugin built against a future 1.3 header (tests/abi_compat/future: the
 // current plugin.h with uint64_t future_member appended to aidrl_host,
 // aidrl_learner_config, aidrl_tuning_plant and aidrl_plant_info, a function
-// appended to aidrl_plant_api, and minor 2) in today's 1.1 host, whose
+// appended to aidrl_plant_api, and minor 3) in today's 1.2 host, whose
 // structs are smaller. Before the fix, ppo and pi_controller compared
 // struct_size with their own (now larger) sizeof and refused.
 
@@ -230,7 +289,7 @@ const char *const kTankWithP =
 
 }  // namespace
 
-TEST_CASE("a plant built against a future 1.2 header runs in today's host and finds no future_member",
+TEST_CASE("a plant built against a future 1.3 header runs in today's host and finds no future_member",
           "[abi_compat][future]") {
   // Both directions of growth at once: the probe reads a 1.0 aidrl_host,
   // and hands today's host (and today's p_controller, which reads the
@@ -243,8 +302,8 @@ TEST_CASE("a plant built against a future 1.2 header runs in today's host and fi
   KeepLogger logger;
   aidrl::Session session(aidrl::Manifest::parse(text, "<abi_compat>", AIDRL_TEST_SOURCE_DIR),
                          future_first(&logger));
-  CHECK(session.plant().library().descriptor().abi_minor == 2);
-  CHECK(session.plant().library().abi_minor() == 1);  // the lower: today's host is 1.1
+  CHECK(session.plant().library().descriptor().abi_minor == 3);
+  CHECK(session.plant().library().abi_minor() == 2);  // the lower: today's host is 1.2
   const auto *table = static_cast<const aidrl_plant_api *>(session.plant().library().descriptor().api);
   CHECK(table->struct_size == sizeof(aidrl_plant_api) + sizeof(void *));
   REQUIRE(session.plant().info().raw != nullptr);
@@ -269,15 +328,15 @@ TEST_CASE("a plant built against a future 1.2 header runs in today's host and fi
   }
   // The probe read aidrl_host::future_member only under AIDRL_STRUCT_HAS:
   // today's host declares its own size (aidrl_host has not grown since
-  // 1.0) and minor 1, so the member is absent.
+  // 1.0) and minor 2, so the member is absent.
   const std::string expected = "future_probe: host struct_size " + std::to_string(AIDRL_HOST_SIZE_V1_0) +
-                               ", abi_minor 1: future_member absent (0)";
+                               ", abi_minor 2: future_member absent (0)";
   bool seen = false;
   for (const std::string &l : logger.lines()) seen |= l.find(expected) != std::string::npos;
   CHECK(seen);
 }
 
-TEST_CASE("ppo rebuilt against a future 1.2 header is created and learns in today's host",
+TEST_CASE("ppo rebuilt against a future 1.3 header is created and learns in today's host",
           "[abi_compat][future]") {
   KeepLogger logger;
   const std::string text = std::string(kTankWithP) +
@@ -289,8 +348,8 @@ TEST_CASE("ppo rebuilt against a future 1.2 header is created and learns in toda
                          future_first(&logger));
   REQUIRE(session.learner() != nullptr);
   CHECK(in_future_dir(session.learner()->library()));
-  CHECK(session.learner()->library().descriptor().abi_minor == 2);
-  CHECK(session.learner()->library().abi_minor() == 1);
+  CHECK(session.learner()->library().descriptor().abi_minor == 3);
+  CHECK(session.learner()->library().abi_minor() == 2);
 
   // A residual learner starts from a zero mean action: the evaluation is
   // the P prior's own, the reference figure of examples/p_prior.toml.
@@ -310,7 +369,7 @@ TEST_CASE("ppo rebuilt against a future 1.2 header is created and learns in toda
   CHECK(stats.values[8] == 200.0);
 }
 
-TEST_CASE("pi_controller rebuilt against a future 1.2 header tunes in today's host", "[abi_compat][future]") {
+TEST_CASE("pi_controller rebuilt against a future 1.3 header tunes in today's host", "[abi_compat][future]") {
   KeepLogger logger;
   const std::string text =
       "[plant]\nplugin = \"double_tank\"\n\n"

@@ -25,7 +25,7 @@ TEST_CASE("versions: the library, the C API and the plugin ABI", "[capi]") {
   CHECK(api_major == 1);
   CHECK(api_minor == 1);  // 1.1: signal names, units and ranges; per-output evaluation figures
   CHECK(abi_major == 1);
-  CHECK(abi_minor == 1);  // 1.1: aidrl_plant_info.state_start
+  CHECK(abi_minor == 2);  // 1.2: describe_law, describe_policy
   CHECK(aidrl_version(nullptr, nullptr, nullptr) == AIDRL_OK);
 }
 

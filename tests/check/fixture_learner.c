@@ -208,7 +208,8 @@ static const aidrl_learner_api kApi = {sizeof(aidrl_learner_api),
                                        update,
                                        state_size,
                                        save_state,
-                                       load_state};
+                                       load_state,
+                                       NULL};
 
 static const aidrl_plugin_descriptor kDescriptor = {sizeof(aidrl_plugin_descriptor),
                                                     AIDRL_ABI_MAJOR,

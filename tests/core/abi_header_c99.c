@@ -46,7 +46,8 @@ static aidrl_status no_reset(aidrl_prior *prior) {
   return AIDRL_OK;
 }
 
-static const aidrl_prior_api api = {sizeof(aidrl_prior_api), NULL, NULL, NULL, no_reset, NULL, NULL, NULL};
+static const aidrl_prior_api api = {
+    sizeof(aidrl_prior_api), NULL, NULL, NULL, no_reset, NULL, NULL, NULL, NULL};
 static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descriptor),
                                                    AIDRL_ABI_MAJOR,
                                                    AIDRL_ABI_MINOR,

@@ -1,7 +1,9 @@
 /* The v1 ABI structs' sizes and member offsets, frozen as built on x86_64
  * (LP64): ABI 1.x may only append members, so no offset may change; a size
  * grows only by a minor's appended members (1.1: aidrl_plant_info's
- * state_start, 136 -> 144 bytes).
+ * state_start, 136 -> 144 bytes; 1.2: describe_law in aidrl_prior_api, 64 -> 72,
+ * describe_policy in aidrl_learner_api, 80 -> 88, and the new description
+ * structs).
  * Written as a table of macros that both the C99 and the C++11 checks
  * expand, so the numbers exist once. */
 #ifndef AIDRL_TESTS_ABI_LAYOUT_EXPECTED_H
@@ -79,7 +81,7 @@
   CHECK_OFFSET(aidrl_tuning_plant, initial_states, 56)     \
   CHECK_OFFSET(aidrl_tuning_plant, seed, 64)               \
   CHECK_LAST(aidrl_tuning_plant, seed)                     \
-  CHECK_SIZE(aidrl_prior_api, 64)                          \
+  CHECK_SIZE(aidrl_prior_api, 72)                          \
   CHECK_OFFSET(aidrl_prior_api, create, 8)                 \
   CHECK_OFFSET(aidrl_prior_api, destroy, 16)               \
   CHECK_OFFSET(aidrl_prior_api, last_error, 24)            \
@@ -87,7 +89,37 @@
   CHECK_OFFSET(aidrl_prior_api, compute, 40)               \
   CHECK_OFFSET(aidrl_prior_api, tune, 48)                  \
   CHECK_OFFSET(aidrl_prior_api, get_param, 56)             \
-  CHECK_LAST(aidrl_prior_api, get_param)                   \
+  CHECK_OFFSET(aidrl_prior_api, describe_law, 64)          \
+  CHECK_LAST(aidrl_prior_api, describe_law)                \
+  CHECK_SIZE(aidrl_prior_law, 96)                          \
+  CHECK_OFFSET(aidrl_prior_law, form, 4)                   \
+  CHECK_OFFSET(aidrl_prior_law, n_loops, 8)                \
+  CHECK_OFFSET(aidrl_prior_law, anti_windup, 12)           \
+  CHECK_OFFSET(aidrl_prior_law, pairing, 16)               \
+  CHECK_OFFSET(aidrl_prior_law, kp, 24)                    \
+  CHECK_OFFSET(aidrl_prior_law, ki, 32)                    \
+  CHECK_OFFSET(aidrl_prior_law, u0, 40)                    \
+  CHECK_OFFSET(aidrl_prior_law, u_min, 48)                 \
+  CHECK_OFFSET(aidrl_prior_law, u_max, 56)                 \
+  CHECK_OFFSET(aidrl_prior_law, start_input, 64)           \
+  CHECK_OFFSET(aidrl_prior_law, tracking_gain, 72)         \
+  CHECK_OFFSET(aidrl_prior_law, sample_time_s, 80)         \
+  CHECK_OFFSET(aidrl_prior_law, clamp, 88)                 \
+  CHECK_OFFSET(aidrl_prior_law, reserved0, 92)             \
+  CHECK_LAST(aidrl_prior_law, reserved0)                   \
+  CHECK_SIZE(aidrl_dense_layer, 32)                        \
+  CHECK_OFFSET(aidrl_dense_layer, n_in, 4)                 \
+  CHECK_OFFSET(aidrl_dense_layer, n_out, 8)                \
+  CHECK_OFFSET(aidrl_dense_layer, activation, 12)          \
+  CHECK_OFFSET(aidrl_dense_layer, weights, 16)             \
+  CHECK_OFFSET(aidrl_dense_layer, bias, 24)                \
+  CHECK_LAST(aidrl_dense_layer, bias)                      \
+  CHECK_SIZE(aidrl_policy_network, 24)                     \
+  CHECK_OFFSET(aidrl_policy_network, n_layers, 4)          \
+  CHECK_OFFSET(aidrl_policy_network, layers, 8)            \
+  CHECK_OFFSET(aidrl_policy_network, precision, 16)        \
+  CHECK_OFFSET(aidrl_policy_network, reserved0, 20)        \
+  CHECK_LAST(aidrl_policy_network, reserved0)              \
   CHECK_SIZE(aidrl_learner_config, 32)                     \
   CHECK_OFFSET(aidrl_learner_config, n_obs, 4)             \
   CHECK_OFFSET(aidrl_learner_config, n_action, 8)          \
@@ -101,7 +133,7 @@
   CHECK_OFFSET(aidrl_learner_stats, names, 8)              \
   CHECK_OFFSET(aidrl_learner_stats, values, 16)            \
   CHECK_LAST(aidrl_learner_stats, values)                  \
-  CHECK_SIZE(aidrl_learner_api, 80)                        \
+  CHECK_SIZE(aidrl_learner_api, 88)                        \
   CHECK_OFFSET(aidrl_learner_api, create, 8)               \
   CHECK_OFFSET(aidrl_learner_api, destroy, 16)             \
   CHECK_OFFSET(aidrl_learner_api, last_error, 24)          \
@@ -111,7 +143,8 @@
   CHECK_OFFSET(aidrl_learner_api, state_size, 56)          \
   CHECK_OFFSET(aidrl_learner_api, save_state, 64)          \
   CHECK_OFFSET(aidrl_learner_api, load_state, 72)          \
-  CHECK_LAST(aidrl_learner_api, load_state)                \
+  CHECK_OFFSET(aidrl_learner_api, describe_policy, 80)     \
+  CHECK_LAST(aidrl_learner_api, describe_policy)           \
   CHECK_SIZE(aidrl_plugin_descriptor, 64)                  \
   CHECK_OFFSET(aidrl_plugin_descriptor, abi_major, 4)      \
   CHECK_OFFSET(aidrl_plugin_descriptor, abi_minor, 8)      \

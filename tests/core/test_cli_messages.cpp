@@ -76,7 +76,7 @@ TEST_CASE("aidrl suggests the closest command for a misspelt one and exits 2", "
   CHECK(r.exit_status == 2);
   CHECK_THAT(r.output, Contains("aidrl: error: unknown command 'evalute'; did you mean 'evaluate'?\n"
                                 "Commands: plugins, describe, evaluate, simulate, train, tune, experiment, "
-                                "report, check, eval-set\n"
+                                "report, check, eval-set, export\n"
                                 "Run 'aidrl --help' for what each command does."));
   CHECK_THAT(r.output, !Contains("A subcommand is required"));
 }

@@ -20,7 +20,8 @@ catch_discover_tests(test_double_tank_model)
 # The plugins, loaded by the one plugin host (aidrl::PluginHost, in the core)
 # as the core loads them; they are not linked, only loaded.
 if(TARGET aidrl_core)
-  add_executable(test_plant_plugins_abi test_double_tank_abi.cpp test_p_controller_abi.cpp)
+  add_executable(test_plant_plugins_abi test_double_tank_abi.cpp test_p_controller_abi.cpp
+                 test_p_controller_describe.cpp)
   target_link_libraries(test_plant_plugins_abi PRIVATE aidrl_core aidrl_plant_test_support aidrl_test_support
                         Catch2::Catch2WithMain)
   target_compile_definitions(test_plant_plugins_abi PRIVATE

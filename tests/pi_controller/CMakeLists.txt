@@ -24,8 +24,8 @@ target_link_libraries(aidrl_pi_test_support PUBLIC aidrl_core aidrl_sdk aidrl::d
 target_compile_options(aidrl_pi_test_support PRIVATE ${AIDRL_WARNINGS})
 
 add_executable(test_pi_controller test_pi_schema.cpp test_pi_law.cpp test_pi_tuning.cpp
-  test_pi_failures.cpp test_pi_loops.cpp)
-target_link_libraries(test_pi_controller PRIVATE aidrl_pi_test_support Catch2::Catch2WithMain)
+  test_pi_failures.cpp test_pi_loops.cpp test_pi_describe.cpp)
+target_link_libraries(test_pi_controller PRIVATE aidrl_pi_test_support aidrl_test_support Catch2::Catch2WithMain)
 target_compile_definitions(test_pi_controller PRIVATE
   AIDRL_PI_CONTROLLER_PLUGIN="$<TARGET_FILE:aidrl_pi_controller>"
   AIDRL_EVAL_EPISODES_CSV="${AIDRL_EXAMPLE_DATA}/double_tank_eval_episodes.csv")

@@ -74,7 +74,7 @@ extern "C" {
 /** Major version of this ABI. A change of major renames the entry symbol. */
 #define AIDRL_ABI_MAJOR 1
 /** Minor version of this ABI. Minors only append fields and functions. */
-#define AIDRL_ABI_MINOR 1
+#define AIDRL_ABI_MINOR 2
 
 /** Export attribute for the one entry symbol of a plugin. */
 #if defined(_WIN32)
@@ -430,6 +430,136 @@ typedef struct aidrl_plant_api {
 /** @} */
 
 /* ------------------------------------------------------------------------ */
+/** @name Describing a controller for export [ABI 1.2]
+ *  A prior's law and a learner's deterministic policy, described in a small
+ *  fixed vocabulary so that the host can write the whole controller out as
+ *  code that runs without aidrl (`aidrl export`: C, MATLAB, ONNX). A
+ *  plugin whose controller does not fit the vocabulary leaves the function
+ *  NULL, or answers AIDRL_E_UNSUPPORTED for a configuration that does not
+ *  fit; the host then refuses the export and says why.
+ *
+ *  In both structs the host owns the struct and sets struct_size (as for
+ *  aidrl_learner_stats); the plugin writes only the members the host's
+ *  struct_size covers and never writes struct_size. The arrays the plugin
+ *  points to are its own and stay valid until the next call on the
+ *  instance.
+ *  @{ */
+
+/** Form of a prior law: one PI loop per input, the pi_controller's law
+ *  (a P prior is the same form with ki = 0). Per loop k, driven by output
+ *  j = pairing[k], with e = r_j - y_j and sample period Ts:
+ *
+ *      w = kp*e + q + ki*Ts*e + u0
+ *
+ *  where q is the loop's integral term (input unit, 0 after reset) and the
+ *  output v is w with q += ki*Ts*e, except as anti_windup says. With
+ *  ki = 0 the loop is v = kp*e + q + u0 whatever the scheme, and q keeps
+ *  its value (0, or what a bumpless start set). */
+#define AIDRL_LAW_PI_LOOPS 1
+
+/** Anti-windup: plain integration. */
+#define AIDRL_ANTI_WINDUP_NONE 0
+/** Anti-windup: the step's integration is skipped (v = kp*e + q + u0)
+ *  when w > u_max and ki*Ts*e > 0, or w < u_min and ki*Ts*e < 0. */
+#define AIDRL_ANTI_WINDUP_CONDITIONAL 1
+/** Anti-windup: back-calculation, implicit Euler. Inside [u_min, u_max]
+ *  as NONE; beyond a bound b, with a = tracking_gain*Ts,
+ *  v = (w + a*b)/(1 + a) and q = v - kp*e - u0. */
+#define AIDRL_ANTI_WINDUP_BACK_CALCULATION 2
+
+/** A prior's law. Written by describe_law(). */
+typedef struct aidrl_prior_law {
+  /** sizeof(aidrl_prior_law) as the host was compiled. */
+  uint32_t struct_size;
+  /** AIDRL_LAW_PI_LOOPS. */
+  int32_t form;
+  /** Number of loops: one per input (= n_input = n_output). */
+  uint32_t n_loops;
+  /** One of AIDRL_ANTI_WINDUP_*. */
+  int32_t anti_windup;
+  /** Per loop k: the index of the output whose error drives input k
+   *  (integral values in doubles, as an INT_LIST parameter). */
+  const double *pairing;
+  /** Per loop: proportional gain (input unit per output unit). */
+  const double *kp;
+  /** Per loop: integral gain (input unit per output unit and second). */
+  const double *ki;
+  /** Per loop: output at zero error and empty integrator (input unit). */
+  const double *u0;
+  /** Per loop: the bounds anti-windup and clamping compare with (the
+   *  plant's input bounds; +-HUGE_VAL when neither is in use). */
+  const double *u_min;
+  /** Per loop: upper bound, as u_min. */
+  const double *u_max;
+  /** Per loop, or NULL: a bumpless start. The first step after reset
+   *  outputs start_input[k] and sets q = start_input[k] - kp*e - u0. */
+  const double *start_input;
+  /** Back-calculation tracking gain (1/s); unused by the other schemes. */
+  double tracking_gain;
+  /** Sample period Ts the law integrates with (s). */
+  double sample_time_s;
+  /** Nonzero: v is clamped to [u_min, u_max] before it is output. */
+  int32_t clamp;
+  /** Ends the struct without tail padding; must be 0. */
+  uint32_t reserved0;
+} aidrl_prior_law;
+/** The smallest struct_size of an ABI 1.2 aidrl_prior_law (up to clamp). */
+#define AIDRL_PRIOR_LAW_SIZE_V1_2 AIDRL_STRUCT_END(aidrl_prior_law, clamp)
+
+/** Activation: out = in. */
+#define AIDRL_ACTIVATION_IDENTITY 0
+/** Activation: out = tanh(in). */
+#define AIDRL_ACTIVATION_TANH 1
+/** Activation: out = max(in, 0). */
+#define AIDRL_ACTIVATION_RELU 2
+
+/** Arithmetic of a policy's act(): single precision (float32 weights and
+ *  sums; the values in the description are exact floats). */
+#define AIDRL_PRECISION_FLOAT32 1
+/** Arithmetic of a policy's act(): double precision. */
+#define AIDRL_PRECISION_FLOAT64 2
+
+/** One dense layer of a policy network: out = activation(W*in + b).
+ *  Written and owned by the learner, which sets struct_size. */
+typedef struct aidrl_dense_layer {
+  /** sizeof(aidrl_dense_layer) as the plugin was compiled. */
+  uint32_t struct_size;
+  /** Inputs of the layer. */
+  uint32_t n_in;
+  /** Outputs of the layer. */
+  uint32_t n_out;
+  /** One of AIDRL_ACTIVATION_*. */
+  int32_t activation;
+  /** W, n_out x n_in, row-major (weights[o*n_in + i]). */
+  const double *weights;
+  /** b, n_out values. */
+  const double *bias;
+} aidrl_dense_layer;
+/** The smallest struct_size of an ABI 1.2 aidrl_dense_layer (up to bias). */
+#define AIDRL_DENSE_LAYER_SIZE_V1_2 AIDRL_STRUCT_END(aidrl_dense_layer, bias)
+
+/** A learner's deterministic action (act() with explore zero) as a chain
+ *  of dense layers from the observation (n_obs) to the action (n_action).
+ *  Written by describe_policy(). */
+typedef struct aidrl_policy_network {
+  /** sizeof(aidrl_policy_network) as the host was compiled. */
+  uint32_t struct_size;
+  /** Number of layers (at least 1). */
+  uint32_t n_layers;
+  /** n_layers pointers to layers, input first; each layer's n_in is the
+   *  previous layer's n_out (the first: n_obs; the last's n_out: n_action). */
+  const aidrl_dense_layer *const *layers;
+  /** One of AIDRL_PRECISION_*: the arithmetic act() uses. */
+  int32_t precision;
+  /** Ends the struct without tail padding; must be 0. */
+  uint32_t reserved0;
+} aidrl_policy_network;
+/** The smallest struct_size of an ABI 1.2 aidrl_policy_network (up to
+ *  precision). */
+#define AIDRL_POLICY_NETWORK_SIZE_V1_2 AIDRL_STRUCT_END(aidrl_policy_network, precision)
+/** @} */
+
+/* ------------------------------------------------------------------------ */
 /** @name Priors
  *  A prior maps the plant's state, output and set point to an input. It is
  *  the classical part of the controller; a residual learner adds to it.
@@ -502,9 +632,17 @@ typedef struct aidrl_prior_api {
    *  Optional (NULL): reads the current value of a REAL parameter (e.g. a
    *  gain after tune()), so the host can write it back into a manifest. */
   aidrl_status (*get_param)(aidrl_prior *prior, const char *name, double *value);
+  /** [ABI 1.2] [one call at a time per instance, from any thread] [after create]
+   *  Optional (NULL): describes the law compute() runs with the gains in
+   *  use (after tune(), the tuned ones) into *law, for export. The law must
+   *  reproduce compute() from reset on. AIDRL_E_UNSUPPORTED when this
+   *  configuration has no description. The instance is unchanged. */
+  aidrl_status (*describe_law)(aidrl_prior *prior, aidrl_prior_law *law);
 } aidrl_prior_api;
 /** The smallest struct_size of an ABI 1.0 aidrl_prior_api (up to get_param). */
 #define AIDRL_PRIOR_API_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_prior_api, get_param)
+/** The smallest struct_size of an ABI 1.2 aidrl_prior_api (up to describe_law). */
+#define AIDRL_PRIOR_API_SIZE_V1_2 AIDRL_STRUCT_END(aidrl_prior_api, describe_law)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -610,9 +748,18 @@ typedef struct aidrl_learner_api {
    *  another format version gives AIDRL_E_VERSION, a malformed one
    *  AIDRL_E_FORMAT; the instance is then unchanged. */
   aidrl_status (*load_state)(aidrl_learner *learner, const void *buf, uint64_t len);
+  /** [ABI 1.2] [one call at a time per instance, from any thread] [after create]
+   *  Optional (NULL): describes the deterministic action (act() with
+   *  explore zero) with the current weights into *policy, for export.
+   *  AIDRL_E_UNSUPPORTED when this configuration has no description. The
+   *  instance is unchanged. */
+  aidrl_status (*describe_policy)(aidrl_learner *learner, aidrl_policy_network *policy);
 } aidrl_learner_api;
 /** The smallest struct_size of an ABI 1.0 aidrl_learner_api (up to load_state). */
 #define AIDRL_LEARNER_API_SIZE_V1_0 AIDRL_STRUCT_END(aidrl_learner_api, load_state)
+/** The smallest struct_size of an ABI 1.2 aidrl_learner_api (up to
+ *  describe_policy). */
+#define AIDRL_LEARNER_API_SIZE_V1_2 AIDRL_STRUCT_END(aidrl_learner_api, describe_policy)
 /** @} */
 
 /* ------------------------------------------------------------------------ */
@@ -656,10 +803,13 @@ AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_host, stop_requested);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_info, state_start);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plant_api, set_param);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_tuning_plant, seed);
-AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_prior_api, get_param);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_prior_law, reserved0);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_dense_layer, bias);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_policy_network, reserved0);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_prior_api, describe_law);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_config, reserved0);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_stats, values);
-AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_api, load_state);
+AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_learner_api, describe_policy);
 AIDRL_ASSERT_NO_TAIL_PADDING_(aidrl_plugin_descriptor, api);
 /** @endcond */
 

@@ -1,12 +1,12 @@
-/* A plant plugin built against the generated future 1.2 header, in which
+/* A plant plugin built against the generated future 1.3 header, in which
  * aidrl_host and aidrl_plant_info have a member future_member appended and
  * aidrl_plant_api a function future_function: what a plugin compiled after
- * 1.2 is released looks like to today's 1.1 host. It reads the host's
+ * 1.3 is released looks like to today's 1.2 host. It reads the host's
  * future_member only under AIDRL_STRUCT_HAS() and logs what it found, so a
  * test can see that the host's struct (struct_size 64 on LP64, unchanged
  * since 1.0) is accepted and the member treated as absent; in the other
  * direction it hands the host an info struct and a function table 8 bytes
- * larger than the host's own sizeof, as a 1.2 plugin would, with the 1.1
+ * larger than the host's own sizeof, as a 1.3 plugin would, with the 1.2
  * member state_start (x = 3 cm) before the appended one. The plant is a
  * fixed first-order lag,
  *
@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-/* What a 1.2 plugin assumes when a host does not know future_member. */
+/* What a 1.3 plugin assumes when a host does not know future_member. */
 #define FUTURE_MEMBER_ABSENT 0u
 
 static const aidrl_param_info p_ts = {sizeof(aidrl_param_info),
@@ -87,7 +87,7 @@ static aidrl_status probe_create(const aidrl_host *host, aidrl_plant **out, char
   p->info.state_units = p->info.output_units = cm;
   p->info.input_units = volt;
   p->info.state_start = x_start; /* ABI 1.1: the host reads it (its struct covers it) */
-  p->info.future_member = 11u;   /* a 1.1 host does not know it and never reads it */
+  p->info.future_member = 11u;   /* a 1.2 host does not know it and never reads it */
   log_what_the_host_offers(host);
   *out = p;
   return AIDRL_OK;
@@ -109,7 +109,7 @@ static aidrl_status probe_reset(aidrl_plant *p, uint64_t seed, const double *x0,
   return AIDRL_OK;
 }
 
-/* The appended 1.2 function: a 1.1 host never calls it. */
+/* The appended 1.3 function: a 1.2 host never calls it. */
 static aidrl_status probe_future_function(aidrl_plant *p) {
   snprintf(p->error, sizeof p->error, "future_probe: future_function called by a host that cannot know it");
   return AIDRL_E_INTERNAL;
@@ -145,8 +145,8 @@ static const aidrl_plugin_descriptor descriptor = {sizeof(aidrl_plugin_descripto
                                                    AIDRL_ABI_MINOR,
                                                    AIDRL_KIND_PLANT,
                                                    "future_probe",
-                                                   "1.2.0",
-                                                   "First-order lag built against a future ABI 1.2 header",
+                                                   "1.3.0",
+                                                   "First-order lag built against a future ABI 1.3 header",
                                                    sizeof schema / sizeof schema[0],
                                                    schema,
                                                    &api};

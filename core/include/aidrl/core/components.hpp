@@ -167,6 +167,13 @@ class Prior {
   void tune(const aidrl_tuning_plant &plant);
   /// Reads a REAL parameter's current value; throws if unsupported.
   double get_param(const std::string &name);
+  /// Whether the plugin can describe its law for export: its table has
+  /// ABI 1.2's describe_law and it is set.
+  bool can_describe_law() const;
+  /// Fills law (the host's struct; struct_size is set here) with the law
+  /// in use; throws PluginCallError (AIDRL_E_UNSUPPORTED when the plugin
+  /// cannot describe it).
+  void describe_law(aidrl_prior_law &law);
 
  private:
   [[noreturn]] void fail(const char *call, aidrl_status s) const;
@@ -205,6 +212,13 @@ class Learner {
   std::vector<uint8_t> save() const;
   /// Replaces the state with a blob from save().
   void load(const std::vector<uint8_t> &blob);
+  /// Whether the plugin can describe its deterministic policy for export:
+  /// its table has ABI 1.2's describe_policy and it is set.
+  bool can_describe_policy() const;
+  /// Fills policy (the host's struct; struct_size is set here) with the
+  /// current deterministic policy; throws PluginCallError. The arrays it
+  /// points to stay valid until the next call on the learner.
+  void describe_policy(aidrl_policy_network &policy);
   /// Observation and action lengths.
   uint32_t n_obs() const { return n_obs_; }
   uint32_t n_action() const { return n_action_; }

@@ -55,6 +55,10 @@ std::string read_file(const std::string &path, std::size_t max_bytes = kMaxDataF
 /// CRC-32 (IEEE 802.3, as zlib) of a byte range, continuing from crc.
 uint32_t crc32(const void *data, std::size_t size, uint32_t crc = 0);
 
+/// FNV-1a, 64 bits, of text: a short fingerprint (a manifest's in an
+/// export, a setup record's in a checkpoint), not a cryptographic hash.
+uint64_t fnv1a64(const std::string &text);
+
 /// Creates a folder and its parents; throws IoError.
 void make_dirs(const std::string &path);
 

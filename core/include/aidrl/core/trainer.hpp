@@ -123,7 +123,8 @@ class Trainer {
 std::string find_latest_checkpoint(const std::string &run_dir);
 
 /// Loads only the learner state from a checkpoint into a session (for
-/// `evaluate --checkpoint` and `simulate --checkpoint`). Throws DataError.
-void load_learner_from_checkpoint(Session &session, const std::string &path);
+/// `evaluate --checkpoint`, `simulate --checkpoint` and `export`). Returns
+/// the number of samples the learner had trained on. Throws DataError.
+uint64_t load_learner_from_checkpoint(Session &session, const std::string &path);
 
 }  // namespace aidrl

@@ -11,6 +11,11 @@
  * L needs act(obs, explore, action), observe(reward, next_obs, terminated,
  * truncated), update() returning Stats, state_size(), save_state(uint8_t *)
  * and load_state(blob, len); Stats needs kCount, kNames and values.
+ *
+ * describe_policy() (ABI 1.2) is the plugin's own, since only it knows
+ * which network and which squashing act() uses; it fills description_
+ * (mlp_description.hpp), which lives as long as the instance, as the ABI
+ * asks of the arrays it hands out.
  */
 #ifndef AIDRL_LEARNER_STATE_LEARNER_FORWARDING_HPP
 #define AIDRL_LEARNER_STATE_LEARNER_FORWARDING_HPP
@@ -18,6 +23,7 @@
 #include <aidrl/plugin.h>
 
 #include <aidrl/sdk/error.hpp>
+#include <aidrl/sdk/policy_description.hpp>
 #include <aidrl/sdk/struct_size.hpp>
 #include <cstddef>
 #include <cstdint>
@@ -62,6 +68,8 @@ class LearnerForwarding {
   explicit LearnerForwarding(Args &&...args) : learner_(std::forward<Args>(args)...) {}
 
   L learner_;
+  /** The layers the last describe_policy() pointed the host at. */
+  sdk::PolicyDescription description_;
 
  private:
   /** The values update() handed out; they stay valid until the next update. */

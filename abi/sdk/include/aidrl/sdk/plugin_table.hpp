@@ -28,6 +28,7 @@
  *     Prior(const aidrl_host *host, const aidrl_plant_info &plant);
  *       void reset();  void compute(const double *x, const double *y, const double *r, double *u);
  *       optional: void tune(const aidrl_tuning_plant &plant);  double get_param(const char *name);
+ *                 void describe_law(aidrl_prior_law &law);     // ABI 1.2, see below
  *     Learner(const aidrl_host *host, const aidrl_learner_config &config);
  *       uint32_t n_obs() const;  uint32_t n_action() const;
  *       void act(const double *obs, bool explore, double *action);
@@ -36,6 +37,14 @@
  *       uint64_t state_size();
  *       uint64_t save_state(void *buf, uint64_t cap);   // returns the bytes written
  *       void load_state(const void *buf, uint64_t len);  // buf NULL only when len is 0
+ *       optional: void describe_policy(aidrl_policy_network &policy);   // ABI 1.2, see below
+ *
+ * describe_law and describe_policy fill a zeroed struct of the plugin's own
+ * sizeof (struct_size set; law_description.hpp and policy_description.hpp
+ * keep the arrays alive); the wrapper first refuses a NULL struct or a host
+ * struct_size below the ABI 1.2 size, and after a successful call copies
+ * exactly the members the host's struct_size covers, never struct_size. A
+ * call that throws leaves the host's struct untouched.
  *
  * and the plugin's whole export:
  *
@@ -91,6 +100,55 @@ template <class T, class = void>
 struct has_get_param : std::false_type {};
 template <class T>
 struct has_get_param<T, std::void_t<get_param_call<T>>> : std::true_type {};
+
+template <class T>
+using describe_law_call = decltype(std::declval<T &>().describe_law(std::declval<aidrl_prior_law &>()));
+template <class T, class = void>
+struct has_describe_law : std::false_type {};
+template <class T>
+struct has_describe_law<T, std::void_t<describe_law_call<T>>> : std::true_type {};
+
+template <class T>
+using describe_policy_call =
+    decltype(std::declval<T &>().describe_policy(std::declval<aidrl_policy_network &>()));
+template <class T, class = void>
+struct has_describe_policy : std::false_type {};
+template <class T>
+struct has_describe_policy<T, std::void_t<describe_policy_call<T>>> : std::true_type {};
+
+// ---- the host-owned description structs of ABI 1.2
+
+/** Throws AIDRL_E_INVALID_ARG unless the host's struct_size covers every
+ *  member of the struct in ABI 1.2 (size_v1_2, an AIDRL_<STRUCT>_SIZE_V1_2
+ *  constant): an older host cannot ask for a description at all. */
+inline void require_v1_2_size(const char *where, uint32_t struct_size, std::size_t size_v1_2) {
+  if (struct_size < size_v1_2)
+    throw Error(AIDRL_E_INVALID_ARG, std::string(where) + " has struct_size " + std::to_string(struct_size) +
+                                         ", below the " + std::to_string(size_v1_2) +
+                                         " bytes of ABI 1.2 (a host sets it to its own sizeof)");
+}
+
+/** Copies each of members from from into to where to's struct_size covers
+ *  it, member by member, so that a host struct of any size gets what it has
+ *  room for and nothing past it. */
+template <class Struct, class... Members>
+void copy_covered(Struct &to, const Struct &from, Members Struct::*...members) noexcept {
+  ((has_member(&to, members) ? void(to.*members = from.*members) : void()), ...);
+}
+
+/** Every member of aidrl_prior_law but struct_size, from own into host. */
+inline void copy_law(aidrl_prior_law &host, const aidrl_prior_law &own) noexcept {
+  using L = aidrl_prior_law;
+  copy_covered(host, own, &L::form, &L::n_loops, &L::anti_windup, &L::pairing, &L::kp, &L::ki, &L::u0,
+               &L::u_min, &L::u_max, &L::start_input, &L::tracking_gain, &L::sample_time_s, &L::clamp,
+               &L::reserved0);
+}
+
+/** Every member of aidrl_policy_network but struct_size, from own into host. */
+inline void copy_policy(aidrl_policy_network &host, const aidrl_policy_network &own) noexcept {
+  using P = aidrl_policy_network;
+  copy_covered(host, own, &P::n_layers, &P::layers, &P::precision, &P::reserved0);
+}
 
 /** What last_error() returns for a NULL instance (a host bug). */
 constexpr const char *kNullInstance = "the instance is NULL";
@@ -260,6 +318,16 @@ struct PriorTable {
       *value = i.prior.get_param(name);
     });
   }
+  static aidrl_status describe_law(aidrl_prior *p, aidrl_prior_law *law) noexcept {
+    return run(p, [&](Instance &i) {
+      check_not_null("law", law);
+      require_v1_2_size("aidrl_prior_law", law->struct_size, AIDRL_PRIOR_LAW_SIZE_V1_2);
+      aidrl_prior_law own{};
+      own.struct_size = sizeof own;
+      i.prior.describe_law(own);
+      copy_law(*law, own);
+    });
+  }
 };
 
 // ---- learners
@@ -345,6 +413,16 @@ struct LearnerTable {
       i.transition_open = false;  // a loaded state starts between transitions, as the host does
     });
   }
+  static aidrl_status describe_policy(aidrl_learner *l, aidrl_policy_network *policy) noexcept {
+    return run(l, [&](Instance &i) {
+      check_not_null("policy", policy);
+      require_v1_2_size("aidrl_policy_network", policy->struct_size, AIDRL_POLICY_NETWORK_SIZE_V1_2);
+      aidrl_policy_network own{};
+      own.struct_size = sizeof own;
+      i.learner.describe_policy(own);
+      copy_policy(*policy, own);
+    });
+  }
 };
 
 }  // namespace detail
@@ -368,8 +446,8 @@ constexpr aidrl_plant_api plant_api() {
   return api;
 }
 
-/** The aidrl_prior_api of class Prior; tune and get_param are NULL unless
- *  Prior has them. */
+/** The aidrl_prior_api of class Prior; tune, get_param and describe_law
+ *  are NULL unless Prior has them. */
 template <class Prior>
 constexpr aidrl_prior_api prior_api() {
   using T = detail::PriorTable<Prior>;
@@ -382,10 +460,12 @@ constexpr aidrl_prior_api prior_api() {
   api.compute = &T::compute;
   if constexpr (detail::has_tune<Prior>::value) api.tune = &T::tune;
   if constexpr (detail::has_get_param<Prior>::value) api.get_param = &T::get_param;
+  if constexpr (detail::has_describe_law<Prior>::value) api.describe_law = &T::describe_law;
   return api;
 }
 
-/** The aidrl_learner_api of class Learner (every member is required). */
+/** The aidrl_learner_api of class Learner (every member is required but
+ *  describe_policy, which is NULL unless Learner has it). */
 template <class Learner>
 constexpr aidrl_learner_api learner_api() {
   using T = detail::LearnerTable<Learner>;
@@ -400,6 +480,7 @@ constexpr aidrl_learner_api learner_api() {
   api.state_size = &T::state_size;
   api.save_state = &T::save_state;
   api.load_state = &T::load_state;
+  if constexpr (detail::has_describe_policy<Learner>::value) api.describe_policy = &T::describe_policy;
   return api;
 }
 

@@ -14,6 +14,8 @@
  *   seeded_random.hpp  SeededRandom: the one seeded generator
  *   plugin_table.hpp   plant_api<>(), prior_api<>(), learner_api<>(),
  *                      make_descriptor(), AIDRL_SDK_ENTRY()
+ *   law_description.hpp     LawDescription: the arrays of describe_law()
+ *   policy_description.hpp  PolicyDescription: the layers of describe_policy()
  */
 #ifndef AIDRL_SDK_SDK_HPP
 #define AIDRL_SDK_SDK_HPP
@@ -21,10 +23,12 @@
 #include <aidrl/plugin.h>
 #include <aidrl/sdk/error.hpp>
 #include <aidrl/sdk/format.hpp>
+#include <aidrl/sdk/law_description.hpp>
 #include <aidrl/sdk/param_info.hpp>
 #include <aidrl/sdk/params.hpp>
 #include <aidrl/sdk/plant_info.hpp>
 #include <aidrl/sdk/plugin_table.hpp>
+#include <aidrl/sdk/policy_description.hpp>
 #include <aidrl/sdk/seeded_random.hpp>
 #include <aidrl/sdk/struct_size.hpp>
 #include <aidrl/sdk/value_checks.hpp>
