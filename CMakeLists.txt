@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(aidrl VERSION 0.4.0 DESCRIPTION "Reinforcement learning aided by a prior controller, for set-point control"
+project(aidrl VERSION 0.5.0 DESCRIPTION "Reinforcement learning aided by a prior controller, for set-point control"
         LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

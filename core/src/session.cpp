@@ -39,6 +39,21 @@ struct LoadedSection {
   ParamSet values;
 };
 
+// The section's file parameters (AIDRL_PARAM_FLAG_PATH) made absolute
+// against the manifest's folder, as the core's own paths are: a plugin
+// then reads the file the manifest means, from whatever folder it runs in.
+ParamSet with_resolved_file_params(const Manifest &manifest, ParamSet values, const Schema &schema) {
+  for (const aidrl_param_info *p : schema.params) {
+    if (p->type != AIDRL_PARAM_STRING || (p->flags & AIDRL_PARAM_FLAG_PATH) == 0 || !values.has(p->name))
+      continue;
+    ParamValue v = values.at(p->name);
+    if (v.text.empty()) continue;
+    v.text = manifest.resolve_path(v.text);
+    values.set(p->name, v);
+  }
+  return values;
+}
+
 // Loads the plugin a section names and validates the section's values,
 // recording them for the resolved manifest.
 LoadedSection load_section(const Manifest &manifest, const PluginSearchPath &search,
@@ -51,7 +66,8 @@ LoadedSection load_section(const Manifest &manifest, const PluginSearchPath &sea
   const std::vector<std::string> reserved = section == "prior"
                                                 ? std::vector<std::string>{"plugin", "tuning_plant"}
                                                 : std::vector<std::string>{"plugin"};
-  ParamSet values = manifest.resolve(section, lib->schema(), reserved);
+  ParamSet values =
+      with_resolved_file_params(manifest, manifest.resolve(section, lib->schema(), reserved), lib->schema());
   resolved.push_back({section, name, &lib->schema(), values, {}});
   return {lib, values};
 }

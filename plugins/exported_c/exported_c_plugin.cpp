@@ -5,8 +5,9 @@
  * <name>_reset. It closes the loop around exactly the code a PLC or MCU
  * runs, so that `aidrl evaluate` scores the deployed controller itself.
  *
- * The host passes string parameters as written, so a relative `library`
- * is resolved against the current folder (not the manifest's); the export
+ * A host of ABI 1.2 resolves a relative `library` against the manifest's
+ * folder (AIDRL_PARAM_FLAG_PATH); an older host passes the text as written,
+ * and the plugin then resolves it against the current folder. The export
  * must have been built for the plant's sizes and sample time.
  */
 #include <aidrl/sdk/sdk.hpp>
@@ -31,8 +32,9 @@ constexpr aidrl_param_info kParams[] = {
     text_param(
         "library", "",
         "Path of the compiled C export, a shared object built from aidrl export --format c with "
-        "cc -shared -fPIC -O2 -o <file>.so <name>.c -lm. A relative path is resolved against the current "
-        "folder (not the manifest's)."),
+        "cc -shared -fPIC -O2 -o <file>.so <name>.c -lm. A relative path is relative to the manifest's "
+        "folder (a host before plugin ABI 1.2: the current folder).",
+        nullptr, AIDRL_PARAM_FLAG_PATH),
     text_param("name", "aidrl_controller",
                "The export name given to aidrl export (--name): the prefix of the export's functions."),
 };

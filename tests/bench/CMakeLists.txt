@@ -1,8 +1,8 @@
 # Whole-toolkit benchmarks: a program that prints figures. The ctest entry
 # only checks that it still runs (--quick); it asserts no timing.
 if(AIDRL_BUILD_BENCHMARKS)
-  add_executable(aidrl_bench aidrl_bench.cpp offpolicy_bench.cpp)
-  target_link_libraries(aidrl_bench PRIVATE aidrl_core aidrl::nn)
+  add_executable(aidrl_bench aidrl_bench.cpp export_bench.cpp offpolicy_bench.cpp)
+  target_link_libraries(aidrl_bench PRIVATE aidrl_core aidrl::nn aidrl_compiled_controller)
   target_compile_options(aidrl_bench PRIVATE ${AIDRL_WARNINGS})
   target_compile_definitions(aidrl_bench PRIVATE AIDRL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(aidrl_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")

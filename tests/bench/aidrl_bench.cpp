@@ -3,6 +3,8 @@
 //     and without the evaluations of the schedule;
 //   - latency of one control step (prior + policy mean) as a caller-owned
 //     loop would call it, and of one plant step.
+//   - the C export's step (aidrl export --format c) compiled for baseline
+//     x86-64 and for this CPU, with its stack and flash (export_bench.cpp);
 //   - the off-policy learners (SAC, TD3): env steps per second at one
 //     gradient step per env step, the gradient step, and its floor
 //     (offpolicy_bench.cpp).
@@ -12,6 +14,7 @@
 #include <aidrl/core/session.hpp>
 #include <aidrl/core/trainer.hpp>
 
+#include "export_bench.hpp"
 #include "nn/kernel_path.hpp"
 #include "offpolicy_bench.hpp"
 
@@ -102,6 +105,7 @@ int main(int argc, char **argv) {
   }
   try {
     if (!offpolicy_only) run_ppo_benchmarks(manifest_path, quick);
+    if (!offpolicy_only) aidrl_bench::run_export_benchmark(manifest_path, quick);
     aidrl_bench::run_offpolicy_benchmarks(AIDRL_SOURCE_DIR, quick);
   } catch (const std::exception &e) {
     std::fprintf(stderr, "aidrl_bench: %s\n", e.what());

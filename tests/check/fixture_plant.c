@@ -5,6 +5,7 @@
  *   CHECK_FIXTURE_CRASH_IN_CREATE     create dereferences NULL
  *   CHECK_FIXTURE_SHORT_TABLE         the plant table's struct_size is below ABI 1.0's
  *   CHECK_FIXTURE_DEFAULT_OUT_OF_RANGE the default of tau lies outside its range
+ *   CHECK_FIXTURE_PATH_ON_REAL        tau, a REAL, carries AIDRL_PARAM_FLAG_PATH (for strings only)
  *   CHECK_FIXTURE_NONDETERMINISTIC    the noise is seeded from the clock, not the reset's seed
  *   CHECK_FIXTURE_EXTRA_EXPORT        a helper function is exported too (built without the version script)
  *   CHECK_FIXTURE_HANG_IN_STEP        step never returns after 60 steps of an episode
@@ -180,7 +181,11 @@ static const aidrl_param_info kTau = {sizeof(aidrl_param_info),
                                       "s",
                                       "Time constant of the lag.",
                                       NULL,
+#ifdef CHECK_FIXTURE_PATH_ON_REAL
+                                      AIDRL_PARAM_FLAG_PATH,
+#else
                                       0,
+#endif
                                       0};
 static const aidrl_param_info kGain = {sizeof(aidrl_param_info),
                                        AIDRL_PARAM_REAL,

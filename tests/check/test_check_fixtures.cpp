@@ -82,6 +82,14 @@ TEST_CASE("a schema default outside its range fails the schema row", "[check]") 
   CHECK(run.results.at("create") == "SKIP");
 }
 
+TEST_CASE("a file flag on a number fails the schema row", "[check]") {
+  const auto run = run_check({fixture("path_on_real")});
+  INFO(run.text());
+  CHECK(run.exit_code == 1);
+  CHECK(run.failed() == std::vector<std::string>{"schema"});
+  CHECK(run.details.at("schema") == "parameter 0 'tau': AIDRL_PARAM_FLAG_PATH is for STRING parameters only");
+}
+
 TEST_CASE("a plant seeded from the clock fails the determinism row", "[check]") {
   const auto run = run_check({fixture("nondeterministic")});
   INFO(run.text());

@@ -135,22 +135,25 @@ TEST_CASE("exported_c refuses an empty library, other sizes and another sample t
                     Contains("has no function pump_init"));
 }
 
-TEST_CASE("exported_c resolves a relative library against the current folder", "[c_export][exported_c]") {
+TEST_CASE("exported_c's relative library is relative to the manifest's folder", "[c_export][exported_c]") {
   aidrl_test::TempDir dir("c-prior-relative");
   Session plain = session_of(kTank, dir.path());
   const std::string so = built_export(plain, dir.path());
   const std::string relative = so.substr(dir.path().size() + 1);
+  // From another folder: the host resolves the path against the manifest's
+  // (AIDRL_PARAM_FLAG_PATH), not the current one.
   char old[4096];
   REQUIRE(getcwd(old, sizeof old) != nullptr);
-  REQUIRE(chdir(dir.path().c_str()) == 0);
-  bool opened = false;
+  REQUIRE(chdir("/") == 0);
+  std::string error;
   try {
     Session s = session_of(exported_prior(relative), dir.path());
-    opened = true;
-  } catch (...) {
+    CHECK(s.evaluate().returns.size() == 6);
+  } catch (const std::exception &e) {
+    error = e.what();
   }
   REQUIRE(chdir(old) == 0);
-  CHECK(opened);
+  CHECK(error.empty());
 }
 
 TEST_CASE("aidrl check passes on exported_c", "[c_export][exported_c][check]") {

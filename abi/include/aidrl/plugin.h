@@ -234,6 +234,12 @@ typedef int32_t aidrl_status;
 /** Flag: the parameter may be absent from the manifest and has no default;
  *  reading it returns AIDRL_E_DISCARD when unset. */
 #define AIDRL_PARAM_FLAG_OPTIONAL 2u
+/** Flag [ABI 1.2]: a STRING parameter that names a file. The host resolves
+ *  a relative path against the folder of the manifest that sets it (as it
+ *  resolves its own paths), so the plugin receives an absolute path; an
+ *  empty string stays empty. A host before 1.2 ignores the flag and passes
+ *  the text as written. */
+#define AIDRL_PARAM_FLAG_PATH 4u
 
 /** One parameter of a plugin's schema. Static; valid while the plugin is
  *  loaded. [any thread] [any time while loaded] */

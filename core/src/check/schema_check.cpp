@@ -74,10 +74,12 @@ void check_description(const aidrl_param_info &p, std::vector<std::string> &prob
   if (p.unit == nullptr) problems.push_back("unit is NULL (use \"\" for a number without unit)");
   if (p.doc == nullptr || *p.doc == '\0')
     problems.push_back("doc is empty: say what it is and why one changes it");
-  if (p.flags & ~(AIDRL_PARAM_FLAG_VARIES | AIDRL_PARAM_FLAG_OPTIONAL))
+  if (p.flags & ~(AIDRL_PARAM_FLAG_VARIES | AIDRL_PARAM_FLAG_OPTIONAL | AIDRL_PARAM_FLAG_PATH))
     problems.push_back("flags has unknown bits " + std::to_string(p.flags));
   if ((p.flags & AIDRL_PARAM_FLAG_VARIES) && p.type != AIDRL_PARAM_REAL)
     problems.push_back("AIDRL_PARAM_FLAG_VARIES is for REAL parameters only");
+  if ((p.flags & AIDRL_PARAM_FLAG_PATH) && p.type != AIDRL_PARAM_STRING)
+    problems.push_back("AIDRL_PARAM_FLAG_PATH is for STRING parameters only");
   if (AIDRL_STRUCT_HAS(&p, aidrl_param_info, reserved0) && p.reserved0 != 0)
     problems.push_back("reserved0 is " + std::to_string(p.reserved0) + ", must be 0");
 }
