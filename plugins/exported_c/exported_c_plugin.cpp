@@ -32,7 +32,7 @@ constexpr aidrl_param_info kParams[] = {
     text_param(
         "library", "",
         "Path of the compiled C export, a shared object built from aidrl export --format c with "
-        "cc -shared -fPIC -O2 -o <file>.so <name>.c -lm. A relative path is relative to the manifest's "
+        "cc -shared -fPIC -O2 -o controller.so aidrl_controller.c -lm. A relative path is relative to the manifest's "
         "folder (a host before plugin ABI 1.2: the current folder).",
         nullptr, AIDRL_PARAM_FLAG_PATH),
     text_param("name", "aidrl_controller",
