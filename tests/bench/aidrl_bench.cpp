@@ -5,6 +5,9 @@
 //     loop would call it, and of one plant step.
 //   - the C export's step (aidrl export --format c) compiled for baseline
 //     x86-64 and for this CPU, with its stack and flash (export_bench.cpp);
+//   - one plant step of the double tank through the fmu plugin (the test
+//     FMUs: FMI 2.0 co-simulation and model exchange, FMI 3.0 co-simulation)
+//     against the native plugin (fmu_bench.cpp);
 //   - the off-policy learners (SAC, TD3): env steps per second at one
 //     gradient step per env step, the gradient step, and its floor
 //     (offpolicy_bench.cpp).
@@ -15,6 +18,7 @@
 #include <aidrl/core/trainer.hpp>
 
 #include "export_bench.hpp"
+#include "fmu_bench.hpp"
 #include "nn/kernel_path.hpp"
 #include "offpolicy_bench.hpp"
 
@@ -25,6 +29,9 @@
 #include <string>
 #include <vector>
 
+#ifndef AIDRL_TEST_FMU_DIR
+#define AIDRL_TEST_FMU_DIR "test_fmus"
+#endif
 #ifndef AIDRL_SOURCE_DIR
 #define AIDRL_SOURCE_DIR "."
 #endif
@@ -106,6 +113,7 @@ int main(int argc, char **argv) {
   try {
     if (!offpolicy_only) run_ppo_benchmarks(manifest_path, quick);
     if (!offpolicy_only) aidrl_bench::run_export_benchmark(manifest_path, quick);
+    if (!offpolicy_only) aidrl_bench::run_fmu_benchmark(AIDRL_TEST_FMU_DIR, quick);
     aidrl_bench::run_offpolicy_benchmarks(AIDRL_SOURCE_DIR, quick);
   } catch (const std::exception &e) {
     std::fprintf(stderr, "aidrl_bench: %s\n", e.what());
