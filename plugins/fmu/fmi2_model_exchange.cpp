@@ -127,11 +127,16 @@ class Fmi2ModelExchange final : public FmuSimulation {
 
   /** Integrates from time_ to target, stopping at time and state events. */
   void advance_to(double target) {
+    // Time events handled without time moving on: an FMU that keeps
+    // announcing the current time (or a past one) would hang the host.
+    int events_here = 0;
     while (time_ < target) {
       if (next_event_defined_ && next_event_time_ <= time_) {
+        if (++events_here > kMaxEventIterations) stale_time_event();
         event_iteration(true);
         continue;
       }
+      events_here = 0;
       const bool to_time_event = next_event_defined_ && next_event_time_ < target;
       const double t_end = to_time_event ? next_event_time_ : target;
       Vector x_end = rk4(time_, x_, t_end - time_);
@@ -214,6 +219,15 @@ class Fmi2ModelExchange final : public FmuSimulation {
     if (!x_.empty())
       b.call("fmi2GetContinuousStates", [&] { return api_.get_continuous_states(c, x_.data(), x_.size()); });
     indicators(z_);
+  }
+
+  [[noreturn]] void stale_time_event() const {
+    throw Error(AIDRL_E_INTERNAL,
+                "the FMU announced its next time event at t = " + format_number(next_event_time_) +
+                    " s, not after the current time t = " + format_number(time_) + " s, " +
+                    std::to_string(kMaxEventIterations) +
+                    " times in a row; fmi2EventInfo.nextEventTime must lie in the future: fix "
+                    "the model");
   }
 
   [[noreturn]] void terminated() const {

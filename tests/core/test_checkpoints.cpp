@@ -303,7 +303,7 @@ TEST_CASE("resuming from a checkpoint that does not exist is an IoError naming i
 }
 
 TEST_CASE(
-    "resuming under other settings is an error naming the first difference; --force warns and continues",
+    "resuming under other settings is an error naming the first difference, --force warns and continues",
     "[checkpoint]") {
   TempDir dir;
   const std::string out = dir.file("run");
@@ -406,7 +406,7 @@ TEST_CASE("a checkpoint of other sizes or another observation or action map is r
   }
 }
 
-TEST_CASE("a format-1 checkpoint still loads, with a warning; its prior is still checked", "[checkpoint]") {
+TEST_CASE("a format-1 checkpoint still loads, with a warning, its prior is still checked", "[checkpoint]") {
   TempDir dir;
   const std::string v1 = dir.file("v1.ckpt");
   write_text(v1, as_version_1(read_text(trained_checkpoint(dir, kManifest, "run"))));

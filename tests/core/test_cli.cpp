@@ -92,7 +92,7 @@ TEST_CASE("aidrl simulate without options runs the plant's tracking plan, in its
   CHECK(rows[0] == "time_s,step,setpoint_x2,x1,x2,x2_measured,u_applied,u_prior,reward");
 }
 
-TEST_CASE("aidrl simulate follows the manifest's [tracking]; its options replace parts of it",
+TEST_CASE("aidrl simulate follows the manifest's [tracking], its options replace parts of it",
           "[cli][tracking]") {
   TempDir dir;
   const std::string manifest = dir.file("m.toml");

@@ -95,7 +95,7 @@ TEST_CASE("experiment: bad files name the line and the key", "[experiment]") {
   CHECK_THROWS_AS(ExperimentSpec::load(empty), ManifestError);
 }
 
-TEST_CASE("experiment: re-running skips finished runs; an interrupted one resumes to the same result",
+TEST_CASE("experiment: re-running skips finished runs, an interrupted one resumes to the same result",
           "[experiment]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());

@@ -104,7 +104,7 @@ TEST_CASE("a real-time plant's training stops within one sample of a request, mi
   CHECK(again.session->learner()->save() == observer.boundary_state);
 }
 
-TEST_CASE("a stop during a real-time plant's evaluation ends the run stopped; resumed, it evaluates first",
+TEST_CASE("a stop during a real-time plant's evaluation ends the run stopped, resumed, it evaluates first",
           "[trainer][realtime]") {
   TempDir dir;
   StopFlag stop{false};

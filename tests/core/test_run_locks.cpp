@@ -351,7 +351,7 @@ TEST_CASE("run lock: an experiment whose out folder another session writes fails
   CHECK(entries == std::vector<std::string>{kRunLockFile});
 }
 
-TEST_CASE("run lock: the shards of an array share the out folder; one shard twice does not",
+TEST_CASE("run lock: the shards of an array share the out folder, one shard twice does not",
           "[locks][experiment]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());
@@ -397,7 +397,7 @@ TEST_CASE("run lock: a unit that fails says so in run.json, with the reason", "[
 }
 
 TEST_CASE(
-    "run lock: a second `aidrl experiment` on the same --out fails at once and touches no file; the first loses nothing",
+    "run lock: a second `aidrl experiment` on the same --out fails at once and touches no file, the first loses nothing",
     "[locks][process]") {
   TempDir dir;
   aidrl_test::EnvGuard path("AIDRL_PLUGIN_PATH", aidrl_test::fixture_dir().c_str());

@@ -62,7 +62,7 @@ TEST_CASE("3000 steps of 5 episodes x 200 steps: 3 updates, 3000 transitions, 15
   CHECK(stat(s, "weight_norm") > 0.0);
 }
 
-TEST_CASE("eval_every 0 evaluates only at the start and the end; a trainer can run in slices", "[trainer]") {
+TEST_CASE("eval_every 0 evaluates only at the start and the end, a trainer can run in slices", "[trainer]") {
   TempDir dir;
   TrainingSetup setup(dir, training_manifest(7, 3000, 0));
   Trainer trainer(*setup.session, "");

@@ -72,7 +72,7 @@ TEST_CASE("the C export of each law matches the runner over 2100 steps", "[c_exp
   }
 }
 
-TEST_CASE("float memory drifts more than double; the unrounded runner differs by the inputs' rounding",
+TEST_CASE("float memory drifts more than double, the unrounded runner differs by the inputs' rounding",
           "[c_export][measure]") {
   aidrl_test::TempDir dir("c-export-float");
   ControllerModel m = tank_model();

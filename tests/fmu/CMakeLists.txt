@@ -17,6 +17,17 @@ aidrl_add_test_fmu(double_tank_cs3 VERSION 3 XML "${models}/double_tank_cs3.xml"
                    SOURCES "${models}/double_tank_fmi3.c" "${models}/double_tank_physics.c")
 aidrl_add_test_fmu(overflow_tank_me2 VERSION 2 XML "${models}/overflow_tank_me2.xml"
                    SOURCES "${models}/fmi2_framework.c" "${models}/overflow_tank_fmi2.c" DEFINITIONS AIDRL_TEST_FMU_ME)
+# The models of time events, step events and terminateSimulation (ME2), and
+# the double tank CS2 without input bounds in its description.
+set(fmi2_time_event "${models}/fmi2_framework.c" "${models}/time_event_fmi2.c")
+aidrl_add_test_fmu(time_event_me2 VERSION 2 XML "${models}/time_event_me2.xml" SOURCES ${fmi2_time_event}
+                   DEFINITIONS AIDRL_TEST_FMU_ME)
+aidrl_add_test_fmu(step_event_me2 VERSION 2 XML "${models}/step_event_me2.xml"
+                   SOURCES "${models}/fmi2_framework.c" "${models}/step_event_fmi2.c" DEFINITIONS AIDRL_TEST_FMU_ME)
+aidrl_add_test_fmu(terminate_me2 VERSION 2 XML "${models}/terminate_me2.xml"
+                   SOURCES "${models}/fmi2_framework.c" "${models}/terminate_fmi2.c" DEFINITIONS AIDRL_TEST_FMU_ME)
+aidrl_add_test_fmu(no_input_bounds_cs2 VERSION 2 XML "${models}/no_input_bounds_cs2.xml"
+                   SOURCES ${fmi2_double_tank} DEFINITIONS AIDRL_TEST_FMU_CS)
 
 # The broken fixtures: the double tank CS2 with one fault each (test_fmus.hpp lists them).
 set(cs2_xml "${models}/double_tank_cs2.xml")
@@ -36,6 +47,12 @@ aidrl_add_test_fmu(dostep_crash VERSION 2 XML "${cs2_xml}" SOURCES ${fmi2_double
                    DEFINITIONS AIDRL_TEST_FMU_CS AIDRL_TEST_FMU_FAULT_DOSTEP_CRASH)
 aidrl_add_test_fmu(missing_symbol VERSION 2 XML "${cs2_xml}" SOURCES ${fmi2_double_tank}
                    DEFINITIONS AIDRL_TEST_FMU_CS AIDRL_TEST_FMU_FAULT_NO_DOSTEP)
+# The time event model with an event iteration that never settles: asking for
+# another iteration forever, or announcing the current time as the next event.
+aidrl_add_test_fmu(endless_events_me2 VERSION 2 XML "${models}/time_event_me2.xml" SOURCES ${fmi2_time_event}
+                   DEFINITIONS AIDRL_TEST_FMU_ME AIDRL_TEST_FMU_FAULT_ENDLESS_EVENTS)
+aidrl_add_test_fmu(stale_time_event_me2 VERSION 2 XML "${models}/time_event_me2.xml" SOURCES ${fmi2_time_event}
+                   DEFINITIONS AIDRL_TEST_FMU_ME AIDRL_TEST_FMU_FAULT_STALE_TIME_EVENT)
 # An FMI 3.0 description (and FMI 3.0's platform folder) over an FMI 2.0 binary.
 aidrl_add_test_fmu(version_mismatch VERSION 3 XML "${models}/double_tank_cs3.xml" SOURCES ${fmi2_double_tank}
                    PLATFORM_DIR x86_64-linux DEFINITIONS AIDRL_TEST_FMU_CS)

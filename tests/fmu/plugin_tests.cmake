@@ -5,7 +5,8 @@ if(TARGET aidrl_core AND TARGET aidrl_fmu)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(AIDRL_FMU_TEST_LIBZIP REQUIRED IMPORTED_TARGET libzip)
   add_executable(test_fmu_plugin test_fmu_support.cpp test_fmu_archive.cpp test_fmu_description.cpp
-                 test_fmu_plant.cpp test_fmu_faults.cpp test_fmu_session.cpp)
+                 test_fmu_plant.cpp test_fmu_faults.cpp test_fmu_session.cpp
+                 test_fmu_events_plugin.cpp)
   # aidrl_fmu_parts: the plugin's internals (archive, model description,
   # selection, ranges) for the unit-level tests.
   target_link_libraries(test_fmu_plugin PRIVATE aidrl_core aidrl_fmu_parts aidrl_test_support aidrl_test_fmu_paths

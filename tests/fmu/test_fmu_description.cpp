@@ -139,7 +139,7 @@ TEST_CASE("the selection refuses other types and suggests the model's own names"
   CHECK_THAT(error_of([] { split_names("a,,b", "inputs"); }), Contains("has an empty name"));
 }
 
-TEST_CASE("ranges default from min, max and nominal; inputs need bounds", "[fmu][xml]") {
+TEST_CASE("ranges default from min, max and nominal, and inputs need bounds", "[fmu][xml]") {
   const ModelDescription md = parse_model_description(kSmallFmi2, "small.xml");
   const Selection s = select_variables(md, SelectionText{"u", "level", "level", ""});
   FmuConfig c;

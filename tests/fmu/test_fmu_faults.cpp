@@ -70,7 +70,7 @@ TEST_CASE("the FMU's log reaches the host log with its category", "[fmu][faults]
       "FMU: [logStatusError] instantiate_fails: fmi2Instantiate: this fixture always fails"));
 }
 
-TEST_CASE("an fmi2Error from fmi2DoStep is an error of step; a reset instantiates again", "[fmu][faults]") {
+TEST_CASE("an fmi2Error from fmi2DoStep is an error of step, a reset instantiates again", "[fmu][faults]") {
   FmuHost f("dostep_error");
   Plant p(f.host);
   REQUIRE(p.ok());

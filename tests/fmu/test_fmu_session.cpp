@@ -2,7 +2,8 @@
 // (-371.6515 on the canonical evaluation set) with each double-tank FMU,
 // ResidualPPO training on the CS2 FMU (step for step the run on the native
 // plant, and its time per step), the steps per second of the FMU plant
-// against the native double_tank, and `aidrl check fmu` passing.
+// against the native double_tank, and `aidrl check fmu` passing on every
+// working FMU.
 #include "test_fmu_support.hpp"
 
 #include "support/child_process.hpp"
@@ -96,20 +97,31 @@ TEST_CASE("ResidualPPO trains on the CS2 FMU exactly as on the native plant", "[
   CHECK(fmu == Approx(native).margin(1e-9));
 }
 
-TEST_CASE("aidrl check fmu passes with the CS2 FMU", "[fmu][check]") {
-  aidrl_test::TempDir dir("fmu-check");
-  const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
-  aidrl_test::ChildProcess cli(
-      fmu_test::cli_path(),
-      {"check", fmu_test::plugin_path(), "--set", "path=" + fmu_test::fmu("double_tank_cs2"), "--set",
-       "inputs=u", "--set", "outputs=x2", "--set", "states=x1,x2", "--set", "cache_dir=" + dir.path()},
-      out, err);
-  const auto status = cli.wait_for(120.0);
-  REQUIRE(status);
-  const std::string text = aidrl_test::read_text(out) + aidrl_test::read_text(err);
-  INFO(text);
-  CHECK(status->exited);
-  CHECK(status->code == 0);
-  CHECK_THAT(text, Contains("0 failed"));
-  CHECK_THAT(text, Contains("determinism        PASS"));
+TEST_CASE("aidrl check fmu passes with every working FMU", "[fmu][check]") {
+  const struct {
+    const char *name, *inputs, *outputs, *states;
+  } cases[] = {{"double_tank_cs2", "u", "x2", "x1,x2"},
+               {"double_tank_me2", "u", "x2", "x1,x2"},
+               {"double_tank_cs3", "u", "x2", "x1,x2"},
+               {"overflow_tank_me2", "q_in", "y", "h"},
+               {"time_event_me2", "u", "y,a", "x"}};
+  for (const auto &c : cases) {
+    INFO(c.name);
+    aidrl_test::TempDir dir("fmu-check");
+    const std::string out = dir.file("out.txt"), err = dir.file("err.txt");
+    aidrl_test::ChildProcess cli(
+        fmu_test::cli_path(),
+        {"check", fmu_test::plugin_path(), "--set", "path=" + fmu_test::fmu(c.name), "--set",
+         std::string("inputs=") + c.inputs, "--set", std::string("outputs=") + c.outputs, "--set",
+         std::string("states=") + c.states, "--set", "cache_dir=" + dir.path()},
+        out, err);
+    const auto status = cli.wait_for(120.0);
+    REQUIRE(status);
+    const std::string text = aidrl_test::read_text(out) + aidrl_test::read_text(err);
+    INFO(text);
+    CHECK(status->exited);
+    CHECK(status->code == 0);
+    CHECK_THAT(text, Contains(" 0 failed"));
+    CHECK_THAT(text, Contains("determinism        PASS"));
+  }
 }

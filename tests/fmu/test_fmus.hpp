@@ -29,6 +29,18 @@ inline constexpr const char *kDoubleTankCs2 = "double_tank_cs2";
 inline constexpr const char *kDoubleTankMe2 = "double_tank_me2";
 inline constexpr const char *kDoubleTankCs3 = "double_tank_cs3";
 inline constexpr const char *kOverflowTankMe2 = "overflow_tank_me2";
+/** The event models (ME2, step size 1 s): dx/dt = u + a with a time event at
+ *  t_e; dx/dt = u + 1 + mode with a step event at the n-th integrator step;
+ *  dx/dt = u asking to terminate at t_stop. */
+inline constexpr const char *kTimeEventMe2 = "time_event_me2";
+inline constexpr const char *kStepEventMe2 = "step_event_me2";
+inline constexpr const char *kTerminateMe2 = "terminate_me2";
+/** The time event model whose event iteration never settles: newDiscreteStatesNeeded
+ *  forever, or the current time announced as the next time event forever. */
+inline constexpr const char *kEndlessEventsMe2 = "endless_events_me2";
+inline constexpr const char *kStaleTimeEventMe2 = "stale_time_event_me2";
+/** The double tank CS2 whose input u has no min or max in modelDescription.xml. */
+inline constexpr const char *kNoInputBoundsCs2 = "no_input_bounds_cs2";
 
 /** A broken fixture and how it is broken. */
 struct BrokenFixture {
@@ -75,6 +87,15 @@ inline double crossing_time(double h0, double rim, double q, double c) {
   return 2.0 / c * (s0 - sr) + 2.0 * q / (c * c) * std::log((q - c * s0) / (q - c * sr));
 }
 }  // namespace overflow
+
+/** time_event_me2: dx/dt = u + a, a = 1 before t_e and -1 from t_e on. */
+namespace time_event {
+inline constexpr double kSwitchTime = 3.3;  ///< t_e start (s): not a multiple of any substep used
+/** x(t) from x0 at u held constant: exact for an integrator stopping at t_e. */
+inline double x_at(double x0, double u, double t_e, double t) {
+  return x0 + u * t + std::fmin(t, t_e) - std::fmax(t - t_e, 0.0);
+}
+}  // namespace time_event
 
 }  // namespace aidrl::test_fmus
 

@@ -16,3 +16,12 @@ add_test(NAME layout/the_plant_neutral_check_reports_every_hit
          COMMAND ${CMAKE_COMMAND} -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_plant_neutral.cmake
                  -DTREE=${CMAKE_CURRENT_SOURCE_DIR}/neutral_bad_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plant_neutral_selftest.cmake)
+
+# No Catch2 test case name holds a ';', which CTest would split, leaving
+# the test registered under a name that runs nothing (check_test_names.sh),
+# and a self-test on a file with both forms of such a name.
+add_test(NAME layout/no_test_name_holds_a_semicolon
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh ${PROJECT_SOURCE_DIR}/tests)
+add_test(NAME layout/the_test_name_check_finds_both_forms
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh --expect 2
+                 ${CMAKE_CURRENT_SOURCE_DIR}/names_bad_tree)

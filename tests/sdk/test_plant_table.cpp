@@ -128,7 +128,7 @@ aidrl_plant *sentinel() { return reinterpret_cast<aidrl_plant *>(&calls); }
 
 }  // namespace
 
-TEST_CASE("plant_api fills the table; an absent optional member is a NULL entry", "[sdk][table][plant]") {
+TEST_CASE("plant_api fills the table, an absent optional member is a NULL entry", "[sdk][table][plant]") {
   CHECK(kApi.struct_size == sizeof(aidrl_plant_api));
   for (const aidrl_plant_api *api : {&kApi, &kMinimalApi}) {
     CHECK(api->create != nullptr);
@@ -195,7 +195,7 @@ TEST_CASE("a plant create that throws writes err, maps the status and leaves *ou
   }
 }
 
-TEST_CASE("an exception in a plant call becomes its status and last_error; success clears it",
+TEST_CASE("an exception in a plant call becomes its status and last_error, success clears it",
           "[sdk][table][plant]") {
   calls = PlantCalls{};
   Created plant;
@@ -271,7 +271,7 @@ TEST_CASE("a plant step before the first successful reset is AIDRL_E_BAD_STATE",
   CHECK(t.step(1.0) == AIDRL_OK);
 }
 
-TEST_CASE("plant info, safe_stop and set_param are forwarded; set_param refuses a NULL name",
+TEST_CASE("plant info, safe_stop and set_param are forwarded, set_param refuses a NULL name",
           "[sdk][table][plant]") {
   calls = PlantCalls{};
   Created t;
@@ -290,7 +290,7 @@ TEST_CASE("plant info, safe_stop and set_param are forwarded; set_param refuses 
   CHECK(calls.set_params == 1);
 }
 
-TEST_CASE("plant functions tolerate a NULL instance; destroy destroys the plant", "[sdk][table][plant]") {
+TEST_CASE("plant functions tolerate a NULL instance, destroy destroys the plant", "[sdk][table][plant]") {
   calls = PlantCalls{};
   double x[2], y[1], ua[1];
   const double u[1] = {0.0};

@@ -58,7 +58,7 @@ TEST_CASE("below stays in range and permutation is a permutation", "[sdk][random
   CHECK(perm != sorted);  // 1 in 50! chance of a false alarm
 }
 
-TEST_CASE("state and set_state round-trip; set_state refuses a bad state unchanged", "[sdk][random]") {
+TEST_CASE("state and set_state round-trip, set_state refuses a bad state unchanged", "[sdk][random]") {
   SeededRandom a(11);
   for (int i = 0; i < 17; ++i) a.bits();
   const std::vector<uint64_t> words = a.state();

@@ -33,7 +33,7 @@ static const fmi2ValueReference kStates[] = {VR_X1, VR_X2};
 static const fmi2ValueReference kDerivatives[] = {VR_DER_X1, VR_DER_X2};
 static const double kNominals[] = {5.0, 5.0};
 
-const fmu_model fmu_the_model = {kReals, N_REALS, kStates, kDerivatives, kNominals, 2, 0};
+const fmu_model fmu_the_model = {kReals, N_REALS, kStates, kDerivatives, kNominals, 2, 0, NULL};
 
 static dt_coefficients coefficients(const double r[]) {
   dt_coefficients p;

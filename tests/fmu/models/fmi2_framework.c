@@ -336,6 +336,13 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     if ((in)->type != fmi2ModelExchange) return fail((in), "%s: not a model-exchange instance", (call)); \
   } while (0)
 
+/* A request to terminate is logged as a warning, whatever the debug logging
+ * says: the environment has to tell its user why the simulation ended. */
+static void asks_to_terminate(const instance *in, const char *call) {
+  log_to(&in->cb, in->name, fmi2Warning, "logEvents",
+         "%s: the model asks to terminate the simulation at t = %.17g", call, in->time);
+}
+
 fmi2Status fmi2EnterEventMode(fmi2Component c) {
   instance *in = (instance *)c;
   ME_ONLY(in, "fmi2EnterEventMode", IN(PH_EVENT) | IN(PH_CONTINUOUS));
@@ -357,6 +364,11 @@ fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *event_info) {
   event_info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
   event_info->nextEventTimeDefined = fmi2False;
   event_info->nextEventTime = 0.0;
+  if (fmu_the_model.events != NULL && fmu_the_model.events->discrete_states != NULL) {
+    fmu_the_model.events->discrete_states(in->r, in->time, event_info);
+    fmu_model_compute(in->r);
+  }
+  if (event_info->terminateSimulation) asks_to_terminate(in, "fmi2NewDiscreteStates");
   return fmi2OK;
 }
 
@@ -374,8 +386,13 @@ fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean no_set_fmu_s
   ME_ONLY(in, "fmi2CompletedIntegratorStep", IN(PH_CONTINUOUS));
   if (enter_event_mode == NULL || terminate_simulation == NULL)
     return fail(in, "fmi2CompletedIntegratorStep: an output pointer is NULL");
-  *enter_event_mode = fmi2False; /* no step events in these models */
+  *enter_event_mode = fmi2False;
   *terminate_simulation = fmi2False;
+  if (fmu_the_model.events != NULL && fmu_the_model.events->completed_step != NULL) {
+    fmu_the_model.events->completed_step(in->r, in->time, enter_event_mode, terminate_simulation);
+    fmu_model_compute(in->r);
+  }
+  if (*terminate_simulation) asks_to_terminate(in, "fmi2CompletedIntegratorStep");
   return fmi2OK;
 }
 

@@ -2,8 +2,9 @@
  * A small FMI 2.0 implementation shared by the test FMUs: the instance, its
  * state machine (FMI 2.0.4 figures 2 and 3), logging through the
  * environment's callback, and value-reference checks live here once; each
- * model file (double_tank_fmi2.c, overflow_tank_fmi2.c) supplies its
- * variables and equations through the hooks below. Each FMU's binary is
+ * model file (double_tank_fmi2.c, overflow_tank_fmi2.c, time_event_fmi2.c,
+ * step_event_fmi2.c, terminate_fmi2.c) supplies its variables and
+ * equations through the hooks below. Each FMU's binary is
  * this file plus one model file, so the hooks are plain global names
  * (hidden: only the fmi2* functions are exported).
  *
@@ -14,7 +15,8 @@
  * AIDRL_TEST_FMU_CS / AIDRL_TEST_FMU_ME (the interfaces the XML declares;
  * Instantiate refuses the other), and at most one fault of the broken
  * fixtures: AIDRL_TEST_FMU_FAULT_INSTANTIATE, _DOSTEP_ERROR, _DOSTEP_CRASH,
- * _NO_DOSTEP (see fmi2_framework.c).
+ * _NO_DOSTEP (see fmi2_framework.c); time_event_fmi2.c has two of its own
+ * (_ENDLESS_EVENTS, _STALE_TIME_EVENT).
  */
 #ifndef AIDRL_TEST_FMU_FMI2_FRAMEWORK_H
 #define AIDRL_TEST_FMU_FMI2_FRAMEWORK_H
@@ -37,6 +39,18 @@ typedef struct {
   fmu_settable settable;
 } fmu_real;
 
+/** ME: the events a model raises itself, beyond state events: time events,
+ *  step events and requests to terminate. A NULL member raises none. */
+typedef struct {
+  /** In fmi2NewDiscreteStates at `time`, after fmu_model_event_update, with
+   *  info cleared to "settled, no time event": may ask for another
+   *  iteration, announce the next time event or ask to terminate. */
+  void (*discrete_states)(double r[], double time, fmi2EventInfo *info);
+  /** In fmi2CompletedIntegratorStep at `time` (both outputs cleared): may
+   *  ask for event mode (a step event) or to terminate. */
+  void (*completed_step)(double r[], double time, fmi2Boolean *enter_event_mode, fmi2Boolean *terminate);
+} fmu_events;
+
 /** What a model declares; the model file defines `fmu_the_model`. */
 typedef struct {
   const fmu_real *reals;
@@ -47,6 +61,7 @@ typedef struct {
   const double *nominal;
   size_t n_states;
   size_t n_event_indicators;
+  const fmu_events *events; /* NULL: only state events */
 } fmu_model;
 
 /** The model of this binary (in the model file). */

@@ -30,7 +30,7 @@ static const fmi2ValueReference kStates[] = {VR_H};
 static const fmi2ValueReference kDerivatives[] = {VR_DER_H};
 static const double kNominals[] = {5.0};
 
-const fmu_model fmu_the_model = {kReals, N_REALS, kStates, kDerivatives, kNominals, 1, 1};
+const fmu_model fmu_the_model = {kReals, N_REALS, kStates, kDerivatives, kNominals, 1, 1, NULL};
 
 static double net_inflow(const double r[]) {
   return r[VR_Q_IN] - r[VR_C] * sqrt(r[VR_H] > 0.0 ? r[VR_H] : 0.0);
