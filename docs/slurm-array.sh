@@ -28,10 +28,14 @@ OUT=${OUT:-$SHARED/paper}
 if [[ -z "${SLURM_ARRAY_TASK_ID:-}" ]]; then
   # On the login node: the array, then the report after all of it
   # (afterok: only if every task succeeded; use afterany to report partial results).
+  # A task stopped by its time limit fails, so that report can never run:
+  # --kill-on-invalid-dep takes it out of the queue (else it stays pending
+  # forever beside the one the resubmission makes).
   EXPERIMENT=$(realpath "$EXPERIMENT")
   export SHARED AIDRL EXPERIMENT OUT
   array=$(sbatch --parsable --export=ALL "$0")
-  report=$(sbatch --parsable --export=ALL --dependency=afterok:"${array%%;*}" --job-name=aidrl-report \
+  report=$(sbatch --parsable --export=ALL --dependency=afterok:"${array%%;*}" --kill-on-invalid-dep=yes \
+                  --job-name=aidrl-report \
                   --cpus-per-task=1 --time=00:15:00 --output=aidrl-report-%j.out \
                   --wrap "\"$AIDRL\" report \"$OUT\" --out \"$OUT/report\"")
   echo "submitted array job $array and report job $report; the report goes to $OUT/report/report.md"

@@ -17,7 +17,7 @@ add_subdirectory(sac)
 if(AIDRL_BUILD_CORE)
   # Tests of the core, the CLI and the ABI; fixtures (plugins built only for
   # those tests) first, since the core tests use their targets.
-  foreach(dir IN ITEMS fixtures core bench report capi abi_compat export fmu fuzz signals check install package)
+  foreach(dir IN ITEMS fixtures core bench report capi python abi_compat export fmu fuzz signals check install package slurm)
     if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
       add_subdirectory(${dir})
     endif()

@@ -4,6 +4,7 @@
 add_library(aidrl_capi SHARED
   api_callbacks.cpp
   api_control.cpp
+  api_env.cpp
   api_errors.cpp
   api_session.cpp
   api_signals.cpp

@@ -31,6 +31,7 @@ extern "C" {
 
 int32_t aidrl_reset(uint64_t handle) {
   return with_handle("aidrl_reset", handle, [](Handle &h) {
+    h.env_step = -1;  // the loop now holds the caller's signals
     h.session->loop().reset_control();
     return AIDRL_OK;
   });
@@ -52,6 +53,7 @@ int32_t aidrl_control_step(uint64_t handle, const double *x, uint32_t nx, const 
     check_finite("r", r, nr);
     // Into a local first, so u is unchanged when the controller fails.
     std::vector<double> out(nu);
+    h.env_step = -1;  // the loop now holds the caller's signals
     h.session->loop().control_at(x, y, r, out.data());
     for (uint32_t k = 0; k < nu; ++k) u[k] = out[k];
     return AIDRL_OK;

@@ -32,6 +32,7 @@ int32_t aidrl_train(uint64_t handle, uint64_t max_steps, uint64_t *steps_done) {
   if (steps_done != nullptr) *steps_done = 0;
   return with_handle("aidrl_train", handle, [&](Handle &h) {
     aidrl::Trainer &trainer = trainer_of(h, "train");
+    h.env_step = -1;  // the rollouts restart the closed loop
     const uint64_t per_update = trainer.steps_per_update();
     // Whole updates only: an update needs its full batch of episodes.
     const uint64_t updates = max_steps == 0 ? 1 : (max_steps + per_update - 1) / per_update;
@@ -82,6 +83,7 @@ int32_t aidrl_progress(uint64_t handle, uint64_t *steps, uint64_t *total_steps, 
 int32_t aidrl_evaluate(uint64_t handle, double *mean_return, double *std_return, double *mean_abs_error,
                        double *std_abs_error) {
   return with_handle("aidrl_evaluate", handle, [&](Handle &h) {
+    h.env_step = -1;  // the episodes restart the closed loop
     const aidrl::EvalResult e = h.session->evaluate();
     h.publish_evaluation(e);
     if (mean_return != nullptr) *mean_return = e.return_spread.mean;

@@ -34,6 +34,10 @@ struct Handle : TrainObserver {
   std::unique_ptr<Session> session;
   std::unique_ptr<Trainer> trainer;  ///< only with a [learner]
   std::optional<EvalResult> last_eval;
+  /// Samples done in the aidrl_env_* episode; -1 when there is none, or
+  /// when training, evaluation or the caller-owned loop has since used the
+  /// closed loop the episode lived in.
+  int64_t env_step = -1;
   /// Set after NOMEM, INTERNAL or FATAL: the instances may only be destroyed.
   std::string broken;
 

@@ -48,22 +48,30 @@ void ClosedLoop::set_setpoint(const double *r) {
   task_.observe(x_.data(), r_.data(), z_.data(), nx_, ny_, obs_.data());
 }
 
-void ClosedLoop::compute_input(bool explore) {
+void ClosedLoop::prior_input() {
   if (prior_ != nullptr)
     prior_->compute(x_.data(), y_.data(), r_.data(), u_prior_.data());
   else
     u_prior_ = task_.action_offset;
   u_ = u_prior_;
+}
+
+void ClosedLoop::add_action() {
+  bool finite = true;
+  for (uint32_t i = 0; i < nu_; ++i) finite &= std::isfinite(action_[i]);
+  if (!finite && safety_ != nullptr && safety_->fallback()) {
+    safety_->note_fallback();  // u stays the prior's input; with no prior, the safe input
+    if (prior_ == nullptr) u_ = plant_.info().input_safe;
+  } else {
+    for (uint32_t i = 0; i < nu_; ++i) u_[i] = u_prior_[i] + task_.action_scale[i] * action_[i];
+  }
+}
+
+void ClosedLoop::compute_input(bool explore) {
+  prior_input();
   if (learner_ != nullptr) {
     learner_->act(obs_.data(), explore, action_.data());
-    bool finite = true;
-    for (uint32_t i = 0; i < nu_; ++i) finite &= std::isfinite(action_[i]);
-    if (!finite && safety_ != nullptr && safety_->fallback()) {
-      safety_->note_fallback();  // u stays the prior's input; with no prior, the safe input
-      if (prior_ == nullptr) u_ = plant_.info().input_safe;
-    } else {
-      for (uint32_t i = 0; i < nu_; ++i) u_[i] = u_prior_[i] + task_.action_scale[i] * action_[i];
-    }
+    add_action();
   }
   if (safety_ != nullptr) safety_->filter(x_.data(), u_.data());
 }
@@ -110,6 +118,18 @@ void ClosedLoop::control_at(const double *x, const double *y, const double *r, d
 
 double ClosedLoop::step(bool explore, bool learn, bool last) {
   compute_input(explore);
+  return advance(learn, last);
+}
+
+double ClosedLoop::step_with_action(const double *action) {
+  prior_input();
+  action_.assign(action, action + nu_);
+  add_action();
+  if (safety_ != nullptr) safety_->filter(x_.data(), u_.data());
+  return advance(false, false);
+}
+
+double ClosedLoop::advance(bool learn, bool last) {
   plant_.step(u_.data(), x_.data(), y_.data(), u_applied_.data());
   const double reward = task_.reward_of(y_.data(), r_.data(), ny_);
   if (task_.integral_error) integrate_error();

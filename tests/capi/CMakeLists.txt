@@ -108,6 +108,7 @@ add_executable(test_capi
   support.cpp
   test_capi_handles.cpp
   test_capi_session.cpp
+  test_capi_env.cpp
   test_capi_signals.cpp
   test_capi_log.cpp
   test_examples.cpp

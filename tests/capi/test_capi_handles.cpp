@@ -23,7 +23,7 @@ TEST_CASE("versions: the library, the C API and the plugin ABI", "[capi]") {
   CHECK(api_major == AIDRL_C_API_MAJOR);
   CHECK(api_minor == AIDRL_C_API_MINOR);
   CHECK(api_major == 1);
-  CHECK(api_minor == 1);  // 1.1: signal names, units and ranges; per-output evaluation figures
+  CHECK(api_minor == 2);  // 1.1: signal names, units and ranges; per-output figures. 1.2: the env
   CHECK(abi_major == 1);
   CHECK(abi_minor == 2);  // 1.2: describe_law, describe_policy
   CHECK(aidrl_version(nullptr, nullptr, nullptr) == AIDRL_OK);

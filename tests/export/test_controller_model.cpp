@@ -116,7 +116,9 @@ TEST_CASE("ResidualPPO's model matches the toolkit to float rounding, P and PI w
 TEST_CASE("SAC and TD3 describe their deterministic policies", "[export]") {
   aidrl_test::CapturingLogger log;
   for (const char *example : {"residual_sac.toml", "residual_td3.toml"}) {
-    auto s = trained(example, 600, log, {{"learner.learning_starts", "200"}});
+    // Small networks: the point is the description, and the suite runs under ASan too.
+    auto s = trained(example, 400, log,
+                     {{"learner.learning_starts", "200"}, {"learner.hidden_sizes", "[32, 32]"}});
     const ControllerModel m = model_of(*s);
     REQUIRE(m.policy.has_value());
     CHECK(m.policy->layers.back().activation == LayerActivation::Tanh);

@@ -1,5 +1,5 @@
 /*
- * aidrl host C API, version 1.1 (libaidrl).
+ * aidrl host C API, version 1.2 (libaidrl).
  *
  * Drive the aidrl toolkit from C, MATLAB (loadlibrary/calllib or MEX),
  * Octave (MEX) or any language with a C FFI: open a session from a
@@ -57,7 +57,7 @@ extern "C" {
  *  function; check it against aidrl_api_version() at run time. */
 #define AIDRL_C_API_MAJOR 1
 /** Minor version of this C API. Minors only add functions and codes. */
-#define AIDRL_C_API_MINOR 1
+#define AIDRL_C_API_MINOR 2
 
 /* ------------------------------------------------------------------------ */
 /** @name Status codes
@@ -397,6 +397,89 @@ AIDRL_API int32_t aidrl_reset(uint64_t handle);
  *  or a non-finite value (u is then unchanged). */
 AIDRL_API int32_t aidrl_control_step(uint64_t handle, const double *x, uint32_t nx, const double *y,
                                      uint32_t ny, const double *r, uint32_t nr, double *u, uint32_t nu);
+/** @} */
+
+/* ------------------------------------------------------------------------ */
+/** @name An environment over the session's plant (C API 1.2)
+ *  For a learner outside the toolkit (a Gymnasium-style environment): the
+ *  session's own plant is stepped with an action the caller chooses, by the
+ *  toolkit's law u = u_prior + action_scale * action (with no prior,
+ *  action_offset + action_scale * action; through the safety supervisor
+ *  when enabled), with the task's observation, reward and episode length.
+ *  The session's learner is neither asked nor told. The episode lives in
+ *  the session's closed loop, which training, evaluation and the
+ *  caller-owned loop also use: aidrl_train(), aidrl_evaluate(),
+ *  aidrl_reset() and aidrl_control_step() end it (the next
+ *  aidrl_env_step() then gives AIDRL_E_BAD_STATE), and aidrl_env_reset()
+ *  starts over whatever ran before. The environment draws from a generator
+ *  of its own, so it never changes what training does next.
+ *  @{ */
+
+/** The lengths of the environment's vectors and episodes. Any pointer may
+ *  be NULL.
+ *  @param handle an open session.
+ *  @param n_obs receives the length of the observation (the task's, as the
+ *  learner sees it).
+ *  @param n_action receives the length of the action (n_input).
+ *  @param episode_steps receives the samples of an episode ([task]
+ *  episode_steps; also the steps per episode of an evaluation).
+ *  @return AIDRL_OK or AIDRL_E_INVALID_HANDLE. */
+AIDRL_API int32_t aidrl_env_sizes(uint64_t handle, uint32_t *n_obs, uint32_t *n_action,
+                                  uint32_t *episode_steps);
+
+/** Starts an episode as training does: from a generator seeded by seed, a
+ *  set point per output uniform in [task] setpoint_min..setpoint_max, an
+ *  initial state per state uniform in initial_state_min..max (a simulator
+ *  only), a plant seed, then the ensemble's parameters if [task] has one.
+ *  The same seed gives the same episode; seed = [training] seed gives the
+ *  first episode of training.
+ *  @param handle an open session.
+ *  @param seed the episode's seed.
+ *  @param obs receives the first observation (n_obs values).
+ *  @param n_obs length of obs.
+ *  @return AIDRL_OK; AIDRL_E_INVALID_ARG for a NULL obs or a wrong length
+ *  (nothing changed); another error from the plant. */
+AIDRL_API int32_t aidrl_env_reset(uint64_t handle, uint64_t seed, double *obs, uint32_t n_obs);
+
+/** One sample of the episode: the input for action, the plant step, the
+ *  reward. The episode is truncated after [task] episode_steps samples; the
+ *  task has no terminal states.
+ *  @param handle an open session.
+ *  @param action the action (n_action values, finite).
+ *  @param n_action length of action.
+ *  @param obs receives the next observation (n_obs values).
+ *  @param n_obs length of obs.
+ *  @param reward receives the reward of the sample (must not be NULL).
+ *  @param terminated receives 0 (may be NULL).
+ *  @param truncated receives 1 on the episode's last sample, else 0 (may
+ *  be NULL).
+ *  @return AIDRL_OK; AIDRL_E_INVALID_ARG for a NULL array, a wrong length
+ *  or a non-finite action (nothing changed); AIDRL_E_BAD_STATE before
+ *  aidrl_env_reset(), after the episode's last sample, or after another
+ *  call used the loop (call aidrl_env_reset); another error from the
+ *  plant. */
+AIDRL_API int32_t aidrl_env_step(uint64_t handle, const double *action, uint32_t n_action, double *obs,
+                                 uint32_t n_obs, double *reward, int32_t *terminated, int32_t *truncated);
+
+/** The signals of the environment's current sample: after aidrl_env_reset()
+ *  the start, after aidrl_env_step() the sample it ended in. Each array may
+ *  be NULL to skip it; one given must have its vector's length.
+ *  @param handle an open session.
+ *  @param x receives the state (nx = n_state values).
+ *  @param nx length of x.
+ *  @param y receives the output (ny = n_output values).
+ *  @param ny length of y.
+ *  @param r receives the set point (nr = n_output values).
+ *  @param nr length of r.
+ *  @param u receives the input the plant applied in the last step, after
+ *  saturation (nu = n_input values; the plant's safe input after a reset).
+ *  @param nu length of u.
+ *  @param step receives the samples done in the episode (may be NULL).
+ *  @return AIDRL_OK; AIDRL_E_INVALID_ARG for a wrong length;
+ *  AIDRL_E_BAD_STATE when no episode has been started or another call used
+ *  the loop since. */
+AIDRL_API int32_t aidrl_env_signals(uint64_t handle, double *x, uint32_t nx, double *y, uint32_t ny,
+                                    double *r, uint32_t nr, double *u, uint32_t nu, uint32_t *step);
 /** @} */
 
 /* ------------------------------------------------------------------------ */

@@ -31,6 +31,12 @@ class ClosedLoop {
   /// learner samples its action; with learn it is told the transition
   /// (truncated when last). Returns the reward.
   double step(bool explore, bool learn, bool last);
+  /// One sample with the learner's action given by the caller (an
+  /// environment API driving the loop from outside): the same law as step()
+  /// with `action` (n_input values) in place of the learner's, then the
+  /// plant step and the reward. The learner is neither asked nor told.
+  /// Returns the reward.
+  double step_with_action(const double *action);
   /// One control step for a loop owned by the caller (MATLAB, a C program):
   /// takes the measured state x and output y and the set point r, returns
   /// the input u (prior + learner mean, through the supervisor) without
@@ -60,6 +66,9 @@ class ClosedLoop {
 
  private:
   void compute_input(bool explore);
+  void prior_input();
+  void add_action();
+  double advance(bool learn, bool last);
   void integrate_error();
 
   Plant &plant_;
