@@ -40,8 +40,14 @@ namespace {
 constexpr int kSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL};
 constexpr int kSignalCount = sizeof kSignals / sizeof kSignals[0];
 
-/** The jump target of the guard active on this thread, or NULL. */
-thread_local sigjmp_buf *active_guard = nullptr;
+/** The jump target of the guard active on this thread, or NULL.
+ *  initial-exec: in static TLS, not in the dynamic TLS a dlopen()ed
+ *  module gets by default. The signal handler reads it, and a first
+ *  access to dynamic TLS on a thread goes through __tls_get_addr, which
+ *  may allocate: not async-signal-safe. LeakSanitizer (GCC 12 with glibc
+ *  2.36) also crashes scanning the dynamic TLS of a module that has been
+ *  dlclose()d. One pointer fits glibc's static TLS surplus for dlopen. */
+__attribute__((tls_model("initial-exec"))) thread_local sigjmp_buf *active_guard = nullptr;
 
 /** The handlers found before ours, per signal, to pass unguarded signals on. */
 struct sigaction previous[kSignalCount];

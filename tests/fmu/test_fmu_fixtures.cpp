@@ -147,6 +147,9 @@ TEST_CASE("dostep_crash dies of SIGSEGV in fmi2DoStep", "[fmu][fixture]") {
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {  // the child only calls the FMU: no Catch2 in here
+    // Dies of the signal itself, not in Catch2's or AddressSanitizer's
+    // handler (which would exit with a status instead).
+    signal(SIGSEGV, SIG_DFL);
     Environment env;
     fmi2CallbackFunctions cb = env.fmi2_callbacks();
     fmi2Component c = start_cs2(f, "dostep_crash", &cb);

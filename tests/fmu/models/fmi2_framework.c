@@ -469,8 +469,13 @@ fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal
 /* A genuine invalid write (not raise()): the host's guard must cope with a
  * real fault in the FMU's code. Both volatiles are needed: the pointer's
  * keeps the compiler from proving the address null, the target's from
- * dropping the store as dead. */
-static void crash(void) {
+ * dropping the store as dead. Not instrumented by UBSan, which would stop
+ * the process at the null store before the fault the test is about. */
+#if defined(__GNUC__)
+__attribute__((no_sanitize("undefined")))
+#endif
+static void
+crash(void) {
   volatile int *volatile nowhere = NULL;
   *nowhere = 42;
 }
