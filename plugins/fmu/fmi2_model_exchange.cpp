@@ -69,9 +69,12 @@ class Fmi2ModelExchange final : public FmuSimulation {
       else
         z_ = z;
     }
-    const double dt = h / substeps_;
-    for (int k = 1; k <= substeps_; ++k) advance_to(k == substeps_ ? t0 + h : t0 + k * dt);
-    time_ = static_cast<double>(++steps_) * h;
+    // The last substep ends on the sample grid itself, (steps + 1) h, which
+    // is where an FMU's periodic time events fall.
+    const double dt = h / substeps_, t1 = static_cast<double>(steps_ + 1) * h;
+    for (int k = 1; k <= substeps_; ++k) advance_to(k == substeps_ ? t1 : t0 + k * dt);
+    ++steps_;
+    time_ = t1;
   }
 
   void read(const std::vector<uint32_t> &vrs, double *out) override { instance_.get_real(vrs, out); }
@@ -137,7 +140,10 @@ class Fmi2ModelExchange final : public FmuSimulation {
         continue;
       }
       events_here = 0;
-      const bool to_time_event = next_event_defined_ && next_event_time_ < target;
+      // A time event at target itself is handled here too, so the outputs
+      // at a sample time are the event's right limit, as a co-simulation
+      // FMU's are at a communication point.
+      const bool to_time_event = next_event_defined_ && next_event_time_ <= target;
       const double t_end = to_time_event ? next_event_time_ : target;
       Vector x_end = rk4(time_, x_, t_end - time_);
       set_point(t_end, x_end);

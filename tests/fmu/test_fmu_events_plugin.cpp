@@ -63,8 +63,8 @@ TEST_CASE("a time event is stepped to exactly, whatever the substeps", "[fmu][ev
         worst = std::fmax(worst, std::fabs(p.x[0] - exact));
         CHECK(p.x[0] == Approx(exact).margin(1e-9));
         CHECK(p.y[0] == p.x[0]);
-        if (k > c.t_e) CHECK(p.y[1] == -1.0);
-        if (k < c.t_e) CHECK(p.y[1] == 1.0);
+        // From the sample at the event on (the event's right limit there).
+        CHECK(p.y[1] == (k >= c.t_e ? -1.0 : 1.0));
       }
       if (episode == 0)
         std::printf("fmu: time event at t_e = %g s with %d substeps: largest error of x %.3g\n", c.t_e,
