@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gaussian.hpp"
+#include "learner_state/learner_sizes.hpp"
 #include "nn/grad_clip.hpp"
 
 namespace aidrl::ppo {
@@ -29,18 +30,6 @@ ActorCriticSpec make_spec(const PpoConfig &c, const LearnerSetup &s) {
   return spec;
 }
 
-// The hyperparameters are in the schema's ranges (the host checked them);
-// the sizes come from the host's learner config, which no schema covers.
-const PpoConfig &validated(const PpoConfig &c, const LearnerSetup &s) {
-  if (s.n_obs < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "observation size " + std::to_string(s.n_obs) + ": a learner needs at least one observation");
-  if (s.n_action < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "action size " + std::to_string(s.n_action) + ": a learner needs at least one action");
-  return c;
-}
-
 std::vector<nn::AdamGroup> adam_groups(const ActorCritic<float> &net) {
   const nn::Segment p = net.policy_segment(), v = net.value_segment();
   return {nn::AdamGroup{p.first, p.second, 0}, nn::AdamGroup{v.first, v.second, 0}};
@@ -49,7 +38,7 @@ std::vector<nn::AdamGroup> adam_groups(const ActorCritic<float> &net) {
 }  // namespace
 
 PpoLearner::PpoLearner(const PpoConfig &config, const LearnerSetup &setup)
-    : config_(validated(config, setup)),
+    : config_(learner_state::with_checked_sizes(config, setup)),
       setup_(setup),
       zero_mean_head_(config.zero_init_mean_head == ZeroInitMeanHead::kOn ||
                       (config.zero_init_mean_head == ZeroInitMeanHead::kAuto && setup.residual)),

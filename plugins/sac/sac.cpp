@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string>
 
+#include "learner_state/learner_sizes.hpp"
+
 namespace aidrl::sac {
 
 const std::array<const char *, UpdateStats::kCount> UpdateStats::kNames = {
@@ -15,18 +17,6 @@ const std::array<const char *, UpdateStats::kCount> UpdateStats::kNames = {
 namespace {
 
 using sdk::Error;
-
-// The hyperparameters are in the schema's ranges (the host checked them);
-// the sizes come from the host's learner config, which no schema covers.
-const SacConfig &validated(const SacConfig &c, const LearnerSetup &s) {
-  if (s.n_obs < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "observation size " + std::to_string(s.n_obs) + ": a learner needs at least one observation");
-  if (s.n_action < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "action size " + std::to_string(s.n_action) + ": a learner needs at least one action");
-  return c;
-}
 
 SacSpec make_spec(const SacConfig &c, const LearnerSetup &s) {
   SacSpec spec;
@@ -48,7 +38,7 @@ nn::Adam<float> adam_over(const SacConfig &c, Index n) {
 }  // namespace
 
 SacLearner::SacLearner(const SacConfig &config, const LearnerSetup &setup)
-    : config_(validated(config, setup)),
+    : config_(learner_state::with_checked_sizes(config, setup)),
       setup_(setup),
       residual_(residual_of(config, setup)),
       core_(make_spec(config, setup), config.batch_size),

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "learner_state/learner_sizes.hpp"
+
 namespace aidrl::td3 {
 
 const std::array<const char *, UpdateStats::kCount> UpdateStats::kNames = {
@@ -25,18 +27,6 @@ Td3NetsSpec make_spec(const Td3Config &c, const LearnerSetup &s) {
   return spec;
 }
 
-// The hyperparameters are in the schema's ranges (the host checked them);
-// the sizes come from the host's learner config, which no schema covers.
-const Td3Config &validated(const Td3Config &c, const LearnerSetup &s) {
-  if (s.n_obs < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "observation size " + std::to_string(s.n_obs) + ": a learner needs at least one observation");
-  if (s.n_action < 1)
-    throw Error(AIDRL_E_INVALID_ARG,
-                "action size " + std::to_string(s.n_action) + ": a learner needs at least one action");
-  return c;
-}
-
 bool residual_init_of(const Td3Config &c, const LearnerSetup &s) {
   return c.residual_init == ResidualInit::kOn || (c.residual_init == ResidualInit::kAuto && s.residual);
 }
@@ -51,7 +41,7 @@ std::vector<nn::AdamGroup> adam_groups(const Td3Nets<float> &nets) {
 }  // namespace
 
 Td3Learner::Td3Learner(const Td3Config &config, const LearnerSetup &setup)
-    : config_(validated(config, setup)),
+    : config_(learner_state::with_checked_sizes(config, setup)),
       setup_(setup),
       residual_init_(residual_init_of(config, setup)),
       batch_size_(static_cast<Index>(config.batch_size)),

@@ -14,45 +14,8 @@
 #    COMPONENTS: everything) and runs with libaidrl.
 cmake_minimum_required(VERSION 3.19)  # string(JSON)
 
-foreach(v BUILD_DIR WORK_DIR CXX CC LIBDIR)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "install_and_use.cmake: -D${v}=... is required")
-  endif()
-endforeach()
-
-# LIBDIR is the build's CMAKE_INSTALL_LIBDIR; an absolute one would install
-# outside the scratch prefix whatever --prefix says.
-if(IS_ABSOLUTE "${LIBDIR}")
-  message(FATAL_ERROR "install_and_use.cmake: LIBDIR=${LIBDIR} is absolute; configure with a relative CMAKE_INSTALL_LIBDIR "
-                      "(lib, lib/x86_64-linux-gnu): `cmake --install --prefix` ignores an absolute one")
-endif()
-
-function(run)
-  cmake_parse_arguments(R "" "OUTPUT;WORKING_DIRECTORY" "COMMAND" ${ARGN})
-  if(NOT R_WORKING_DIRECTORY)
-    set(R_WORKING_DIRECTORY "${WORK_DIR}")
-  endif()
-  # A user's shell has no AIDRL_PLUGIN_PATH pointing into our build.
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=AIDRL_PLUGIN_PATH ${R_COMMAND}
-                  WORKING_DIRECTORY "${R_WORKING_DIRECTORY}"
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    list(JOIN R_COMMAND " " cmd)
-    message(FATAL_ERROR "failed (${rc}): ${cmd}\n--- stdout\n${out}\n--- stderr\n${err}")
-  endif()
-  if(R_OUTPUT)
-    set(${R_OUTPUT} "${out}" PARENT_SCOPE)
-  endif()
-endfunction()
-
-# A sanitized aidrl needs the user's programs built with the same flags
-# (its runtime must be loaded first); empty in a normal build.
-set(user_flags "")
-if(SANITIZER_COMPILE_FLAGS OR SANITIZER_LINK_FLAGS)
-  set(user_flags "-DCMAKE_C_FLAGS=${SANITIZER_COMPILE_FLAGS}" "-DCMAKE_CXX_FLAGS=${SANITIZER_COMPILE_FLAGS}"
-                 "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}" "-DCMAKE_SHARED_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}"
-                 "-DCMAKE_MODULE_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}")
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/install_support.cmake")
+require_install_args(install_and_use.cmake BUILD_DIR WORK_DIR CXX CC LIBDIR)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")

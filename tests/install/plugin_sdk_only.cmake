@@ -17,50 +17,8 @@
 #    only once the folder is named (AIDRL_PLUGIN_PATH).
 cmake_minimum_required(VERSION 3.19)  # string(JSON), file(REAL_PATH)
 
-foreach(v BUILD_DIR WORK_DIR CXX LIBDIR)
-  if(NOT DEFINED ${v})
-    message(FATAL_ERROR "plugin_sdk_only.cmake: -D${v}=... is required")
-  endif()
-endforeach()
-
-# LIBDIR is the build's CMAKE_INSTALL_LIBDIR; an absolute one would install
-# outside the scratch prefix whatever --prefix says.
-if(IS_ABSOLUTE "${LIBDIR}")
-  message(FATAL_ERROR "plugin_sdk_only.cmake: LIBDIR=${LIBDIR} is absolute; configure with a relative CMAKE_INSTALL_LIBDIR "
-                      "(lib, lib/x86_64-linux-gnu): `cmake --install --prefix` ignores an absolute one")
-endif()
-
-# run(COMMAND ... [OUTPUT var] [FAILS] [ENV NAME=value...]): runs a command
-# with no AIDRL_PLUGIN_PATH (a user's shell has none into our build) unless
-# ENV sets one; FAILS expects a non-zero exit. OUTPUT gets stdout+stderr.
-function(run)
-  cmake_parse_arguments(R "FAILS" "OUTPUT" "COMMAND;ENV" ${ARGN})
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=AIDRL_PLUGIN_PATH ${R_ENV} ${R_COMMAND}
-                  WORKING_DIRECTORY "${WORK_DIR}" OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
-  list(JOIN R_COMMAND " " cmd)
-  if(R_FAILS AND rc EQUAL 0)
-    message(FATAL_ERROR "succeeded, but should have failed: ${cmd}\n--- stdout\n${out}\n--- stderr\n${err}")
-  elseif(NOT R_FAILS AND NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${cmd}\n--- stdout\n${out}\n--- stderr\n${err}")
-  endif()
-  if(R_OUTPUT)
-    set(${R_OUTPUT} "${out}${err}" PARENT_SCOPE)
-  endif()
-endfunction()
-
-# expect(text regex what): fails unless text matches regex, with each run of
-# blanks and newlines in text as one blank (CMake wraps its error messages).
-function(expect text regex what)
-  string(REGEX REPLACE "[ \n]+" " " flat "${text}")
-  if(NOT flat MATCHES "${regex}")
-    message(FATAL_ERROR "${what}: expected to match '${regex}', got:\n${text}")
-  endif()
-endfunction()
-
-set(user_flags "")
-if(SANITIZER_COMPILE_FLAGS OR SANITIZER_LINK_FLAGS)
-  set(user_flags "-DCMAKE_CXX_FLAGS=${SANITIZER_COMPILE_FLAGS}" "-DCMAKE_MODULE_LINKER_FLAGS=${SANITIZER_LINK_FLAGS}")
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/install_support.cmake")
+require_install_args(plugin_sdk_only.cmake BUILD_DIR WORK_DIR CXX LIBDIR)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -83,7 +41,7 @@ function(configure name body)
     set(fails FAILS)
   endif()
   run(COMMAND ${CMAKE_COMMAND} -S "${dir}" -B "${dir}/build" "-DCMAKE_PREFIX_PATH=${prefix}"
-              "-Daidrl_DIR=${prefix}/${LIBDIR}/cmake/aidrl" ${fails} OUTPUT out)
+              "-Daidrl_DIR=${prefix}/${LIBDIR}/cmake/aidrl" ${fails} ALL_OUTPUT out)
   set(${C_OUTPUT} "${out}" PARENT_SCOPE)
 endfunction()
 
@@ -140,7 +98,7 @@ set(examples "${prefix}/share/aidrl/examples")
 run(COMMAND ${CMAKE_COMMAND} -S "${examples}/plant_plugin" -B "${WORK_DIR}/tank" "-DCMAKE_PREFIX_PATH=${prefix}"
             "-DCMAKE_CXX_COMPILER=${CXX}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON
             -DCMAKE_DISABLE_FIND_PACKAGE_tomlplusplus=ON -DCMAKE_DISABLE_FIND_PACKAGE_Threads=ON ${user_flags}
-    OUTPUT configured)
+    ALL_OUTPUT configured)
 # CMake names the three CMAKE_DISABLE_FIND_PACKAGE_<P> as unused: nothing
 # ever asked for those packages. Beyond those names, neither the log nor the
 # cache may mention them.
@@ -193,7 +151,7 @@ find_listed("${plugins_json}" single_tank path origin)
 if(NOT path STREQUAL "${plugin_dir}/aidrl_single_tank.so" OR NOT origin STREQUAL "install_prefix")
   message(FATAL_ERROR "single_tank is listed from ${path} (${origin}), not from ${plugin_dir} (install_prefix)")
 endif()
-run(COMMAND "${prefix}/bin/aidrl" check single_tank OUTPUT checked)
+run(COMMAND "${prefix}/bin/aidrl" check single_tank ALL_OUTPUT checked)
 expect("${checked}" "0 failed, [0-9]+ skipped: the plugin conforms" "aidrl check single_tank")
 message(STATUS "the installed aidrl lists and checks single_tank from ${plugin_dir} with no --plugin-path")
 

@@ -21,7 +21,7 @@ catch_discover_tests(ppo_tests TEST_PREFIX "ppo: ")
 
 # Its own binary: it replaces malloc to count allocations.
 add_executable(ppo_alloc_tests test_no_alloc.cpp)
-target_link_libraries(ppo_alloc_tests PRIVATE aidrl_ppo_core Catch2::Catch2WithMain)
+target_link_libraries(ppo_alloc_tests PRIVATE aidrl_allocation_counter aidrl_ppo_core Catch2::Catch2WithMain)
 target_compile_options(ppo_alloc_tests PRIVATE ${AIDRL_EIGEN_WARNINGS})
 catch_discover_tests(ppo_alloc_tests TEST_PREFIX "ppo: ")
 

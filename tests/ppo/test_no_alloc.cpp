@@ -1,45 +1,15 @@
 // No heap allocation in the hot paths once the buffers are sized: act(),
-// observe() and update() after the first update. This executable replaces
-// malloc and realloc (every allocation of this process ends there:
-// operator new and Eigen's aligned_malloc both call malloc) with counting
-// wrappers around glibc's allocator, so it is its own test binary.
-#include <atomic>
+// observe() and update() after the first update. The counting malloc
+// (tests/support/allocation_counter) makes this its own test binary.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstddef>
-#include <cstdlib>
 
 #include "ppo.hpp"
-
-extern "C" void *__libc_malloc(std::size_t);
-extern "C" void *__libc_realloc(void *, std::size_t);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void *malloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(n);
-}
-
-extern "C" void *realloc(void *p, std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_realloc(p, n);
-}
+#include "support/allocation_counter.hpp"
 
 namespace {
 
-/** Allocations made by f. */
-template <class F>
-long allocations_in(F &&f) {
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
+using aidrl_test::allocations_in;
 
 void collect(aidrl::ppo::PpoLearner &learner, aidrl::nn::Rng &env) {
   double obs[3], next[3], action = 0;
@@ -64,12 +34,12 @@ TEST_CASE("act, observe and update allocate nothing once sized", "[learner][allo
   s.steps_per_update = 1000;
   aidrl::ppo::PpoLearner learner(aidrl::ppo::PpoConfig{}, s);  // the paper's sizes
   aidrl::nn::Rng env(3);
-  // The counter works (through a volatile pointer: new/delete pairs may be elided).
-  void *(*volatile alloc)(std::size_t) = std::malloc;
-  CHECK(allocations_in([&] { std::free(alloc(16)); }) == 1);
+  // The counter sees a malloc, and Eigen's allocation of a matrix.
+  CHECK(aidrl_test::allocation_counter_works());
   CHECK(allocations_in([] {
           aidrl::nn::Matrix<float> m(64, 64);
           m.setZero();
+          aidrl_test::escape(m.data());
         }) == 1);
   collect(learner, env);
   learner.update();  // sizes the per-update scratch once

@@ -6,78 +6,31 @@
 #include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
+#include "support/learner_table_checks.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 using aidrl::PluginHost;
-
-std::vector<double> parse_list(const std::string &text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
-
-aidrl_learner_config config(uint64_t seed = 3, int32_t residual = 1) {
-  aidrl_learner_config c{};
-  c.struct_size = sizeof c;
-  c.n_obs = 3;
-  c.n_action = 1;
-  c.residual = residual;
-  c.seed = seed;
-  c.steps_per_update = 200;
-  return c;
-}
+using aidrl_test::check_refused;
+using aidrl_test::learner_config;
 
 }  // namespace
 
 TEST_CASE("plugin: descriptor and parameter schema", "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
-  const aidrl_plugin_descriptor *d = &host.descriptor();
-  CHECK(d->struct_size == sizeof(aidrl_plugin_descriptor));
-  CHECK(d->abi_major == 1);
-  CHECK(d->kind == AIDRL_KIND_LEARNER);
-  CHECK(std::string(d->name) == "ppo");
-  CHECK(std::string(d->description).size() > 10);
   const std::set<std::string> expected = {
       "learning_rate", "adam_eps",         "hidden_sizes",    "activation",          "gamma",
       "gae_lambda",    "clip_range",       "value_coef",      "entropy_coef",        "max_grad_norm",
       "epochs",        "minibatch_size",   "log_std_init",    "normalize_advantage", "ortho_init",
       "hidden_gain",   "policy_head_gain", "value_head_gain", "zero_init_mean_head", "critic_warmup_updates"};
-  std::set<std::string> seen;
-  for (uint32_t i = 0; i < d->n_params; ++i) {
-    const aidrl_param_info &p = *d->params[i];
-    INFO("parameter " << p.name);
-    CHECK(p.struct_size == sizeof(aidrl_param_info));
-    CHECK(seen.insert(p.name).second);
-    CHECK(std::string(p.doc).size() > 20);
-    CHECK(p.unit != nullptr);
-    for (const char *c = p.name; *c; ++c) CHECK(((*c >= 'a' && *c <= 'z') || *c == '_'));
-    if (p.type == AIDRL_PARAM_REAL || p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_BOOL) {
-      CHECK(p.default_text == nullptr);
-      CHECK(p.min_value <= p.default_value);
-      CHECK(p.default_value <= p.max_value);
-    } else if (p.type == AIDRL_PARAM_INT_LIST) {
-      for (const double v : parse_list(p.default_text)) {
-        CHECK(p.min_value <= v);
-        CHECK(v <= p.max_value);
-      }
-    } else {
-      REQUIRE(p.type == AIDRL_PARAM_STRING);
-      REQUIRE(p.choices != nullptr);
-      CHECK(("|" + std::string(p.choices) + "|").find("|" + std::string(p.default_text) + "|") !=
-            std::string::npos);
-    }
-  }
-  CHECK(seen == expected);
+  aidrl_test::check_learner_descriptor(host.descriptor(), "ppo", expected);
   // The paper's values, as the host hands them to create().
   const aidrl::ParamSet &defaults = host.params();
   CHECK(defaults.real("learning_rate") == 3e-4);
@@ -96,7 +49,7 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   REQUIRE(a.struct_size == sizeof(aidrl_learner_api));
   host.set("hidden_sizes", "32, 32");  // keep the test fast
   host.set("epochs", 2.0);
-  const aidrl_learner_config cfg = config();
+  const aidrl_learner_config cfg = learner_config();
   const aidrl::LearnerInstance first = host.create_learner(cfg);
   REQUIRE(first.status() == AIDRL_OK);
   aidrl_learner *const l = first.get();
@@ -121,44 +74,20 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   CHECK(stats.values[8] == 200.0);
   CHECK(std::string(stats.names[9]) == "update_ms");
 
-  uint64_t size = 0, written = 0;
-  REQUIRE(a.state_size(l, &size) == AIDRL_OK);
-  std::vector<uint8_t> blob(size);
-  CHECK(a.save_state(l, blob.data(), size - 1, &written) == AIDRL_E_INVALID_ARG);
-  CHECK(std::string(a.last_error(l)).find("capacity") != std::string::npos);
-  REQUIRE(a.save_state(l, blob.data(), size, &written) == AIDRL_OK);
-  CHECK(written == size);
-  CHECK(std::string(a.last_error(l)).empty());
-
-  double before = 0, after = 0;
-  a.act(l, obs, 3, 0, &before, 1);
-  std::vector<uint8_t> bad = blob;
-  bad[bad.size() / 3] ^= 1;
-  CHECK(a.load_state(l, bad.data(), bad.size()) == AIDRL_E_FORMAT);
-  CHECK(std::string(a.last_error(l)).find("checksum") != std::string::npos);
-  bad = blob;
-  bad[8] = 7;
+  const aidrl_test::SavedState saved = aidrl_test::check_state_blob(a, l, obs);
+  std::vector<uint8_t> bad = saved.blob;
+  bad[8] = 7;  // the blob's format version
   CHECK(a.load_state(l, bad.data(), bad.size()) == AIDRL_E_VERSION);
-  a.act(l, obs, 3, 0, &after, 1);
-  CHECK(after == before);
-
-  // A second instance (another seed) loads the state and acts the same.
-  const aidrl_learner_config cfg2 = config(77);
-  const aidrl::LearnerInstance second = host.create_learner(cfg2);
-  REQUIRE(second.status() == AIDRL_OK);
-  aidrl_learner *const m = second.get();
-  REQUIRE(a.load_state(m, blob.data(), blob.size()) == AIDRL_OK);
-  double other = 0;
-  a.act(m, obs, 3, 0, &other, 1);
-  CHECK(other == before);
-  CHECK(other != 0.0);  // one update moved the mean head off zero
+  // A second instance (another seed) loads the state and acts the same:
+  // one update moved the mean head off zero.
+  aidrl_test::check_state_transfers(host, saved, obs);
 }
 
 TEST_CASE("plugin: wrong lengths and non-finite inputs are rejected with a message", "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
   const aidrl_learner_api &a = host.learner_api();
   host.set("hidden_sizes", "16");
-  const aidrl_learner_config cfg = config();
+  const aidrl_learner_config cfg = learner_config();
   const aidrl::LearnerInstance learner = host.create_learner(cfg);
   REQUIRE(learner.status() == AIDRL_OK);
   aidrl_learner *const l = learner.get();
@@ -184,14 +113,10 @@ TEST_CASE("plugin: a bad parameter is refused by the host or fails create with i
           "[plugin]") {
   PluginHost host(AIDRL_PPO_PLUGIN_PATH);
   const aidrl_learner_api &a = host.learner_api();
-  const aidrl_learner_config cfg = config();
+  const aidrl_learner_config cfg = learner_config();
   // Values the schema rules out: the host refuses them as a manifest's,
   // naming the key, before any create().
-  const auto refused = [&](const char *name, const char *text) {
-    INFO(name << " = " << text);
-    CHECK_THROWS_AS(host.set(name, text), aidrl::ManifestError);
-    CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(name));
-  };
+  const auto refused = [&](const char *name, const char *text) { check_refused(host, name, text); };
   refused("activation", "sigmoid");
   CHECK_THROWS_WITH(host.set("activation", "sigmoid"), Catch::Contains("sigmoid"));
   refused("hidden_sizes", "128, 0");

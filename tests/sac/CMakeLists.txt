@@ -14,7 +14,7 @@ catch_discover_tests(sac_tests TEST_PREFIX "sac: ")
 
 # Its own binary: it replaces malloc to count allocations.
 add_executable(sac_alloc_tests test_no_alloc.cpp)
-target_link_libraries(sac_alloc_tests PRIVATE aidrl_sac_core Catch2::Catch2WithMain)
+target_link_libraries(sac_alloc_tests PRIVATE aidrl_allocation_counter aidrl_sac_core Catch2::Catch2WithMain)
 target_compile_options(sac_alloc_tests PRIVATE ${AIDRL_EIGEN_WARNINGS})
 catch_discover_tests(sac_alloc_tests TEST_PREFIX "sac: ")
 

@@ -6,36 +6,24 @@
 #include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
+#include "support/learner_table_checks.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 using aidrl::PluginHost;
-
-aidrl_learner_config config(uint64_t seed = 3, int32_t residual = 1) {
-  aidrl_learner_config c{};
-  c.struct_size = sizeof c;
-  c.n_obs = 3;
-  c.n_action = 1;
-  c.residual = residual;
-  c.seed = seed;
-  c.steps_per_update = 200;
-  return c;
-}
+using aidrl_test::check_refused;
+using aidrl_test::learner_config;
 
 }  // namespace
 
 TEST_CASE("plugin: descriptor and parameter schema with SB3's defaults", "[sac][plugin]") {
   PluginHost host(AIDRL_SAC_PLUGIN_PATH);
-  const aidrl_plugin_descriptor *d = &host.descriptor();
-  CHECK(d->abi_major == 1);
-  CHECK(d->kind == AIDRL_KIND_LEARNER);
-  CHECK(std::string(d->name) == "sac");
   const std::set<std::string> expected = {"learning_rate",
                                           "adam_eps",
                                           "hidden_sizes",
@@ -54,22 +42,7 @@ TEST_CASE("plugin: descriptor and parameter schema with SB3's defaults", "[sac][
                                           "residual_init",
                                           "initial_std",
                                           "critic_warmup_steps"};
-  std::set<std::string> seen;
-  for (uint32_t i = 0; i < d->n_params; ++i) {
-    const aidrl_param_info &p = *d->params[i];
-    INFO("parameter " << p.name);
-    CHECK(seen.insert(p.name).second);
-    CHECK(std::string(p.doc).size() > 20);
-    if (p.type == AIDRL_PARAM_STRING) {
-      REQUIRE(p.choices != nullptr);
-      CHECK(("|" + std::string(p.choices) + "|").find("|" + std::string(p.default_text) + "|") !=
-            std::string::npos);
-    } else if (p.type != AIDRL_PARAM_INT_LIST) {
-      CHECK(p.min_value <= p.default_value);
-      CHECK(p.default_value <= p.max_value);
-    }
-  }
-  CHECK(seen == expected);
+  aidrl_test::check_learner_descriptor(host.descriptor(), "sac", expected);
   const aidrl::ParamSet &p = host.params();
   CHECK(p.real("learning_rate") == 3e-4);
   CHECK(p.real("adam_eps") == 1e-8);
@@ -96,7 +69,7 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   const aidrl_learner_api &a = host.learner_api();
   host.set("hidden_sizes", "32, 32");  // keep the test fast
   host.set("batch_size", 64.0);
-  const aidrl_learner_config cfg = config();
+  const aidrl_learner_config cfg = learner_config();
   const aidrl::LearnerInstance first = host.create_learner(cfg);
   REQUIRE(first.status() == AIDRL_OK);
   aidrl_learner *const l = first.get();
@@ -125,46 +98,20 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   CHECK(stats.values[2] != 1.0);
   CHECK(std::fabs(std::log(stats.values[2])) < 50 * 3e-4 * 1.01);
 
-  uint64_t size = 0, written = 0;
-  REQUIRE(a.state_size(l, &size) == AIDRL_OK);
-  std::vector<uint8_t> blob(size);
-  CHECK(a.save_state(l, blob.data(), size - 1, &written) == AIDRL_E_INVALID_ARG);
-  CHECK(std::string(a.last_error(l)).find("capacity") != std::string::npos);
-  REQUIRE(a.save_state(l, blob.data(), size, &written) == AIDRL_OK);
-  CHECK(written == size);
-  double before = 0, after = 0;
-  a.act(l, obs, 3, 0, &before, 1);
-  std::vector<uint8_t> bad = blob;
-  bad[bad.size() / 3] ^= 1;
-  CHECK(a.load_state(l, bad.data(), bad.size()) == AIDRL_E_FORMAT);
-  CHECK(std::string(a.last_error(l)).find("checksum") != std::string::npos);
-  a.act(l, obs, 3, 0, &after, 1);
-  CHECK(after == before);
-
-  const aidrl_learner_config cfg2 = config(77);
-  const aidrl::LearnerInstance second = host.create_learner(cfg2);
-  REQUIRE(second.status() == AIDRL_OK);
-  REQUIRE(a.load_state(second.get(), blob.data(), blob.size()) == AIDRL_OK);
-  double other = 0;
-  a.act(second.get(), obs, 3, 0, &other, 1);
-  CHECK(other == before);
-  CHECK(other != 0.0);  // 50 gradient steps moved the mean head off zero
+  // Then a second instance: 50 gradient steps moved the mean head off zero.
+  aidrl_test::check_state_transfers(host, aidrl_test::check_state_blob(a, l, obs), obs);
 }
 
 TEST_CASE("plugin: bad parameters are refused by the host, bad sizes by create", "[sac][plugin]") {
   PluginHost host(AIDRL_SAC_PLUGIN_PATH);
-  const auto refused = [&](const char *name, const char *text) {
-    INFO(name << " = " << text);
-    CHECK_THROWS_AS(host.set(name, text), aidrl::ManifestError);
-    CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(name));
-  };
+  const auto refused = [&](const char *name, const char *text) { check_refused(host, name, text); };
   refused("train_freq", "episode");
   refused("gradient_steps", "-2");
   refused("tau", "1.5");
   refused("hidden_sizes", "256, 0");
   refused("residual_init", "yes");
   refused("initial_std", "0");
-  aidrl_learner_config zero = config();
+  aidrl_learner_config zero = learner_config();
   zero.n_obs = 0;
   const aidrl::LearnerInstance failed = host.create_learner(zero);
   CHECK(failed.status() == AIDRL_E_INVALID_ARG);
@@ -174,7 +121,7 @@ TEST_CASE("plugin: bad parameters are refused by the host, bad sizes by create",
 TEST_CASE("plugin: the debug log line counts the parameters", "[sac][plugin]") {
   PluginHost host(AIDRL_SAC_PLUGIN_PATH);
   host.set("hidden_sizes", "16");
-  const aidrl::LearnerInstance learner = host.create_learner(config());
+  const aidrl::LearnerInstance learner = host.create_learner(learner_config());
   REQUIRE(learner.status() == AIDRL_OK);
   const std::vector<aidrl::LogLine> lines = host.log().lines();
   REQUIRE(lines.size() == 2);  // the kernel path, then the parameters

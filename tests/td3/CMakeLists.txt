@@ -14,7 +14,7 @@ catch_discover_tests(td3_tests TEST_PREFIX "td3: ")
 
 # Its own binary: it replaces malloc to count allocations.
 add_executable(td3_alloc_tests test_no_alloc.cpp)
-target_link_libraries(td3_alloc_tests PRIVATE aidrl_td3_core Catch2::Catch2WithMain)
+target_link_libraries(td3_alloc_tests PRIVATE aidrl_allocation_counter aidrl_td3_core Catch2::Catch2WithMain)
 target_compile_options(td3_alloc_tests PRIVATE ${AIDRL_EIGEN_WARNINGS})
 catch_discover_tests(td3_alloc_tests TEST_PREFIX "td3: ")
 

@@ -1,47 +1,17 @@
 // No heap allocation in the hot paths once the learner is built: act(),
 // update() (its gradient steps), a gradient step on its own, and observe()
-// once the replay buffer has reached its capacity. This executable replaces
-// malloc and realloc (operator new and Eigen's aligned_malloc both end
-// there) with counting wrappers around glibc's allocator, so it is its own
-// test binary.
-#include <atomic>
+// once the replay buffer has reached its capacity. The counting malloc
+// (tests/support/allocation_counter) makes this its own test binary.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstddef>
-#include <cstdlib>
 
-#include "nn/kernel_path.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/widest_kernel_path.hpp"
 #include "td3.hpp"
 
-extern "C" void *__libc_malloc(std::size_t);
-extern "C" void *__libc_realloc(void *, std::size_t);
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-extern "C" void *malloc(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_malloc(n);
-}
-
-extern "C" void *realloc(void *p, std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  return __libc_realloc(p, n);
-}
-
 namespace {
 
-/** Allocations made by f. */
-template <class F>
-long allocations_in(F &&f) {
-  g_allocations = 0;
-  g_counting = true;
-  f();
-  g_counting = false;
-  return g_allocations.load();
-}
+using aidrl_test::allocations_in;
 
 void collect(aidrl::td3::Td3Learner &learner, aidrl::nn::Rng &env, int steps) {
   double obs[3], next[3], action = 0;
@@ -61,11 +31,7 @@ TEST_CASE("act, observe, update and the gradient step allocate nothing", "[td3][
   // GEMM kernel's 16 rows, so libs/nn hands those products to Eigen's GEMM,
   // which puts its packing blocks on the heap above 128 KB (about 8
   // allocations per step; docs/td3.md, "Performance").
-  // The guarantee is the kernels': the generic path (Eigen's product, also
-  // under AIDRL_KERNEL=generic) puts its packing blocks on the heap above
-  // 128 KB. So the widest path the CPU has is used whatever AIDRL_KERNEL says.
-  if (!aidrl::nn::use_kernel_path(aidrl::nn::best_kernel_path()) ||
-      aidrl::nn::kernel_path() == aidrl::nn::KernelPath::kGeneric) {
+  if (!aidrl_test::use_widest_kernel_path()) {
     WARN("this CPU has only the generic kernel path, which allocates in Eigen's GEMM: not checked");
     return;
   }
@@ -80,9 +46,8 @@ TEST_CASE("act, observe, update and the gradient step allocate nothing", "[td3][
   s.seed = 2;
   aidrl::td3::Td3Learner learner(c, s);
   aidrl::nn::Rng env(3);
-  // The counter works (through a volatile pointer: new/delete pairs may be elided).
-  void *(*volatile alloc)(std::size_t) = std::malloc;
-  CHECK(allocations_in([&] { std::free(alloc(16)); }) == 1);
+  // The counter sees a malloc.
+  CHECK(aidrl_test::allocation_counter_works());
   collect(learner, env, 300);  // fills the buffer
 
   CHECK(allocations_in([&] { collect(learner, env, 200); }) == 0);

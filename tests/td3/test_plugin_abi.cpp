@@ -7,68 +7,24 @@
 #include <aidrl/core/plugin_host.hpp>
 #include <aidrl/plugin.h>
 
+#include "support/learner_table_checks.hpp"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
 namespace {
 
 using aidrl::PluginHost;
-
-std::vector<double> parse_list(const std::string &text) {
-  std::vector<double> v;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
-
-aidrl_learner_config config(uint64_t seed = 3, int32_t residual = 1) {
-  aidrl_learner_config c{};
-  c.struct_size = sizeof c;
-  c.n_obs = 3;
-  c.n_action = 1;
-  c.residual = residual;
-  c.seed = seed;
-  c.steps_per_update = 200;
-  return c;
-}
-
-void check_param(const aidrl_param_info &p) {
-  INFO("parameter " << p.name);
-  CHECK(p.struct_size == sizeof(aidrl_param_info));
-  CHECK(std::string(p.doc).size() > 20);
-  CHECK(p.unit != nullptr);
-  for (const char *c = p.name; *c; ++c) CHECK(((*c >= 'a' && *c <= 'z') || *c == '_'));
-  if (p.type == AIDRL_PARAM_REAL || p.type == AIDRL_PARAM_INT || p.type == AIDRL_PARAM_BOOL) {
-    CHECK(p.default_text == nullptr);
-    CHECK(p.min_value <= p.default_value);
-    CHECK(p.default_value <= p.max_value);
-  } else if (p.type == AIDRL_PARAM_INT_LIST) {
-    for (const double v : parse_list(p.default_text)) {
-      CHECK(p.min_value <= v);
-      CHECK(v <= p.max_value);
-    }
-  } else {
-    REQUIRE(p.type == AIDRL_PARAM_STRING);
-    REQUIRE(p.choices != nullptr);
-    CHECK(("|" + std::string(p.choices) + "|").find("|" + std::string(p.default_text) + "|") !=
-          std::string::npos);
-  }
-}
+using aidrl_test::check_refused;
+using aidrl_test::learner_config;
 
 }  // namespace
 
 TEST_CASE("plugin: descriptor and parameter schema with SB3's TD3 defaults", "[td3][plugin]") {
   PluginHost host(AIDRL_TD3_PLUGIN_PATH);
-  const aidrl_plugin_descriptor *d = &host.descriptor();
-  CHECK(d->struct_size == sizeof(aidrl_plugin_descriptor));
-  CHECK(d->abi_major == 1);
-  CHECK(d->kind == AIDRL_KIND_LEARNER);
-  CHECK(std::string(d->name) == "td3");
   const std::set<std::string> expected = {"learning_rate",
                                           "adam_eps",
                                           "buffer_size",
@@ -87,12 +43,7 @@ TEST_CASE("plugin: descriptor and parameter schema with SB3's TD3 defaults", "[t
                                           "exploration_std",
                                           "residual_init",
                                           "critic_warmup_steps"};
-  std::set<std::string> seen;
-  for (uint32_t i = 0; i < d->n_params; ++i) {
-    check_param(*d->params[i]);
-    CHECK(seen.insert(d->params[i]->name).second);
-  }
-  CHECK(seen == expected);
+  aidrl_test::check_learner_descriptor(host.descriptor(), "td3", expected);
   const aidrl::ParamSet &p = host.params();
   CHECK(p.real("learning_rate") == 1e-3);
   CHECK(p.real("adam_eps") == 1e-8);
@@ -119,7 +70,7 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
   const aidrl_learner_api &a = host.learner_api();
   host.set("hidden_sizes", "32, 32");  // keep the test fast
   host.set("learning_starts", 50.0);
-  const aidrl::LearnerInstance first = host.create_learner(config());
+  const aidrl::LearnerInstance first = host.create_learner(learner_config());
   REQUIRE(first.status() == AIDRL_OK);
   aidrl_learner *const l = first.get();
   aidrl_learner_stats stats{};
@@ -146,37 +97,21 @@ TEST_CASE("plugin: create, act, observe, update, save and load through the table
 
   uint64_t size = 0, written = 0;
   REQUIRE(a.state_size(l, &size) == AIDRL_OK);
-  std::vector<uint8_t> blob(size);
-  CHECK(a.save_state(l, blob.data(), size - 1, &written) == AIDRL_E_INVALID_ARG);
+  std::vector<uint8_t> small(size - 1);
+  CHECK(a.save_state(l, small.data(), size - 1, &written) == AIDRL_E_INVALID_ARG);
   CHECK(std::string(a.last_error(l)) == "capacity " + std::to_string(size - 1) + " bytes, the state needs " +
                                             std::to_string(size) + "; size the buffer with state_size");
-  REQUIRE(a.save_state(l, blob.data(), size, &written) == AIDRL_OK);
-  CHECK(written == size);
-
-  double before = 0, after = 0;
-  a.act(l, obs, 3, 0, &before, 1);
-  std::vector<uint8_t> bad = blob;
-  bad[bad.size() / 3] ^= 1;
-  CHECK(a.load_state(l, bad.data(), bad.size()) == AIDRL_E_FORMAT);
-  CHECK(std::string(a.last_error(l)).find("checksum") != std::string::npos);
-  CHECK(a.load_state(l, blob.data(), 3) == AIDRL_E_FORMAT);
+  const aidrl_test::SavedState saved = aidrl_test::check_state_blob(a, l, obs);
+  CHECK(a.load_state(l, saved.blob.data(), 3) == AIDRL_E_FORMAT);
   CHECK(std::string(a.last_error(l)) == "the state is truncated: 3 bytes is shorter than any TD3 state");
-  a.act(l, obs, 3, 0, &after, 1);
-  CHECK(after == before);
-
-  const aidrl::LearnerInstance second = host.create_learner(config(77));
-  REQUIRE(second.status() == AIDRL_OK);
-  REQUIRE(a.load_state(second.get(), blob.data(), blob.size()) == AIDRL_OK);
-  double other = 0;
-  a.act(second.get(), obs, 3, 0, &other, 1);
-  CHECK(other == before);
-  CHECK(other != 0.0);  // the actor moved off zero
+  // Then a second instance: training moved the actor off zero.
+  aidrl_test::check_state_transfers(host, saved, obs);
 }
 
 TEST_CASE("plugin: refused calls and parameters say what is wrong", "[td3][plugin]") {
   PluginHost host(AIDRL_TD3_PLUGIN_PATH);
   host.set("hidden_sizes", "16");
-  const aidrl::LearnerInstance learner = host.create_learner(config());
+  const aidrl::LearnerInstance learner = host.create_learner(learner_config());
   REQUIRE(learner.status() == AIDRL_OK);
   const aidrl_learner_api &a = learner.api();
   aidrl_learner *const l = learner.get();
@@ -198,17 +133,13 @@ TEST_CASE("plugin: refused calls and parameters say what is wrong", "[td3][plugi
   CHECK(lines[0].text.rfind("GEMM kernel path ", 0) == 0);
   CHECK(lines[1].text == "275 trainable parameters, actor output initialised to zero");
 
-  const auto refused = [&](const char *name, const char *text) {
-    INFO(name << " = " << text);
-    CHECK_THROWS_AS(host.set(name, text), aidrl::ManifestError);
-    CHECK_THROWS_WITH(host.set(name, text), Catch::Contains(name));
-  };
+  const auto refused = [&](const char *name, const char *text) { check_refused(host, name, text); };
   refused("train_freq", "episode");
   refused("exploration_noise", "ou");
   refused("gradient_steps", "-2");
   refused("policy_delay", "0");
   refused("hidden_sizes", "64, 0");
-  aidrl_learner_config none = config();
+  aidrl_learner_config none = learner_config();
   none.n_obs = 0;
   const aidrl::LearnerInstance failed = host.create_learner(none);
   CHECK(failed.status() == AIDRL_E_INVALID_ARG);
