@@ -15,33 +15,29 @@ class Fmi2CoSimulation final : public FmuSimulation {
       : instance_(setup, fmi2CoSimulation), input_vrs_(setup.input_vrs) {}
 
   void reset(const std::vector<StartValue> &starts) override {
-    time_ = 0.0;
-    steps_ = 0;
+    clock_.restart();
     instance_.start_episode(starts);
   }
 
   void step(const double *u, double h) override {
     FmuBinary &b = instance_.binary();
-    b.at_time(time_);
+    b.at_time(clock_.now());
     if (!input_vrs_.empty()) instance_.set_real(input_vrs_, u);
     const fmi2Component c = instance_.component();
     const fmi2DoStepTYPE *do_step = instance_.api().do_step;
-    b.call("fmi2DoStep", [&] { return do_step(c, time_, h, fmi2True); });
-    // From the step count, so that a long episode does not drift from the
-    // communication points by rounding.
-    time_ = static_cast<double>(++steps_) * h;
-    b.at_time(time_);
+    b.call("fmi2DoStep", [&] { return do_step(c, clock_.now(), h, fmi2True); });
+    clock_.advance(h);
+    b.at_time(clock_.now());
   }
 
   void read(const std::vector<uint32_t> &vrs, double *out) override { instance_.get_real(vrs, out); }
 
-  double time() const override { return time_; }
+  double time() const override { return clock_.now(); }
 
  private:
   Fmi2Instance instance_;
   std::vector<uint32_t> input_vrs_;
-  double time_ = 0.0;
-  uint64_t steps_ = 0;
+  CommunicationClock clock_;
 };
 
 }  // namespace

@@ -49,7 +49,7 @@ class Fmi2ModelExchange final : public FmuSimulation {
 
   void reset(const std::vector<StartValue> &starts) override {
     time_ = 0.0;
-    steps_ = 0;
+    clock_.restart();
     next_event_defined_ = false;
     instance_.start_episode(starts);
     // fmi2ExitInitializationMode leaves the FMU in event mode.
@@ -57,7 +57,7 @@ class Fmi2ModelExchange final : public FmuSimulation {
   }
 
   void step(const double *u, double h) override {
-    const double t0 = static_cast<double>(steps_) * h;
+    const double t0 = clock_.now();
     at(t0);
     if (!input_vrs_.empty()) {
       instance_.set_real(input_vrs_, u);
@@ -69,11 +69,11 @@ class Fmi2ModelExchange final : public FmuSimulation {
       else
         z_ = z;
     }
-    // The last substep ends on the sample grid itself, (steps + 1) h, which
-    // is where an FMU's periodic time events fall.
-    const double dt = h / substeps_, t1 = static_cast<double>(steps_ + 1) * h;
+    // The last substep ends on the communication point itself, where an
+    // FMU's periodic time events fall.
+    const double dt = h / substeps_, t1 = clock_.next(h);
     for (int k = 1; k <= substeps_; ++k) advance_to(k == substeps_ ? t1 : t0 + k * dt);
-    ++steps_;
+    clock_.advance(h);
     time_ = t1;
   }
 
@@ -251,7 +251,7 @@ class Fmi2ModelExchange final : public FmuSimulation {
   FmuLog &log_;
   Vector x_, z_;
   double time_ = 0.0;
-  uint64_t steps_ = 0;
+  CommunicationClock clock_;  ///< the communication points; time_ is the integrator's
   bool next_event_defined_ = false;
   double next_event_time_ = 0.0;
 };

@@ -17,39 +17,37 @@ class Fmi3CoSimulation final : public FmuSimulation {
   explicit Fmi3CoSimulation(const SimulationSetup &setup) : instance_(setup), input_vrs_(setup.input_vrs) {}
 
   void reset(const std::vector<StartValue> &starts) override {
-    time_ = 0.0;
-    steps_ = 0;
+    clock_.restart();
     instance_.start_episode(starts);
   }
 
   void step(const double *u, double h) override {
     FmuBinary &b = instance_.binary();
-    b.at_time(time_);
+    b.at_time(clock_.now());
     if (!input_vrs_.empty()) instance_.set_float64(input_vrs_, u);
     const fmi3Instance i = instance_.instance();
     fmi3Boolean event_needed = false, terminate = false, early_return = false;
     fmi3Float64 last_time = 0.0;
     b.call("fmi3DoStep", [&] {
-      return instance_.api().do_step(i, time_, h, true, &event_needed, &terminate, &early_return, &last_time);
+      return instance_.api().do_step(i, clock_.now(), h, true, &event_needed, &terminate, &early_return,
+                                     &last_time);
     });
     if (terminate)
       throw sdk::Error(AIDRL_E_INTERNAL, "the FMU asked to terminate the simulation at t = " +
                                              sdk::format_number(last_time) + " s" + quoted_fmu_log(b.log()) +
                                              "; the model left its valid range: see its message");
-    // From the step count, so that the communication points do not drift.
-    time_ = static_cast<double>(++steps_) * h;
-    b.at_time(time_);
+    clock_.advance(h);
+    b.at_time(clock_.now());
   }
 
   void read(const std::vector<uint32_t> &vrs, double *out) override { instance_.get_float64(vrs, out); }
 
-  double time() const override { return time_; }
+  double time() const override { return clock_.now(); }
 
  private:
   Fmi3Instance instance_;
   std::vector<uint32_t> input_vrs_;
-  double time_ = 0.0;
-  uint64_t steps_ = 0;
+  CommunicationClock clock_;
 };
 
 }  // namespace

@@ -35,6 +35,31 @@ struct SimulationSetup {
   FmuLog *log = nullptr;
 };
 
+/** The communication points of an episode, t_k = k h from the step count
+ *  rather than summed, so that a long episode does not drift from them by
+ *  rounding (and periodic time events of the FMU fall on them). */
+class CommunicationClock {
+ public:
+  /** Back to t_0 = 0. */
+  void restart() {
+    steps_ = 0;
+    now_ = 0.0;
+  }
+  /** t_k, the communication point the episode is at. */
+  double now() const { return now_; }
+  /** t_{k+1}, where a step of h from now() ends. */
+  double next(double h) const { return static_cast<double>(steps_ + 1) * h; }
+  /** Moves on to next(h). */
+  void advance(double h) {
+    now_ = next(h);
+    ++steps_;
+  }
+
+ private:
+  uint64_t steps_ = 0;
+  double now_ = 0.0;
+};
+
 /** A running FMU. Every call throws aidrl::sdk::Error on failure. */
 class FmuSimulation {
  public:

@@ -1,5 +1,7 @@
 #include "support.hpp"
 
+#include <catch2/catch.hpp>
+
 #include <aidrl/aidrl.h>
 
 #include <cstdio>
@@ -91,6 +93,15 @@ std::string errmsg(uint64_t handle) {
   std::vector<char> buf(needed + 1);
   aidrl_errmsg(handle, buf.data(), static_cast<uint32_t>(buf.size()), nullptr);
   return buf.data();
+}
+
+uint64_t open_text(const std::string &text, const std::string &base_dir) {
+  uint64_t h = 0;
+  const std::string base = base_dir.empty() ? example("") : base_dir;
+  const int32_t st = aidrl_open_text(text.c_str(), base.c_str(), &h);
+  INFO(errmsg(0));
+  REQUIRE(st == AIDRL_OK);
+  return h;
 }
 
 std::string residual_manifest(long total_steps, long eval_every) {

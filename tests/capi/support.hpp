@@ -48,6 +48,11 @@ std::map<std::string, double> key_values(const std::string &text);
 /// The message of the last failure on handle (aidrl_errmsg).
 std::string errmsg(uint64_t handle);
 
+/// A session opened from manifest text whose relative paths are against
+/// base_dir (examples/ when empty); fails the test, with the message,
+/// unless it opens.
+uint64_t open_text(const std::string &text, const std::string &base_dir = "");
+
 /// A manifest for residual PPO on the double tank, with [training] settings
 /// small enough for a test; base_dir for open_text is examples/.
 std::string residual_manifest(long total_steps, long eval_every);

@@ -14,6 +14,7 @@
 
 using capi_test::errmsg;
 using capi_test::example;
+using capi_test::open_text;
 using capi_test::residual_manifest;
 
 namespace {
@@ -30,14 +31,6 @@ const char *const kPriorTask =
 const char *const kPlainTask =
     "[plant]\nplugin = \"double_tank\"\n\n"
     "[task]\nepisode_steps = 20\naction_scale = 2.0\naction_offset = 3.0\n";
-
-uint64_t open_text(const std::string &text) {
-  uint64_t h = 0;
-  const int32_t st = aidrl_open_text(text.c_str(), example("").c_str(), &h);
-  INFO(errmsg(0));
-  REQUIRE(st == AIDRL_OK);
-  return h;
-}
 
 struct Sample {
   std::vector<double> x = std::vector<double>(2), y = std::vector<double>(1), r = std::vector<double>(1),

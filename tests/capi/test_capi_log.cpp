@@ -14,17 +14,10 @@
 
 using capi_test::errmsg;
 using capi_test::example;
+using capi_test::open_text;
 using capi_test::residual_manifest;
 
 namespace {
-
-uint64_t open_text(const std::string &text) {
-  uint64_t h = 0;
-  const int32_t st = aidrl_open_text(text.c_str(), example("").c_str(), &h);
-  INFO(errmsg(0));
-  REQUIRE(st == AIDRL_OK);
-  return h;
-}
 
 std::vector<std::string> drain(uint64_t h) {
   std::vector<std::string> lines;

@@ -14,19 +14,12 @@
 
 using capi_test::errmsg;
 using capi_test::example;
+using capi_test::open_text;
 using capi_test::residual_manifest;
 
 namespace {
 
 // Opens a session or fails the test with the library's message.
-uint64_t open_text(const std::string &text) {
-  uint64_t h = 0;
-  const int32_t st = aidrl_open_text(text.c_str(), example("").c_str(), &h);
-  INFO(errmsg(0));
-  REQUIRE(st == AIDRL_OK);
-  return h;
-}
-
 uint64_t open_file(const std::string &name) {
   uint64_t h = 0;
   const int32_t st = aidrl_open_file(example(name).c_str(), &h);

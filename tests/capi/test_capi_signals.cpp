@@ -14,19 +14,12 @@
 #include <vector>
 
 using capi_test::errmsg;
+using capi_test::open_text;
 using capi_test::quote;
 using capi_test::TempDir;
 using Catch::Contains;
 
 namespace {
-
-uint64_t open_text(const std::string &text, const std::string &base_dir) {
-  uint64_t h = 0;
-  const int32_t st = aidrl_open_text(text.c_str(), base_dir.c_str(), &h);
-  INFO(errmsg(0));
-  REQUIRE(st == AIDRL_OK);
-  return h;
-}
 
 uint64_t open_double_tank() {
   return open_text("[plant]\nplugin = \"double_tank\"\n[prior]\nplugin = \"p_controller\"\n",
